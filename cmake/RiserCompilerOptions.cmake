@@ -1,0 +1,33 @@
+# Warnings, warnings-as-errors and sanitizers, applied through one interface target that every
+# riser target links, so third-party code is not affected.
+add_library(riser_compiler_options INTERFACE)
+target_compile_options(riser_compiler_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
+  -Wimplicit-fallthrough
+  # Designated initializers leave members at their defaults on purpose; GCC 12 warns anyway.
+  -Wno-missing-field-initializers)
+if(RISER_WERROR)
+  target_compile_options(riser_compiler_options INTERFACE -Werror)
+endif()
+
+set(riser_known_sanitizers none address undefined thread)
+foreach(sanitizer IN LISTS RISER_SANITIZER)
+  if(NOT sanitizer IN_LIST riser_known_sanitizers)
+    message(FATAL_ERROR "RISER_SANITIZER: unknown sanitizer '${sanitizer}'; allowed: ${riser_known_sanitizers}")
+  endif()
+endforeach()
+if("thread" IN_LIST RISER_SANITIZER AND "address" IN_LIST RISER_SANITIZER)
+  message(FATAL_ERROR "RISER_SANITIZER: thread cannot be combined with address")
+endif()
+if(NOT RISER_SANITIZER STREQUAL "none")
+  list(JOIN RISER_SANITIZER "," riser_sanitizer_flag)
+  target_compile_options(riser_compiler_options INTERFACE
+    -fsanitize=${riser_sanitizer_flag} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(riser_compiler_options INTERFACE -fsanitize=${riser_sanitizer_flag})
+endif()
+
+# GCC 12 at -O3 reports -Wrestrict for "literal" + std::string (GCC bug 105329, fixed in 13).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(riser_compiler_options INTERFACE -Wno-restrict)
+endif()

@@ -1,0 +1,53 @@
+# The physics library. It knows no HTTP, threads or sockets: the CLI, the daemon and the tests
+# drive it the same way.
+
+# Every preset in configs/, listed (not globbed) so that adding one is a reviewed change;
+# tests/unit/case/presets_test.cpp checks that this list and the directory agree.
+set(RISER_PRESET_FILES
+  paper/elastic.json
+  paper/inelastic.json
+  paper/low_porosity_exponent.json
+  paper/binary_size.json
+  paper/binary_density.json
+  paper/binary_size_density.json
+  paper/binary_high_velocity.json
+  verify/settling_sand.json
+  verify/settling_alumina.json
+  verify/oblique_wall_impact.json
+  verify/granular_gas_cooling.json
+  verify/resting_bed.json
+  verify/bouncing_column.json
+  verify/poiseuille_channel.json
+  verify/lid_driven_cavity.json
+  verify/packed_bed_rising_gas.json
+  verify/empty_riser.json
+)
+set(RISER_PRESET_FILES ${RISER_PRESET_FILES} PARENT_SCOPE)
+list(TRANSFORM RISER_PRESET_FILES PREPEND ${PROJECT_SOURCE_DIR}/configs/ OUTPUT_VARIABLE preset_paths)
+set(presets_source ${CMAKE_CURRENT_BINARY_DIR}/presets_embedded.cpp)
+add_custom_command(
+  OUTPUT ${presets_source}
+  COMMAND ${CMAKE_COMMAND} -DCONFIG_DIR=${PROJECT_SOURCE_DIR}/configs -DOUTPUT=${presets_source}
+          "-DFILES=${RISER_PRESET_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedPresets.cmake
+  DEPENDS ${preset_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedPresets.cmake
+  COMMENT "Embedding the preset cases of configs/"
+  VERBATIM)
+
+add_library(riser_sim STATIC
+  case/case.cpp
+  case/case_description.cpp
+  case/case_error.cpp
+  case/case_json.cpp
+  case/case_validation.cpp
+  case/json_reader.cpp
+  case/json_writer.cpp
+  case/presets.cpp
+  ${presets_source}
+)
+target_include_directories(riser_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(riser_sim
+  PUBLIC riser_compiler_options
+  PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(riser cli/riser.cpp)
+target_link_libraries(riser PRIVATE riser_sim)

@@ -1,0 +1,223 @@
+#pragma once
+
+// The case: one JSON document from which everything a run does follows. These are plain
+// aggregates in SI units; the member initialisers are the defaults a case file may omit.
+// case_description.cpp states, once, the JSON key, range, unit and meaning of every member; the
+// reader, the writer and the JSON Schema all follow from it.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/core/vec2.hpp"
+
+namespace riser {
+
+inline constexpr int kCaseSchemaVersion = 1;
+
+enum class Side { left, right, bottom, top };
+inline constexpr std::array<Side, 4> kAllSides = {Side::left, Side::right, Side::bottom, Side::top};
+
+enum class BoundaryKind { wall, velocity_inlet, outlet, periodic };
+// What a side does to a particle that reaches it.
+enum class ParticleExit { reflect, remove };
+
+// One point of an inflow profile: position along the side (m, from its start: x for bottom and
+// top, y for left and right) and the inflow velocity there (m/s, positive into the domain).
+struct ProfilePoint {
+  double position_m = 0.0;
+  double inflow_velocity_m_s = 0.0;
+};
+
+struct Boundary {
+  BoundaryKind kind = BoundaryKind::wall;
+  // wall: tangential velocity of the wall surface, seen by the gas and by colliding particles.
+  double wall_tangential_velocity_m_s = 0.0;
+  // velocity_inlet: exactly one of a uniform inflow velocity or a piecewise-linear profile.
+  std::optional<double> inflow_velocity_m_s;
+  std::vector<ProfilePoint> inflow_profile;
+  ParticleExit inlet_particles = ParticleExit::reflect;
+  // outlet: zero normal gradient for the gas; particles leave unless the outlet is a screen.
+  ParticleExit outlet_particles = ParticleExit::remove;
+};
+
+struct Boundaries {
+  Boundary left{};
+  Boundary right{};
+  Boundary bottom{};
+  Boundary top{};
+
+  const Boundary& operator[](Side side) const;
+  Boundary& operator[](Side side);
+};
+
+struct Domain {
+  double width_m = 0.0;
+  double height_m = 0.0;
+};
+
+struct GasGrid {
+  std::int64_t nx = 0;
+  std::int64_t ny = 0;
+};
+
+enum class TimeScheme { crank_nicolson, implicit_euler };
+
+struct GasSolver {
+  TimeScheme time_scheme = TimeScheme::crank_nicolson;
+  std::int64_t max_simple_iterations = 50;
+  double simple_tolerance = 1e-6;
+  double velocity_relaxation = 0.7;
+  double pressure_relaxation = 0.3;
+};
+
+struct Gas {
+  double density_kg_m3 = 0.0;
+  double viscosity_pa_s = 0.0;
+  GasGrid grid{};
+  Vec2 initial_velocity_m_s{};
+  GasSolver solver{};
+};
+
+struct Species {
+  std::string name;
+  double diameter_m = 0.0;
+  double density_kg_m3 = 0.0;
+};
+
+// Coefficients of one kind of contact (Wang and Mason 1992; paper section 2.1).
+struct ContactParameters {
+  double restitution = 0.9;
+  double friction = 0.3;
+  // Not given in the paper; 0.33 after Hoomans et al. (1996), who used e = 0.9, mu = 0.3 too.
+  double tangential_restitution = 0.33;
+};
+
+struct PairOverride {
+  std::vector<std::string> species;  // exactly two names; may be equal
+  ContactParameters contact{};
+};
+
+struct WallOverride {
+  std::string species;
+  ContactParameters contact{};
+};
+
+enum class CollapseRemedyKind { tc_model, restitution_threshold, none };
+
+struct CollapseRemedy {
+  CollapseRemedyKind kind = CollapseRemedyKind::tc_model;
+  // tc_model (Luding and McNamara 1998): a particle that collided less than this long ago
+  // collides elastically.
+  double contact_duration_s = 1e-5;
+  // restitution_threshold: collisions with a normal approach speed below this are elastic.
+  double normal_velocity_m_s = 1e-3;
+};
+
+struct Collisions {
+  bool enabled = true;
+  ContactParameters particle_particle{};
+  ContactParameters particle_wall{};
+  std::vector<PairOverride> pair_overrides;
+  std::vector<WallOverride> wall_overrides;
+  CollapseRemedy collapse_remedy{};
+  // Guard against a runaway sequence: more collisions than this times the particle count
+  // within one time step stops the run with an error naming the particles involved.
+  std::int64_t max_collisions_per_particle_per_step = 1000;
+};
+
+enum class CouplingMode { two_way, one_way, none };
+enum class DragLaw { wen_yu };
+enum class PorosityConversion { ouyang_li_3d, area_2d };
+
+struct Coupling {
+  CouplingMode mode = CouplingMode::two_way;
+  DragLaw drag_law = DragLaw::wen_yu;
+  double porosity_exponent = 4.7;
+  double porosity_floor = 0.35;
+  PorosityConversion porosity_conversion = PorosityConversion::ouyang_li_3d;
+  bool pressure_gradient_force = false;
+};
+
+// Number fractions by species name.
+using SpeciesFractions = std::vector<std::pair<std::string, double>>;
+
+struct Region {
+  double x_min_m = 0.0;
+  double x_max_m = 0.0;
+  double y_min_m = 0.0;
+  double y_max_m = 0.0;
+};
+
+struct RandomBed {
+  std::int64_t count = 0;
+  Region region{};
+  SpeciesFractions number_fractions;
+  Vec2 velocity_m_s{};
+  // Each velocity component gets an independent uniform disturbance in [-a, a].
+  double velocity_disturbance_m_s = 0.0;
+  std::optional<std::int64_t> seed;  // absent: derived from the case seed and the bed's index
+};
+
+struct ExplicitParticle {
+  Vec2 position_m{};
+  Vec2 velocity_m_s{};
+  double spin_rad_s = 0.0;
+  std::string species;
+};
+
+struct InitialParticles {
+  std::vector<RandomBed> random_beds;
+  std::vector<ExplicitParticle> particles;
+};
+
+struct Feed {
+  Side side = Side::bottom;
+  std::optional<double> from_m;  // along the side; absent: its start
+  std::optional<double> to_m;    // along the side; absent: its end
+  std::optional<double> particles_per_s;
+  std::optional<double> mass_rate_kg_s_per_m;
+  SpeciesFractions number_fractions;
+  Vec2 velocity_m_s{};
+  double velocity_disturbance_m_s = 0.0;
+  double start_s = 0.0;
+  std::optional<double> end_s;  // absent: until the run ends
+};
+
+struct Time {
+  double dt_s = 5e-5;
+  double end_s = 0.0;
+};
+
+enum class GasField { porosity, gas_velocity, pressure, momentum_source };
+
+struct Output {
+  double snapshot_interval_s = 0.01;
+  std::vector<GasField> gas_fields = {GasField::porosity, GasField::gas_velocity,
+                                      GasField::pressure};
+  bool particles = true;
+  double checkpoint_interval_s = 0.1;
+};
+
+struct Case {
+  std::int64_t schema_version = kCaseSchemaVersion;
+  std::string name;
+  std::string description;
+  std::int64_t seed = 1;
+  Domain domain{};
+  Boundaries boundaries{};
+  std::optional<Gas> gas;
+  Vec2 gravity_m_s2{0.0, -9.81};
+  std::vector<Species> species;
+  Collisions collisions{};
+  Coupling coupling{};
+  InitialParticles initial_particles{};
+  std::optional<Feed> feed;
+  Time time{};
+  Output output{};
+};
+
+}  // namespace riser

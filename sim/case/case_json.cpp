@@ -1,0 +1,107 @@
+#include "sim/case/case_json.hpp"
+
+#include <stdexcept>
+
+#include "sim/case/case_description.hpp"
+#include "sim/case/case_validation.hpp"
+#include "sim/case/json_reader.hpp"
+#include "sim/case/json_writer.hpp"
+
+namespace riser {
+namespace {
+
+using spec::Json;
+
+std::string line_and_column(std::string_view text, std::size_t byte) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::optional<Json> parse_json(std::string_view text, std::vector<CaseError>& errors) {
+  const std::string marked = spec::mark_non_finite_literals(text);
+  try {
+    return Json::parse(marked);
+  } catch (const Json::parse_error& error) {
+    std::string reason = error.what();
+    if (const auto at = reason.find("syntax error"); at != std::string::npos) {
+      reason = reason.substr(at);
+    }
+    errors.push_back(
+        {"", "not valid JSON at " + line_and_column(marked, error.byte) + ": " + reason});
+    return std::nullopt;
+  } catch (const Json::exception& error) {
+    // Numbers beyond the range of a double, such as 1e400.
+    errors.push_back({"", std::string("not valid JSON: ") + error.what()});
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits) {
+  CaseParseResult result;
+  const std::optional<Json> document = parse_json(json_text, result.errors);
+  if (!document)
+    return result;
+  if (!document->is_object()) {
+    result.errors.push_back({"", "a case must be a JSON object"});
+    return result;
+  }
+  Case c;
+  spec::JsonReader reader(*document, "", result.errors);
+  describe_case(reader, c);
+  reader.finish();
+  // Checks between members run once every member reads, so that a missing member does not
+  // show up again as a misleading geometry error.
+  if (!result.errors.empty())
+    return result;
+  resolve_dependent_defaults(c, document->contains(Json::json_pointer("/coupling/mode")));
+  result.errors = validate_case(c, limits);
+  if (result.errors.empty())
+    result.value = std::move(c);
+  return result;
+}
+
+std::string write_case_json(const Case& c) {
+  Case copy = c;
+  Json document = Json::object();
+  spec::JsonWriter writer(document);
+  describe_case(writer, copy);
+  return document.dump(2) + "\n";
+}
+
+std::string case_json_schema() {
+  Json schema = {{"$schema", ""}, {"$id", ""}, {"title", ""}, {"description", ""}};
+  Case defaults;
+  spec::SchemaWriter writer(schema);
+  describe_case(writer, defaults);
+  return schema.dump(2) + "\n";
+}
+
+std::string merge_patch(std::string_view base_json, std::string_view patch_json) {
+  Json base;
+  Json patch;
+  try {
+    base = Json::parse(base_json);
+  } catch (const Json::parse_error& error) {
+    throw std::invalid_argument(std::string("base case is not valid JSON: ") + error.what());
+  }
+  try {
+    patch = Json::parse(patch_json);
+  } catch (const Json::parse_error& error) {
+    throw std::invalid_argument(std::string("overrides are not valid JSON: ") + error.what());
+  }
+  base.merge_patch(patch);
+  return base.dump(2) + "\n";
+}
+
+}  // namespace riser

@@ -1,0 +1,37 @@
+#pragma once
+
+// The case file in and out: parse and validate a JSON document, write the resolved case (every
+// default filled in), and the JSON Schema of the format. nlohmann::json stays behind this
+// header so that it does not reach the rest of the build.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/case/case.hpp"
+#include "sim/case/case_error.hpp"
+
+namespace riser {
+
+struct CaseParseResult {
+  std::optional<Case> value;  // set when there are no errors
+  std::vector<CaseError> errors;
+
+  bool ok() const { return value.has_value(); }
+};
+
+// Parses, resolves defaults and validates; returns every error found, not only the first.
+CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits = {});
+
+// The resolved case as pretty-printed JSON; parse_case of it gives the same case.
+std::string write_case_json(const Case& c);
+
+// The JSON Schema (draft 2020-12) of a case file, as configs/case.schema.json holds it.
+std::string case_json_schema();
+
+// RFC 7396 merge patch: the base document with `patch` applied (null members delete).
+// Throws std::invalid_argument naming the document that is not valid JSON.
+std::string merge_patch(std::string_view base_json, std::string_view patch_json);
+
+}  // namespace riser

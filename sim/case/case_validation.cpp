@@ -1,0 +1,493 @@
+#include "sim/case/case_validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "sim/models/feed/feed_rate.hpp"
+
+namespace riser {
+namespace {
+
+using spec::format_number;
+using spec::in_quotes;
+
+constexpr std::string_view side_name(Side side) {
+  constexpr std::array<std::string_view, 4> names = {"left", "right", "bottom", "top"};
+  return names[static_cast<std::size_t>(side)];
+}
+
+constexpr Side opposite(Side side) {
+  switch (side) {
+    case Side::left:
+      return Side::right;
+    case Side::right:
+      return Side::left;
+    case Side::bottom:
+      return Side::top;
+    case Side::top:
+      return Side::bottom;
+  }
+  return side;
+}
+
+class Checker {
+ public:
+  Checker(const Case& c, const CaseLimits& limits) : c_(c), limits_(limits) {}
+
+  std::vector<CaseError> run() {
+    check_species();
+    check_boundaries();
+    check_gas();
+    check_collisions();
+    check_coupling();
+    check_initial_particles();
+    check_feed();
+    check_time_and_output();
+    check_particle_limit();
+    return std::move(errors_);
+  }
+
+ private:
+  void error(std::string pointer, std::string message) {
+    errors_.push_back({std::move(pointer), std::move(message)});
+  }
+
+  const Species* find_species(std::string_view name) const {
+    const auto found = std::find_if(c_.species.begin(), c_.species.end(),
+                                    [name](const Species& s) { return s.name == name; });
+    return found == c_.species.end() ? nullptr : &*found;
+  }
+
+  void check_species_name(std::string_view name, const std::string& pointer) {
+    if (find_species(name) != nullptr)
+      return;
+    std::vector<std::string_view> names;
+    for (const Species& s : c_.species)
+      names.push_back(s.name);
+    error(pointer, "unknown species " + in_quotes(name) +
+                       "; nearest: " + in_quotes(spec::nearest_name(name, names)));
+  }
+
+  bool periodic(Side side) const { return c_.boundaries[side].kind == BoundaryKind::periodic; }
+
+  void check_species() {
+    for (std::size_t i = 0; i < c_.species.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (c_.species[i].name == c_.species[j].name) {
+          error("/species/" + std::to_string(i) + "/name",
+                "duplicate species name " + in_quotes(c_.species[i].name) + " (also /species/" +
+                    std::to_string(j) + ")");
+        }
+      }
+    }
+  }
+
+  void check_boundaries() {
+    for (const Side side : kAllSides) {
+      const Boundary& boundary = c_.boundaries[side];
+      const std::string pointer = "/boundaries/" + std::string(side_name(side));
+      if (boundary.kind == BoundaryKind::periodic && !periodic(opposite(side))) {
+        error(pointer + "/kind", "periodic needs the opposite side (" +
+                                     std::string(side_name(opposite(side))) +
+                                     ") to be periodic too");
+      }
+      if (boundary.kind != BoundaryKind::velocity_inlet)
+        continue;
+      if (!c_.gas) {
+        error(pointer + "/kind",
+              "velocity_inlet needs a gas; with \"gas\": null use \"wall\" or "
+              "\"outlet\"");
+      }
+      const double length = side_length(c_.domain, side);
+      for (std::size_t i = 0; i < boundary.inflow_profile.size(); ++i) {
+        const double position = boundary.inflow_profile[i].position_m;
+        const std::string point = pointer + "/inflow_profile/" + std::to_string(i) + "/position_m";
+        if (position > length) {
+          error(point, format_number(position) + " m is beyond the side's length; allowed: [0, " +
+                           format_number(length) + "] m");
+        }
+        if (i > 0 && position <= boundary.inflow_profile[i - 1].position_m) {
+          error(point, "positions must increase strictly; " + format_number(position) +
+                           " m follows " +
+                           format_number(boundary.inflow_profile[i - 1].position_m) + " m");
+        }
+      }
+    }
+  }
+
+  void check_gas() {
+    if (!c_.gas)
+      return;
+    const std::int64_t cells = c_.gas->grid.nx * c_.gas->grid.ny;
+    if (cells > limits_.max_cells) {
+      error("/gas/grid", std::to_string(cells) +
+                             " cells (nx * ny) exceed the limit; allowed: at "
+                             "most " +
+                             std::to_string(limits_.max_cells));
+    }
+  }
+
+  void check_collisions() {
+    const auto& pairs = c_.collisions.pair_overrides;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const std::string pointer = "/collisions/pair_overrides/" + std::to_string(i) + "/species";
+      for (std::size_t k = 0; k < pairs[i].species.size(); ++k) {
+        check_species_name(pairs[i].species[k], pointer + "/" + std::to_string(k));
+      }
+      for (std::size_t j = 0; j < i; ++j) {
+        const auto& a = pairs[i].species;
+        const auto& b = pairs[j].species;
+        if ((a[0] == b[0] && a[1] == b[1]) || (a[0] == b[1] && a[1] == b[0])) {
+          error(pointer, "pair " + in_quotes(a[0]) + ", " + in_quotes(a[1]) +
+                             " is overridden twice (also /collisions/pair_overrides/" +
+                             std::to_string(j) + ")");
+        }
+      }
+    }
+    const auto& walls = c_.collisions.wall_overrides;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      const std::string pointer = "/collisions/wall_overrides/" + std::to_string(i) + "/species";
+      check_species_name(walls[i].species, pointer);
+      for (std::size_t j = 0; j < i; ++j) {
+        if (walls[i].species == walls[j].species) {
+          error(pointer, "species " + in_quotes(walls[i].species) +
+                             " is overridden twice (also /collisions/wall_overrides/" +
+                             std::to_string(j) + ")");
+        }
+      }
+    }
+  }
+
+  void check_coupling() {
+    if (!c_.gas && c_.coupling.mode != CouplingMode::none) {
+      error("/coupling/mode", "a case without gas allows only \"none\"");
+    }
+  }
+
+  // Checks the names and the sum of a species-fraction map; returns the largest diameter fed.
+  double check_fractions(const SpeciesFractions& fractions, const std::string& pointer) {
+    if (c_.species.empty()) {
+      error("/species", "particles are placed or fed, so at least one species is needed");
+      return 0.0;
+    }
+    if (fractions.empty()) {
+      error(pointer, "required with more than one species: the number fraction of each");
+      return 0.0;
+    }
+    double sum = 0.0;
+    double largest_diameter = 0.0;
+    for (const auto& [name, fraction] : fractions) {
+      check_species_name(name, pointer + "/" + spec::pointer_token(name));
+      sum += fraction;
+      if (const Species* s = find_species(name); s != nullptr && fraction > 0.0) {
+        largest_diameter = std::max(largest_diameter, s->diameter_m);
+      }
+    }
+    if (std::fabs(sum - 1.0) > 1e-9) {
+      error(pointer, "fractions sum to " + format_number(sum) + "; allowed: 1");
+    }
+    return largest_diameter;
+  }
+
+  void check_inside_domain(double low, double high, double extent, std::string_view low_key,
+                           std::string_view high_key, const std::string& pointer) {
+    if (high > extent) {
+      error(pointer + "/" + std::string(high_key),
+            format_number(high) + " m is outside the domain; allowed: <= " + format_number(extent) +
+                " m");
+    }
+    if (high <= low) {
+      error(pointer + "/" + std::string(high_key),
+            "must be greater than " + std::string(low_key) + " (" + format_number(low) + " m)");
+    }
+  }
+
+  void check_random_bed(const RandomBed& bed, const std::string& pointer) {
+    const std::size_t errors_before = errors_.size();
+    const Region& region = bed.region;
+    check_inside_domain(region.x_min_m, region.x_max_m, c_.domain.width_m, "x_min_m", "x_max_m",
+                        pointer + "/region");
+    check_inside_domain(region.y_min_m, region.y_max_m, c_.domain.height_m, "y_min_m", "y_max_m",
+                        pointer + "/region");
+    const double largest = check_fractions(bed.number_fractions, pointer + "/number_fractions");
+    if (errors_.size() != errors_before)
+      return;
+    const double width = region.x_max_m - region.x_min_m;
+    const double height = region.y_max_m - region.y_min_m;
+    if (width < largest || height < largest) {
+      error(pointer + "/region", "is " + format_number(width) + " m x " + format_number(height) +
+                                     " m, smaller than the largest particle (" +
+                                     format_number(largest) + " m)");
+      return;
+    }
+    const std::vector<std::int64_t> counts =
+        split_by_fractions(bed.count, bed.number_fractions, c_.species);
+    double disk_area = 0.0;
+    for (std::size_t s = 0; s < c_.species.size(); ++s) {
+      const double radius = 0.5 * c_.species[s].diameter_m;
+      disk_area += static_cast<double>(counts[s]) * std::numbers::pi * radius * radius;
+    }
+    const double area_fraction = disk_area / (width * height);
+    if (area_fraction > kMaxRandomBedAreaFraction) {
+      const auto fits = static_cast<std::int64_t>(static_cast<double>(bed.count) *
+                                                  kMaxRandomBedAreaFraction / area_fraction);
+      error(pointer + "/count",
+            std::to_string(bed.count) + " particles cover " + format_number(area_fraction) +
+                " of the region's area; a random non-overlapping bed allows at most " +
+                format_number(kMaxRandomBedAreaFraction) + " (about " + std::to_string(fits) +
+                " particles here): enlarge the region or lower the count");
+    }
+  }
+
+  void check_explicit_position(const ExplicitParticle& p, double radius,
+                               const std::string& pointer) {
+    const std::array<double, 2> position = {p.position_m.x, p.position_m.y};
+    const std::array<double, 2> extent = {c_.domain.width_m, c_.domain.height_m};
+    const std::array<bool, 2> wraps = {periodic(Side::left), periodic(Side::bottom)};
+    for (std::size_t axis = 0; axis < 2; ++axis) {
+      const double low = wraps[axis] ? 0.0 : radius;
+      const double high = wraps[axis] ? extent[axis] : extent[axis] - radius;
+      const bool inside =
+          position[axis] >= low && (wraps[axis] ? position[axis] < high : position[axis] <= high);
+      if (!inside) {
+        error(pointer + "/position_m/" + std::to_string(axis),
+              format_number(position[axis]) +
+                  " m puts the particle outside the domain; allowed: " + "[" + format_number(low) +
+                  ", " + format_number(high) + (wraps[axis] ? ")" : "]") + " m");
+      }
+    }
+  }
+
+  // Sort and sweep along x; periodic sides are handled by ghost copies (x) and the minimum image
+  // (y). Touching is allowed; overlap is not.
+  void check_explicit_overlaps(const std::vector<double>& radii) {
+    const auto& particles = c_.initial_particles.particles;
+    struct Entry {
+      double x;
+      double y;
+      std::size_t index;
+    };
+    std::vector<Entry> entries;
+    double largest_diameter = 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      entries.push_back({particles[i].position_m.x, particles[i].position_m.y, i});
+      largest_diameter = std::max(largest_diameter, 2.0 * radii[i]);
+    }
+    if (periodic(Side::left)) {
+      for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (particles[i].position_m.x < largest_diameter) {
+          entries.push_back(
+              {particles[i].position_m.x + c_.domain.width_m, particles[i].position_m.y, i});
+        }
+      }
+    }
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry& a, const Entry& b) { return a.x < b.x; });
+    std::vector<std::pair<std::size_t, std::size_t>> reported;
+    for (std::size_t a = 0; a < entries.size(); ++a) {
+      for (std::size_t b = a + 1;
+           b < entries.size() && entries[b].x - entries[a].x < largest_diameter; ++b) {
+        const std::size_t i = std::min(entries[a].index, entries[b].index);
+        const std::size_t j = std::max(entries[a].index, entries[b].index);
+        if (i == j)
+          continue;
+        double dy = entries[b].y - entries[a].y;
+        if (periodic(Side::bottom)) {
+          dy -= c_.domain.height_m * std::round(dy / c_.domain.height_m);
+        }
+        const double dx = entries[b].x - entries[a].x;
+        const double contact = radii[i] + radii[j];
+        if (dx * dx + dy * dy >= contact * contact * (1.0 - 1e-12))
+          continue;
+        if (std::find(reported.begin(), reported.end(), std::pair{i, j}) != reported.end()) {
+          continue;
+        }
+        reported.emplace_back(i, j);
+        error("/initial_particles/particles/" + std::to_string(j),
+              "overlaps /initial_particles/particles/" + std::to_string(i) + ": centres are " +
+                  format_number(std::hypot(dx, dy)) + " m apart, less than " +
+                  format_number(contact) + " m");
+      }
+    }
+  }
+
+  void check_initial_particles() {
+    const auto& beds = c_.initial_particles.random_beds;
+    for (std::size_t i = 0; i < beds.size(); ++i) {
+      check_random_bed(beds[i], "/initial_particles/random_beds/" + std::to_string(i));
+    }
+    const auto& particles = c_.initial_particles.particles;
+    std::vector<double> radii;
+    bool names_good = true;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const std::string pointer = "/initial_particles/particles/" + std::to_string(i);
+      const Species* species = find_species(particles[i].species);
+      if (species == nullptr) {
+        check_species_name(particles[i].species, pointer + "/species");
+        names_good = false;
+        continue;
+      }
+      radii.push_back(0.5 * species->diameter_m);
+      check_explicit_position(particles[i], radii.back(), pointer);
+    }
+    if (names_good)
+      check_explicit_overlaps(radii);
+  }
+
+  void check_feed() {
+    if (!c_.feed)
+      return;
+    const Feed& feed = *c_.feed;
+    const std::size_t errors_before = errors_.size();
+    if (periodic(feed.side)) {
+      error("/feed/side", "the " + std::string(side_name(feed.side)) +
+                              " side is periodic; feed through a wall, inlet or outlet side");
+    }
+    const double length = side_length(c_.domain, feed.side);
+    const double from = feed.from_m.value_or(0.0);
+    const double to = feed.to_m.value_or(length);
+    if (to > length) {
+      error("/feed/to_m", format_number(to) + " m is beyond the side's length; allowed: <= " +
+                              format_number(length) + " m");
+    }
+    const double largest = check_fractions(feed.number_fractions, "/feed/number_fractions");
+    if (to <= from) {
+      error("/feed/to_m", "must be greater than from_m (" + format_number(from) + " m)");
+    } else if (to - from < largest) {
+      error("/feed/to_m", "the opening (" + format_number(to - from) +
+                              " m) is narrower than the largest particle fed (" +
+                              format_number(largest) + " m)");
+    }
+    if (feed.end_s && *feed.end_s <= feed.start_s) {
+      error("/feed/end_s", "must be later than start_s (" + format_number(feed.start_s) + " s)");
+    }
+    if (feed.start_s >= c_.time.end_s) {
+      error("/feed/start_s",
+            "the feed starts at or after the run ends (" + format_number(c_.time.end_s) + " s)");
+    }
+    if (errors_.size() != errors_before)
+      return;
+    double fed_rate = feed.particles_per_s.value_or(0.0);
+    if (feed.mass_rate_kg_s_per_m) {
+      double mean_mass = 0.0;
+      for (const auto& [name, fraction] : feed.number_fractions) {
+        if (const Species* s = find_species(name)) {
+          mean_mass += fraction * sphere_mass(s->diameter_m, s->density_kg_m3);
+        }
+      }
+      fed_rate = feed_particles_per_s(*feed.mass_rate_kg_s_per_m, to - from, mean_mass);
+    }
+    const double feed_end = std::min(feed.end_s.value_or(c_.time.end_s), c_.time.end_s);
+    fed_particles_ = fed_rate * (feed_end - feed.start_s);
+  }
+
+  void check_time_and_output() {
+    const Time& time = c_.time;
+    if (time.end_s > limits_.max_end_time_s) {
+      error("/time/end_s", format_number(time.end_s) + " s exceeds the limit; allowed: <= " +
+                               format_number(limits_.max_end_time_s) + " s");
+    }
+    if (time.dt_s > time.end_s) {
+      error("/time/dt_s", "is longer than the run (end_s = " + format_number(time.end_s) + " s)");
+    }
+    const double steps = std::ceil(time.end_s / time.dt_s);
+    if (steps > static_cast<double>(limits_.max_steps)) {
+      error("/time/dt_s",
+            "the run would take " + format_number(steps) + " steps; allowed: at most " +
+                std::to_string(limits_.max_steps) + " (dt_s >= " +
+                format_number(time.end_s / static_cast<double>(limits_.max_steps)) + " s)");
+    }
+    if (c_.output.snapshot_interval_s < time.dt_s) {
+      error("/output/snapshot_interval_s",
+            "is shorter than the time step; allowed: >= time.dt_s (" + format_number(time.dt_s) +
+                " s)");
+    }
+    if (c_.output.checkpoint_interval_s < time.dt_s) {
+      error("/output/checkpoint_interval_s",
+            "is shorter than the time step; allowed: >= time.dt_s (" + format_number(time.dt_s) +
+                " s)");
+    }
+  }
+
+  void check_particle_limit() {
+    std::int64_t initial = static_cast<std::int64_t>(c_.initial_particles.particles.size());
+    for (const RandomBed& bed : c_.initial_particles.random_beds)
+      initial += bed.count;
+    const auto limit = static_cast<double>(limits_.max_particles);
+    if (static_cast<double>(initial) > limit) {
+      error("/initial_particles", std::to_string(initial) +
+                                      " initial particles exceed the limit; allowed: at most " +
+                                      std::to_string(limits_.max_particles));
+      return;
+    }
+    if (static_cast<double>(initial) + fed_particles_ > limit) {
+      const char* rate_key =
+          c_.feed->particles_per_s ? "/feed/particles_per_s" : "/feed/mass_rate_kg_s_per_m";
+      error(rate_key, "the feed would bring the particle count to " +
+                          format_number(std::round(static_cast<double>(initial) + fed_particles_)) +
+                          "; allowed: at most " + std::to_string(limits_.max_particles) +
+                          " particles over the run");
+    }
+  }
+
+  const Case& c_;
+  const CaseLimits& limits_;
+  std::vector<CaseError> errors_;
+  double fed_particles_ = 0.0;
+};
+
+}  // namespace
+
+double side_length(const Domain& domain, Side side) {
+  return side == Side::left || side == Side::right ? domain.height_m : domain.width_m;
+}
+
+void resolve_dependent_defaults(Case& c, bool coupling_mode_given) {
+  if (!c.gas && !coupling_mode_given)
+    c.coupling.mode = CouplingMode::none;
+  const auto fill_single_species = [&c](SpeciesFractions& fractions) {
+    if (fractions.empty() && c.species.size() == 1)
+      fractions = {{c.species.front().name, 1.0}};
+  };
+  for (RandomBed& bed : c.initial_particles.random_beds)
+    fill_single_species(bed.number_fractions);
+  if (c.feed) {
+    fill_single_species(c.feed->number_fractions);
+    if (!c.feed->from_m)
+      c.feed->from_m = 0.0;
+    if (!c.feed->to_m)
+      c.feed->to_m = side_length(c.domain, c.feed->side);
+  }
+}
+
+std::vector<CaseError> validate_case(const Case& c, const CaseLimits& limits) {
+  return Checker(c, limits).run();
+}
+
+std::vector<std::int64_t> split_by_fractions(std::int64_t count, const SpeciesFractions& fractions,
+                                             const std::vector<Species>& species) {
+  std::vector<std::int64_t> counts(species.size(), 0);
+  std::vector<std::pair<double, std::size_t>> remainders;
+  std::int64_t assigned = 0;
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    double fraction = 0.0;
+    for (const auto& [name, value] : fractions) {
+      if (name == species[s].name)
+        fraction = value;
+    }
+    const double exact = fraction * static_cast<double>(count);
+    counts[s] = static_cast<std::int64_t>(std::floor(exact));
+    assigned += counts[s];
+    remainders.emplace_back(exact - std::floor(exact), s);
+  }
+  std::stable_sort(remainders.begin(), remainders.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t k = 0; assigned < count && k < remainders.size(); ++k, ++assigned) {
+    ++counts[remainders[k].second];
+  }
+  return counts;
+}
+
+}  // namespace riser

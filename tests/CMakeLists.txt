@@ -1,0 +1,28 @@
+# Tests. Labels: unit (fast, every run), cli (the riser tool end to end), schema (the checked-in
+# JSON Schema against an independent validator), long (validation runs, on request only:
+# scripts/test --long).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(riser_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE riser_sim GTest::gtest GTest::gtest_main
+                                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+endfunction()
+
+riser_unit_test(case_error_test unit/case/case_error_test.cpp)
+riser_unit_test(case_json_test unit/case/case_json_test.cpp)
+riser_unit_test(case_validation_test unit/case/case_validation_test.cpp)
+riser_unit_test(json_reader_test unit/case/json_reader_test.cpp)
+riser_unit_test(presets_test unit/case/presets_test.cpp)
+riser_unit_test(feed_rate_test unit/models/feed/feed_rate_test.cpp)
+
+add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.riser PROPERTIES LABELS cli)
+
+add_test(NAME schema.independent_validator
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(schema.independent_validator PROPERTIES LABELS schema)

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The riser command line end to end: exit codes, error output with JSON pointers, the schema,
+# presets, limits and overrides. Usage: riser_cli_test.sh RISER SOURCE_DIR
+set -u
+riser=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+check() {  # check LABEL EXPECTED_STATUS COMMAND... ; output in $work/out, $work/err
+  local label=$1 expected=$2
+  shift 2
+  "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  if [[ $status -ne $expected ]]; then
+    echo "FAIL: $label: exit $status, expected $expected"; cat "$work/err"; failures=$((failures + 1))
+  fi
+}
+contains() {  # contains LABEL FILE TEXT
+  if ! grep -qF -- "$3" "$2"; then
+    echo "FAIL: $1: '$3' not in:"; cat "$2"; failures=$((failures + 1))
+  fi
+}
+
+check "every preset validates" 0 "$riser" validate "$source_dir"/configs/paper/*.json "$source_dir"/configs/verify/*.json
+contains "valid is reported" "$work/out" "configs/paper/inelastic.json: valid"
+
+cat >"$work/bad.json" <<'JSON'
+{"domain": {"width_m": -0.07, "height_m": 0.378}, "gas": null,
+ "species": [{"name": "sand", "diameter_m": 7e-4, "density_kg_m3": 2650}],
+ "collisions": {"particle_particle": {"restitution": 1.2}}, "time": {"end_s": 1, "dt_s": NaN}}
+JSON
+check "a bad case exits 2" 2 "$riser" validate "$work/bad.json"
+contains "width error" "$work/err" "bad.json: /domain/width_m: -0.07 is out of range; allowed: (0, 100] m"
+contains "restitution error" "$work/err" "/collisions/particle_particle/restitution"
+contains "NaN error" "$work/err" "/time/dt_s: expected a number (0, 1] s, got a non-finite number (NaN)"
+contains "error count" "$work/err" "bad.json: 3 errors"
+
+check "one bad among good exits 2" 2 "$riser" validate preset:inelastic "$work/bad.json"
+contains "the good one is still reported" "$work/out" "preset:inelastic: valid"
+
+check "a missing file exits 2" 2 "$riser" validate "$work/missing.json"
+contains "missing file" "$work/err" "cannot open the file"
+check "an unknown preset exits 2" 2 "$riser" validate preset:nonesuch
+contains "unknown preset" "$work/err" "no preset named \"nonesuch\""
+
+check "limits are options" 2 "$riser" validate --max-cells 100 preset:inelastic
+contains "cell limit" "$work/err" "/gas/grid: 968 cells (nx * ny) exceed the limit; allowed: at most 100"
+check "a bad limit is a usage error" 1 "$riser" validate --max-cells -5 preset:inelastic
+
+check "schema prints" 0 "$riser" schema
+if ! cmp -s "$work/out" "$source_dir/configs/case.schema.json"; then
+  echo "FAIL: riser schema differs from configs/case.schema.json"; failures=$((failures + 1))
+fi
+
+check "presets list" 0 "$riser" presets
+count=$(($(wc -l <"$work/out") - 1))
+files=$(ls "$source_dir"/configs/paper/*.json "$source_dir"/configs/verify/*.json | wc -l)
+[[ $count -eq $files ]] || { echo "FAIL: riser presets lists $count, configs/ holds $files"; failures=$((failures + 1)); }
+contains "reference case listed" "$work/out" "inelastic"
+
+check "resolve with an override" 0 "$riser" resolve preset:inelastic --set '{"time": {"end_s": 0.25}}'
+contains "override applied" "$work/out" '"end_s": 0.25'
+contains "defaults filled" "$work/out" '"max_simple_iterations": 50'
+cp "$work/out" "$work/resolved.json"
+check "resolved output validates" 0 "$riser" validate "$work/resolved.json"
+check "a bad override exits 2" 2 "$riser" resolve preset:inelastic --set '{"time": {"end_s": -1}}'
+contains "override error" "$work/err" "/time/end_s"
+
+check "unknown command" 1 "$riser" frobnicate
+check "no arguments" 1 "$riser"
+
+if [[ $failures -ne 0 ]]; then
+  echo "$failures CLI checks failed"
+  exit 1
+fi
+echo "all CLI checks passed"

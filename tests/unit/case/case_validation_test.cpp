@@ -1,0 +1,104 @@
+// Checks between members of a case (sim/case/case_validation.cpp).
+
+#include "sim/case/case_validation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "sim/case/case_json.hpp"
+#include "tests/support/case_text.hpp"
+
+namespace riser {
+namespace {
+
+using test::patched_case;
+
+const std::vector<Species> kTwoSpecies = {{"sand", 7e-4, 2650.0}, {"alumina", 1.2e-3, 1350.0}};
+
+TEST(SplitByFractions, SumsToTheCountAndGivesRemaindersToTheLargest) {
+  const auto counts = split_by_fractions(748, {{"sand", 0.5}, {"alumina", 0.5}}, kTwoSpecies);
+  EXPECT_EQ(counts, (std::vector<std::int64_t>{374, 374}));
+  const auto thirds =
+      split_by_fractions(10, {{"sand", 2.0 / 3.0}, {"alumina", 1.0 / 3.0}}, kTwoSpecies);
+  EXPECT_EQ(thirds, (std::vector<std::int64_t>{7, 3}));  // 6.67 -> 7, 3.33 -> 3
+  const auto odd = split_by_fractions(7, {{"sand", 0.5}, {"alumina", 0.5}}, kTwoSpecies);
+  EXPECT_EQ(std::accumulate(odd.begin(), odd.end(), std::int64_t{0}), 7);
+}
+
+TEST(SplitByFractions, SpeciesWithoutFractionGetNone) {
+  EXPECT_EQ(split_by_fractions(5, {{"alumina", 1.0}}, kTwoSpecies),
+            (std::vector<std::int64_t>{0, 5}));
+}
+
+// The bed-fit rule is the area fraction of the disks in their region against
+// kMaxRandomBedAreaFraction, below the random-sequential-addition jamming limit of 0.547.
+std::string bed_of(std::int64_t count) {
+  return patched_case(
+      R"({"initial_particles": {"random_beds": [{"count": )" + std::to_string(count) +
+      R"(, "region": {"x_min_m": 0, "x_max_m": 0.01, "y_min_m": 0, "y_max_m": 0.01}}]}})");
+}
+
+TEST(RandomBedFit, AcceptsJustBelowTheLimitAndRejectsJustAbove) {
+  const double disk_area = std::numbers::pi * 3.5e-4 * 3.5e-4;
+  const double region_area = 1e-4;
+  const auto limit_count =
+      static_cast<std::int64_t>(kMaxRandomBedAreaFraction * region_area / disk_area);
+  EXPECT_TRUE(parse_case(bed_of(limit_count)).ok());
+  const CaseParseResult over = parse_case(bed_of(limit_count + 1));
+  ASSERT_EQ(over.errors.size(), 1U);
+  EXPECT_EQ(over.errors[0].pointer, "/initial_particles/random_beds/0/count");
+}
+
+std::string two_particles(double x0, double y0, double x1, double y1, bool periodic) {
+  std::string boundaries =
+      periodic ? R"("boundaries": {"left": {"kind": "periodic"}, "right": {"kind": "periodic"},
+                                   "bottom": {"kind": "periodic", "inflow_velocity_m_s": null},
+                                   "top": {"kind": "periodic"}},)"
+               : R"("boundaries": {"bottom": {"kind": "wall", "inflow_velocity_m_s": null},
+                                   "top": {"kind": "wall"}},)";
+  auto position = [](double x, double y) {
+    return "[" + spec::format_number(x) + ", " + spec::format_number(y) + "]";
+  };
+  return patched_case(R"({"$null": ["/gas"], "feed": null, )" + boundaries +
+                      R"("initial_particles": {"random_beds": null, "particles": [
+        {"position_m": )" +
+                      position(x0, y0) + R"(, "species": "sand"},
+        {"position_m": )" +
+                      position(x1, y1) + R"(, "species": "sand"}]}})");
+}
+
+TEST(ExplicitParticles, TouchingIsAllowedOverlapIsNot) {
+  EXPECT_TRUE(parse_case(two_particles(0.01, 0.1, 0.0107, 0.1, false)).ok());
+  EXPECT_FALSE(parse_case(two_particles(0.01, 0.1, 0.01069, 0.1, false)).ok());
+}
+
+TEST(ExplicitParticles, OverlapAcrossPeriodicSidesIsFound) {
+  // Domain 0.07 x 0.378; 0.7 mm particles 0.5 mm apart through the left-right seam, and through
+  // the bottom-top seam.
+  const CaseParseResult across_x = parse_case(two_particles(0.0002, 0.1, 0.0697, 0.1, true));
+  ASSERT_EQ(across_x.errors.size(), 1U);
+  EXPECT_EQ(across_x.errors[0].pointer, "/initial_particles/particles/1");
+  const CaseParseResult across_y = parse_case(two_particles(0.03, 0.0002, 0.03, 0.3777, true));
+  ASSERT_EQ(across_y.errors.size(), 1U);
+  EXPECT_TRUE(parse_case(two_particles(0.0002, 0.1, 0.0690, 0.1, true)).ok());
+}
+
+TEST(ExplicitParticles, PeriodicSidesLetACentreSitOnTheSeam) {
+  EXPECT_TRUE(parse_case(two_particles(0.0, 0.1, 0.03, 0.0, true)).ok());
+  const CaseParseResult walls = parse_case(two_particles(0.0, 0.1, 0.03, 0.1, false));
+  ASSERT_EQ(walls.errors.size(), 1U);
+  EXPECT_EQ(walls.errors[0].pointer, "/initial_particles/particles/0/position_m/0");
+}
+
+TEST(SideLength, BottomAndTopSpanTheWidth) {
+  const Domain domain{0.07, 0.378};
+  EXPECT_EQ(side_length(domain, Side::bottom), 0.07);
+  EXPECT_EQ(side_length(domain, Side::left), 0.378);
+}
+
+}  // namespace
+}  // namespace riser

@@ -1,0 +1,34 @@
+// Feed-rate conversion (sim/models/feed/feed_rate.hpp) and the arithmetic behind the paper
+// presets' feed, documented in configs/README.md.
+
+#include "sim/models/feed/feed_rate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace riser {
+namespace {
+
+TEST(SphereMass, IsDensityTimesVolume) {
+  // m = rho pi d^3 / 6; 0.7 mm sand of Table 1: 4.7592e-7 kg.
+  EXPECT_NEAR(sphere_mass(7e-4, 2650.0), 2650.0 * std::numbers::pi * 3.43e-10 / 6.0, 1e-20);
+  EXPECT_NEAR(sphere_mass(7e-4, 2650.0), 4.7592e-7, 1e-11);
+}
+
+TEST(FeedParticlesPerSecond, IsMassRateTimesOpeningOverParticleMass) {
+  EXPECT_DOUBLE_EQ(feed_particles_per_s(2.0, 0.5, 0.25), 4.0);
+}
+
+TEST(FeedParticlesPerSecond, PaperLoadingInASlabFeedsTensOfParticles) {
+  // Table 1: loading 0.1 kg/kg at 6.5 m/s of gas at 0.32 kg/m^3 is a solids flux of
+  // 0.208 kg/(m^2 s); in a slab one diameter deep that is 0.208 * 7e-4 kg/(s m), which over the
+  // 7 cm inlet feeds about 21 sand particles per second (DESIGN.md, solids feed).
+  const double flux_kg_m2_s = 0.1 * 0.32 * 6.5;
+  const double rate = feed_particles_per_s(flux_kg_m2_s * 7e-4, 0.07, sphere_mass(7e-4, 2650.0));
+  EXPECT_NEAR(rate, 21.4, 0.1);
+}
+
+}  // namespace
+}  // namespace riser
