@@ -4,8 +4,12 @@
 
 #include <string>
 
+#include <random>
+#include <vector>
+
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/particles/overlap_check.hpp"
 
 namespace {
 
@@ -50,5 +54,31 @@ void BM_Schema(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Schema);
+
+// The overlap check of explicit particle lists, in a square and in a tall one-cell-wide column
+// (the shape of a riser): both should cost about N log N.
+void overlap_check(benchmark::State& state, double width, double height) {
+  const auto count = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 random(1);
+  std::uniform_real_distribution<double> x(0.0, width);
+  std::uniform_real_distribution<double> y(0.0, height);
+  std::vector<riser::Vec2> centres(count);
+  for (riser::Vec2& c : centres)
+    c = {x(random), y(random)};
+  const std::vector<double> radii(count, 1e-6);
+  for (auto _ : state) {
+    auto overlaps = riser::find_overlaps(centres, radii, {width, height, false, false});
+    benchmark::DoNotOptimize(overlaps);
+  }
+  state.SetComplexityN(state.range(0));
+}
+void BM_OverlapCheckSquare(benchmark::State& state) {
+  overlap_check(state, 1.0, 1.0);
+}
+BENCHMARK(BM_OverlapCheckSquare)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
+void BM_OverlapCheckColumn(benchmark::State& state) {
+  overlap_check(state, 3e-6, 1.0);
+}
+BENCHMARK(BM_OverlapCheckColumn)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
 
 }  // namespace

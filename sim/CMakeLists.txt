@@ -42,6 +42,8 @@ add_library(riser_sim STATIC
   case/json_reader.cpp
   case/json_writer.cpp
   case/presets.cpp
+  models/boundary/inflow_profile.cpp
+  particles/overlap_check.cpp
   ${presets_source}
 )
 target_include_directories(riser_sim PUBLIC ${PROJECT_SOURCE_DIR})

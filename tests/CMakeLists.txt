@@ -18,6 +18,8 @@ riser_unit_test(case_validation_test unit/case/case_validation_test.cpp)
 riser_unit_test(json_reader_test unit/case/json_reader_test.cpp)
 riser_unit_test(presets_test unit/case/presets_test.cpp)
 riser_unit_test(feed_rate_test unit/models/feed/feed_rate_test.cpp)
+riser_unit_test(inflow_profile_test unit/models/boundary/inflow_profile_test.cpp)
+riser_unit_test(overlap_check_test unit/particles/overlap_check_test.cpp)
 
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})

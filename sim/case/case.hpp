@@ -26,7 +26,7 @@ enum class BoundaryKind { wall, velocity_inlet, outlet, periodic };
 enum class ParticleExit { reflect, remove };
 
 // One point of an inflow profile: position along the side (m, from its start: x for bottom and
-// top, y for left and right) and the inflow velocity there (m/s, positive into the domain).
+// top, y for left and right) and the superficial inflow velocity there (m/s, into the domain).
 struct ProfilePoint {
   double position_m = 0.0;
   double inflow_velocity_m_s = 0.0;
@@ -36,7 +36,8 @@ struct Boundary {
   BoundaryKind kind = BoundaryKind::wall;
   // wall: tangential velocity of the wall surface, seen by the gas and by colliding particles.
   double wall_tangential_velocity_m_s = 0.0;
-  // velocity_inlet: exactly one of a uniform inflow velocity or a piecewise-linear profile.
+  // velocity_inlet: exactly one of a uniform inflow velocity or a piecewise-linear profile, as
+  // the superficial gas velocity (volume flux per area, eps u) into the domain.
   std::optional<double> inflow_velocity_m_s;
   std::vector<ProfilePoint> inflow_profile;
   ParticleExit inlet_particles = ParticleExit::reflect;
@@ -96,14 +97,21 @@ struct ContactParameters {
   double tangential_restitution = 0.33;
 };
 
+// Coefficients that differ from the case's defaults; resolving fills the others in.
+struct ContactOverride {
+  std::optional<double> restitution;
+  std::optional<double> friction;
+  std::optional<double> tangential_restitution;
+};
+
 struct PairOverride {
   std::vector<std::string> species;  // exactly two names; may be equal
-  ContactParameters contact{};
+  ContactOverride contact{};
 };
 
 struct WallOverride {
   std::string species;
-  ContactParameters contact{};
+  ContactOverride contact{};
 };
 
 enum class CollapseRemedyKind { tc_model, restitution_threshold, none };
@@ -124,8 +132,8 @@ struct Collisions {
   std::vector<PairOverride> pair_overrides;
   std::vector<WallOverride> wall_overrides;
   CollapseRemedy collapse_remedy{};
-  // Guard against a runaway sequence: more collisions than this times the particle count
-  // within one time step stops the run with an error naming the particles involved.
+  // Guard against a runaway sequence: a particle in more collisions than this within one time
+  // step stops the run with an error naming it and the time.
   std::int64_t max_collisions_per_particle_per_step = 1000;
 };
 
@@ -174,6 +182,8 @@ struct InitialParticles {
   std::vector<ExplicitParticle> particles;
 };
 
+enum class FeedBlocked { defer, drop, fail };
+
 struct Feed {
   Side side = Side::bottom;
   std::optional<double> from_m;  // along the side; absent: its start
@@ -185,6 +195,7 @@ struct Feed {
   double velocity_disturbance_m_s = 0.0;
   double start_s = 0.0;
   std::optional<double> end_s;  // absent: until the run ends
+  FeedBlocked when_blocked = FeedBlocked::defer;
 };
 
 struct Time {

@@ -18,17 +18,17 @@ constexpr double kMaxLength_m = 100.0;
 constexpr double kMaxSpeed_m_s = 1000.0;
 
 constexpr NumberRule length_rule(std::string_view description) {
-  return {.min = 0.0,
-          .max = kMaxLength_m,
-          .min_exclusive = true,
-          .unit = "m",
-          .description = description};
+  return {.min = 1e-4, .max = kMaxLength_m, .unit = "m", .description = description};
 }
 constexpr NumberRule coordinate_rule(std::string_view description) {
   return {.min = 0.0, .max = kMaxLength_m, .unit = "m", .description = description};
 }
 constexpr NumberRule velocity_rule(std::string_view description) {
   return {.min = -kMaxSpeed_m_s, .max = kMaxSpeed_m_s, .unit = "m/s", .description = description};
+}
+// Inflow is the superficial gas velocity (gas volume flux per area, eps u) into the domain.
+constexpr NumberRule inflow_rule(std::string_view description) {
+  return {.min = 0.0, .max = kMaxSpeed_m_s, .unit = "m/s", .description = description};
 }
 constexpr NumberRule disturbance_rule(std::string_view description) {
   return {.min = 0.0, .max = kMaxSpeed_m_s, .unit = "m/s", .description = description};
@@ -49,6 +49,11 @@ constexpr std::array kSideChoices = {
 constexpr std::array kExitChoices = {
     Choice{"reflect", "particles collide with the side as with a wall"},
     Choice{"remove", "particles that reach the side leave the domain and are counted"},
+};
+constexpr std::array kFeedBlockedChoices = {
+    Choice{"defer", "it waits and enters as soon as there is room; the backlog is reported"},
+    Choice{"drop", "it is not inserted, and counted as dropped"},
+    Choice{"fail", "the run stops with an error"},
 };
 constexpr std::array kTimeSchemeChoices = {
     Choice{"crank_nicolson", "second order in time, as the paper (section 4)"},
@@ -80,8 +85,7 @@ void describe_profile_point(FieldVisitor& v, ProfilePoint& point) {
   v.number("position_m", point.position_m,
            coordinate_rule("position along the side, from its start"), Need::required);
   v.number("inflow_velocity_m_s", point.inflow_velocity_m_s,
-           velocity_rule("inflow velocity at this position, positive into the domain"),
-           Need::required);
+           inflow_rule("superficial inflow velocity at this position"), Need::required);
 }
 
 void describe_boundary(FieldVisitor& v, Boundary& boundary) {
@@ -96,8 +100,7 @@ void describe_boundary(FieldVisitor& v, Boundary& boundary) {
       Alternative{"velocity_inlet", "prescribed gas inflow (needs a gas)",
                   [&boundary](FieldVisitor& w) {
                     w.optional_number("inflow_velocity_m_s", boundary.inflow_velocity_m_s,
-                                      velocity_rule("uniform inflow velocity, positive into the "
-                                                    "domain"));
+                                      inflow_rule("uniform superficial inflow velocity"));
                     w.object_list(
                         "inflow_profile",
                         spec::object_list_of(boundary.inflow_profile, describe_profile_point),
@@ -150,8 +153,10 @@ void describe_solver(FieldVisitor& v, GasSolver& solver) {
                       .max = 0.1,
                       .min_exclusive = true,
                       .unit = "1",
-                      .description = "SIMPLE stops when the mass residual, relative to the "
-                                     "inflow mass rate, falls below this"},
+                      .description = "SIMPLE stops when the largest cell mass imbalance, "
+                                     "relative to rho_g U_ref dx (U_ref the largest boundary "
+                                     "or initial gas speed, 1 m/s if all are zero), falls "
+                                     "below this"},
            Need::optional);
   v.number("velocity_relaxation", solver.velocity_relaxation,
            NumberRule{.min = 0.0,
@@ -171,19 +176,13 @@ void describe_solver(FieldVisitor& v, GasSolver& solver) {
 
 void describe_gas(FieldVisitor& v, Gas& gas) {
   v.number("density_kg_m3", gas.density_kg_m3,
-           NumberRule{.min = 0.0,
-                      .max = 1e4,
-                      .min_exclusive = true,
-                      .unit = "kg/m^3",
-                      .description = "gas density (constant)"},
+           NumberRule{
+               .min = 1e-3, .max = 1e4, .unit = "kg/m^3", .description = "gas density (constant)"},
            Need::required);
-  v.number("viscosity_pa_s", gas.viscosity_pa_s,
-           NumberRule{.min = 0.0,
-                      .max = 1e3,
-                      .min_exclusive = true,
-                      .unit = "Pa s",
-                      .description = "dynamic shear viscosity"},
-           Need::required);
+  v.number(
+      "viscosity_pa_s", gas.viscosity_pa_s,
+      NumberRule{.min = 1e-7, .max = 1e3, .unit = "Pa s", .description = "dynamic shear viscosity"},
+      Need::required);
   v.object(
       "grid", "uniform staggered grid of the gas (pressure and porosity at cell centres)",
       [&gas](FieldVisitor& w) {
@@ -210,34 +209,41 @@ void describe_species(FieldVisitor& v, Species& species) {
                   .description = "unique name, used by fractions and overrides"},
          Need::required);
   v.number("diameter_m", species.diameter_m,
-           NumberRule{.min = 0.0,
-                      .max = 0.1,
-                      .min_exclusive = true,
-                      .unit = "m",
-                      .description = "sphere diameter"},
+           NumberRule{.min = 1e-6, .max = 0.1, .unit = "m", .description = "sphere diameter"},
            Need::required);
-  v.number("density_kg_m3", species.density_kg_m3,
-           NumberRule{.min = 0.0,
-                      .max = 1e5,
-                      .min_exclusive = true,
-                      .unit = "kg/m^3",
-                      .description = "apparent particle density"},
-           Need::required);
+  v.number(
+      "density_kg_m3", species.density_kg_m3,
+      NumberRule{
+          .min = 1.0, .max = 1e5, .unit = "kg/m^3", .description = "apparent particle density"},
+      Need::required);
 }
 
+constexpr NumberRule kRestitutionRule = {
+    .min = 0.0, .max = 1.0, .unit = "1", .description = "coefficient of normal restitution e"};
+constexpr NumberRule kFrictionRule = {
+    .min = 0.0,
+    .max = 10.0,
+    .unit = "1",
+    .description = "coefficient of dynamic (Coulomb) friction mu"};
+constexpr NumberRule kTangentialRestitutionRule = {
+    .min = 0.0,
+    .max = 1.0,
+    .unit = "1",
+    .description = "coefficient of tangential restitution beta0 of sticking collisions"};
+
 void describe_contact(FieldVisitor& v, ContactParameters& contact) {
-  v.number("restitution", contact.restitution,
-           unit_interval_rule("coefficient of normal restitution e"), Need::optional);
-  v.number("friction", contact.friction,
-           NumberRule{.min = 0.0,
-                      .max = 10.0,
-                      .unit = "1",
-                      .description = "coefficient of dynamic (Coulomb) friction mu"},
+  v.number("restitution", contact.restitution, kRestitutionRule, Need::optional);
+  v.number("friction", contact.friction, kFrictionRule, Need::optional);
+  v.number("tangential_restitution", contact.tangential_restitution, kTangentialRestitutionRule,
            Need::optional);
-  v.number("tangential_restitution", contact.tangential_restitution,
-           unit_interval_rule("coefficient of tangential restitution beta0 of sticking "
-                              "collisions"),
-           Need::optional);
+}
+
+// An override names only what differs; the rest comes from particle_particle or particle_wall.
+void describe_contact_override(FieldVisitor& v, ContactOverride& contact) {
+  v.optional_number("restitution", contact.restitution, kRestitutionRule);
+  v.optional_number("friction", contact.friction, kFrictionRule);
+  v.optional_number("tangential_restitution", contact.tangential_restitution,
+                    kTangentialRestitutionRule);
 }
 
 void describe_pair_override(FieldVisitor& v, PairOverride& pair) {
@@ -246,14 +252,14 @@ void describe_pair_override(FieldVisitor& v, PairOverride& pair) {
                        .max_items = 2,
                        .description = "the two species names (equal for like pairs)"},
               Need::required);
-  describe_contact(v, pair.contact);
+  describe_contact_override(v, pair.contact);
 }
 
 void describe_wall_override(FieldVisitor& v, WallOverride& wall) {
   v.text("species", wall.species,
          TextRule{.max_length = 40, .identifier = true, .description = "species name"},
          Need::required);
-  describe_contact(v, wall.contact);
+  describe_contact_override(v, wall.contact);
 }
 
 void describe_collapse_remedy(FieldVisitor& v, CollapseRemedy& remedy) {
@@ -316,8 +322,9 @@ void describe_collisions(FieldVisitor& v, Collisions& collisions) {
   v.integer("max_collisions_per_particle_per_step", collisions.max_collisions_per_particle_per_step,
             IntegerRule{.min = 1,
                         .max = 1000000,
-                        .description = "runaway guard: more collisions than this times the "
-                                       "particle count in one step stop the run with an error"},
+                        .description = "runaway guard: a particle in more collisions than this "
+                                       "within one time step stops the run with an error "
+                                       "naming it and the time"},
             Need::optional);
 }
 
@@ -433,6 +440,8 @@ void describe_feed(FieldVisitor& v, Feed& feed) {
            NumberRule{.min = 0.0, .max = 1e6, .unit = "s", .description = "feed starts"},
            Need::optional);
   v.optional_number("end_s", feed.end_s, duration_rule("feed stops (default: runs until the end)"));
+  spec::enumeration(v, "when_blocked", feed.when_blocked, kFeedBlockedChoices,
+                    "what happens to a particle due when there is no room to insert it");
 }
 
 void describe_time(FieldVisitor& v, Time& time) {

@@ -29,7 +29,8 @@ std::string pointer_token(std::string_view key) {
 
 std::string format_number(double value) {
   std::array<char, 32> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                          std::chars_format::general);
   return std::string(buffer.data(), end);
 }
 
@@ -46,8 +47,7 @@ std::string range_text(const NumberRule& rule) {
     text = std::string(rule.min_exclusive ? "(" : "[") + format_number(rule.min) + ", " +
            format_number(rule.max) + (rule.max_exclusive ? ")" : "]");
   }
-  if (!rule.unit.empty() && rule.unit != "1")
-    text += " " + std::string(rule.unit);
+  if (!rule.unit.empty() && rule.unit != "1") text += " " + std::string(rule.unit);
   return text;
 }
 

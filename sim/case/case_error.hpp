@@ -23,6 +23,7 @@ struct CaseLimits {
   std::int64_t max_particles = 2'000'000;
   double max_end_time_s = 1e4;
   std::int64_t max_steps = 100'000'000;
+  std::int64_t max_snapshots = 10'000;  // snapshots, and checkpoints, over one run
 };
 
 namespace spec {

@@ -1,5 +1,6 @@
 #include "sim/case/case_json.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "sim/case/case_description.hpp"
@@ -26,17 +27,80 @@ std::string line_and_column(std::string_view text, std::size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// Follows the parser through the document to report members given twice, which JSON parsers
+// otherwise resolve silently (the last one wins).
+class DuplicateKeyFinder {
+ public:
+  explicit DuplicateKeyFinder(std::vector<CaseError>& errors) : errors_(&errors) {}
+
+  bool operator()(int, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        frames_.push_back(Frame{.pointer = next_pointer(),
+                                .is_array = event == Json::parse_event_t::array_start});
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        frames_.pop_back();
+        advance();
+        break;
+      case Json::parse_event_t::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (std::find(frame.keys.begin(), frame.keys.end(), frame.key) != frame.keys.end()) {
+          errors_->push_back({next_pointer(), "is given twice; each key may appear once"});
+        } else {
+          frame.keys.push_back(frame.key);
+        }
+        break;
+      }
+      case Json::parse_event_t::value:
+        advance();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    std::string pointer;
+    bool is_array = false;
+    std::size_t index = 0;
+    std::string key;
+    std::vector<std::string> keys;
+  };
+
+  std::string next_pointer() const {
+    if (frames_.empty()) return "";
+    const Frame& frame = frames_.back();
+    return frame.pointer + "/" +
+           (frame.is_array ? std::to_string(frame.index) : spec::pointer_token(frame.key));
+  }
+  void advance() {
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+  }
+
+  std::vector<CaseError>* errors_;
+  std::vector<Frame> frames_;
+};
+
 std::optional<Json> parse_json(std::string_view text, std::vector<CaseError>& errors) {
-  const std::string marked = spec::mark_non_finite_literals(text);
+  const spec::MarkedText marked = spec::mark_non_finite_literals(text);
   try {
-    return Json::parse(marked);
+    return Json::parse(marked.text, DuplicateKeyFinder(errors));
   } catch (const Json::parse_error& error) {
     std::string reason = error.what();
     if (const auto at = reason.find("syntax error"); at != std::string::npos) {
       reason = reason.substr(at);
     }
-    errors.push_back(
-        {"", "not valid JSON at " + line_and_column(marked, error.byte) + ": " + reason});
+    // nlohmann quotes what it last read, which may be a non-finite marker.
+    if (const auto at = reason.find("; last read");
+        at != std::string::npos && reason.find("riser-non-finite", at) != std::string::npos) {
+      reason = reason.substr(0, at);
+    }
+    const std::size_t byte = marked.original_offset(error.byte);
+    errors.push_back({"", "not valid JSON at " + line_and_column(text, byte) + ": " + reason});
     return std::nullopt;
   } catch (const Json::exception& error) {
     // Numbers beyond the range of a double, such as 1e400.
@@ -50,8 +114,7 @@ std::optional<Json> parse_json(std::string_view text, std::vector<CaseError>& er
 CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits) {
   CaseParseResult result;
   const std::optional<Json> document = parse_json(json_text, result.errors);
-  if (!document)
-    return result;
+  if (!document) return result;
   if (!document->is_object()) {
     result.errors.push_back({"", "a case must be a JSON object"});
     return result;
@@ -62,12 +125,10 @@ CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits)
   reader.finish();
   // Checks between members run once every member reads, so that a missing member does not
   // show up again as a misleading geometry error.
-  if (!result.errors.empty())
-    return result;
+  if (!result.errors.empty()) return result;
   resolve_dependent_defaults(c, document->contains(Json::json_pointer("/coupling/mode")));
   result.errors = validate_case(c, limits);
-  if (result.errors.empty())
-    result.value = std::move(c);
+  if (result.errors.empty()) result.value = std::move(c);
   return result;
 }
 

@@ -1,11 +1,14 @@
 #include "sim/case/case_validation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "sim/models/boundary/inflow_profile.hpp"
 #include "sim/models/feed/feed_rate.hpp"
+#include "sim/particles/overlap_check.hpp"
 
 namespace riser {
 namespace {
@@ -30,6 +33,35 @@ constexpr Side opposite(Side side) {
       return Side::bottom;
   }
   return side;
+}
+
+// Unit normal of a side, pointing into the domain.
+constexpr Vec2 inward_normal(Side side) {
+  switch (side) {
+    case Side::left:
+      return {1.0, 0.0};
+    case Side::right:
+      return {-1.0, 0.0};
+    case Side::bottom:
+      return {0.0, 1.0};
+    case Side::top:
+      return {0.0, -1.0};
+  }
+  return {};
+}
+
+double disk_area(double diameter) {
+  return std::numbers::pi * 0.25 * diameter * diameter;
+}
+
+double overlap_area(const Region& a, const Region& b) {
+  const double w = std::min(a.x_max_m, b.x_max_m) - std::max(a.x_min_m, b.x_min_m);
+  const double h = std::min(a.y_max_m, b.y_max_m) - std::max(a.y_min_m, b.y_min_m);
+  return w > 0.0 && h > 0.0 ? w * h : 0.0;
+}
+
+double region_area(const Region& r) {
+  return (r.x_max_m - r.x_min_m) * (r.y_max_m - r.y_min_m);
 }
 
 class Checker {
@@ -61,8 +93,7 @@ class Checker {
   }
 
   void check_species_name(std::string_view name, const std::string& pointer) {
-    if (find_species(name) != nullptr)
-      return;
+    if (find_species(name) != nullptr) return;
     std::vector<std::string_view> names;
     for (const Species& s : c_.species)
       names.push_back(s.name);
@@ -71,6 +102,13 @@ class Checker {
   }
 
   bool periodic(Side side) const { return c_.boundaries[side].kind == BoundaryKind::periodic; }
+
+  double largest_diameter() const {
+    double largest = 0.0;
+    for (const Species& s : c_.species)
+      largest = std::max(largest, s.diameter_m);
+    return largest;
+  }
 
   void check_species() {
     for (std::size_t i = 0; i < c_.species.size(); ++i) {
@@ -84,7 +122,26 @@ class Checker {
     }
   }
 
+  void check_profile(const Boundary& boundary, double length, const std::string& pointer) {
+    for (std::size_t i = 0; i < boundary.inflow_profile.size(); ++i) {
+      const double position = boundary.inflow_profile[i].position_m;
+      const std::string point = pointer + "/inflow_profile/" + std::to_string(i) + "/position_m";
+      if (position > length) {
+        error(point, format_number(position) + " m is beyond the side's length; allowed: [0, " +
+                         format_number(length) + "] m");
+      }
+      if (i > 0 && position <= boundary.inflow_profile[i - 1].position_m) {
+        error(point, "positions must increase strictly; " + format_number(position) +
+                         " m follows " + format_number(boundary.inflow_profile[i - 1].position_m) +
+                         " m");
+      }
+    }
+  }
+
   void check_boundaries() {
+    double inflow = 0.0;
+    bool has_outlet = false;
+    std::string inlets;
     for (const Side side : kAllSides) {
       const Boundary& boundary = c_.boundaries[side];
       const std::string pointer = "/boundaries/" + std::string(side_name(side));
@@ -93,39 +150,51 @@ class Checker {
                                      std::string(side_name(opposite(side))) +
                                      ") to be periodic too");
       }
-      if (boundary.kind != BoundaryKind::velocity_inlet)
-        continue;
+      has_outlet = has_outlet || boundary.kind == BoundaryKind::outlet;
+      if (boundary.kind != BoundaryKind::velocity_inlet) continue;
       if (!c_.gas) {
         error(pointer + "/kind",
-              "velocity_inlet needs a gas; with \"gas\": null use \"wall\" or "
-              "\"outlet\"");
+              "velocity_inlet needs a gas; with \"gas\": null use \"wall\" or \"outlet\"");
       }
       const double length = side_length(c_.domain, side);
-      for (std::size_t i = 0; i < boundary.inflow_profile.size(); ++i) {
-        const double position = boundary.inflow_profile[i].position_m;
-        const std::string point = pointer + "/inflow_profile/" + std::to_string(i) + "/position_m";
-        if (position > length) {
-          error(point, format_number(position) + " m is beyond the side's length; allowed: [0, " +
-                           format_number(length) + "] m");
-        }
-        if (i > 0 && position <= boundary.inflow_profile[i - 1].position_m) {
-          error(point, "positions must increase strictly; " + format_number(position) +
-                           " m follows " +
-                           format_number(boundary.inflow_profile[i - 1].position_m) + " m");
-        }
-      }
+      check_profile(boundary, length, pointer);
+      inflow += inflow_volume_rate(boundary, length);
+      inlets += (inlets.empty() ? "" : ", ") + std::string(side_name(side));
+    }
+    if (!c_.gas) return;
+    // The gas is incompressible: what flows in must be able to leave.
+    if (inflow > 0.0 && !has_outlet) {
+      error("/boundaries", "gas flows in through the " + inlets +
+                               " side but no side is an outlet; make one an outlet");
+    }
+    const bool all_periodic = periodic(Side::left) && periodic(Side::bottom);
+    if (all_periodic && c_.gravity_m_s2 != Vec2{}) {
+      error("/gravity_m_s2",
+            "a gas periodic on all sides has no wall or outlet to hold it against gravity and "
+            "accelerates without bound; use walls on one pair of sides or zero gravity");
     }
   }
 
   void check_gas() {
-    if (!c_.gas)
-      return;
-    const std::int64_t cells = c_.gas->grid.nx * c_.gas->grid.ny;
+    if (!c_.gas) return;
+    const GasGrid& grid = c_.gas->grid;
+    const std::int64_t cells = grid.nx * grid.ny;
     if (cells > limits_.max_cells) {
       error("/gas/grid", std::to_string(cells) +
-                             " cells (nx * ny) exceed the limit; allowed: at "
-                             "most " +
+                             " cells (nx * ny) exceed the limit; allowed: at most " +
                              std::to_string(limits_.max_cells));
+    }
+    const double largest = largest_diameter();
+    const double dx = c_.domain.width_m / static_cast<double>(grid.nx);
+    const double dy = c_.domain.height_m / static_cast<double>(grid.ny);
+    if (largest > 0.0 && std::min(dx, dy) < largest) {
+      const auto nx_max = static_cast<std::int64_t>(std::floor(c_.domain.width_m / largest));
+      const auto ny_max = static_cast<std::int64_t>(std::floor(c_.domain.height_m / largest));
+      error("/gas/grid", "cells of " + format_number(dx) + " m x " + format_number(dy) +
+                             " m are smaller than the largest particle (" + format_number(largest) +
+                             " m): porosity and drag assume particles smaller than cells (the "
+                             "paper's are 4.5 d); allowed: nx <= " +
+                             std::to_string(nx_max) + ", ny <= " + std::to_string(ny_max));
     }
   }
 
@@ -158,6 +227,14 @@ class Checker {
         }
       }
     }
+    const CollapseRemedy& remedy = c_.collisions.collapse_remedy;
+    if (remedy.kind == CollapseRemedyKind::tc_model && remedy.contact_duration_s >= c_.time.dt_s) {
+      error("/collisions/collapse_remedy/contact_duration_s",
+            format_number(remedy.contact_duration_s) +
+                " s is not shorter than the time step, so nearly every collision would be "
+                "elastic; allowed: < time.dt_s (" +
+                format_number(c_.time.dt_s) + " s)");
+    }
   }
 
   void check_coupling() {
@@ -166,7 +243,8 @@ class Checker {
     }
   }
 
-  // Checks the names and the sum of a species-fraction map; returns the largest diameter fed.
+  // Checks the names and the sum of a species-fraction map; returns the largest diameter given a
+  // non-zero fraction.
   double check_fractions(const SpeciesFractions& fractions, const std::string& pointer) {
     if (c_.species.empty()) {
       error("/species", "particles are placed or fed, so at least one species is needed");
@@ -177,18 +255,27 @@ class Checker {
       return 0.0;
     }
     double sum = 0.0;
-    double largest_diameter = 0.0;
+    double largest = 0.0;
     for (const auto& [name, fraction] : fractions) {
       check_species_name(name, pointer + "/" + spec::pointer_token(name));
       sum += fraction;
       if (const Species* s = find_species(name); s != nullptr && fraction > 0.0) {
-        largest_diameter = std::max(largest_diameter, s->diameter_m);
+        largest = std::max(largest, s->diameter_m);
       }
     }
     if (std::fabs(sum - 1.0) > 1e-9) {
       error(pointer, "fractions sum to " + format_number(sum) + "; allowed: 1");
     }
-    return largest_diameter;
+    return largest;
+  }
+
+  // Mean disk area (m^2) of particles drawn by number fractions whose names are valid.
+  double mean_disk_area(const SpeciesFractions& fractions) const {
+    double area = 0.0;
+    for (const auto& [name, fraction] : fractions) {
+      if (const Species* s = find_species(name)) area += fraction * disk_area(s->diameter_m);
+    }
+    return area;
   }
 
   void check_inside_domain(double low, double high, double extent, std::string_view low_key,
@@ -204,7 +291,27 @@ class Checker {
     }
   }
 
-  void check_random_bed(const RandomBed& bed, const std::string& pointer) {
+  // Disk area (m^2) that earlier beds (spread evenly over their regions) and the explicit
+  // particles put into `region`.
+  double area_placed_before(std::size_t bed_index, const Region& region) const {
+    double area = 0.0;
+    const auto& beds = c_.initial_particles.random_beds;
+    for (std::size_t j = 0; j < bed_index; ++j) {
+      const double share = overlap_area(beds[j].region, region) / region_area(beds[j].region);
+      area += share * static_cast<double>(beds[j].count) * mean_disk_area(beds[j].number_fractions);
+    }
+    for (const ExplicitParticle& p : c_.initial_particles.particles) {
+      const Species* s = find_species(p.species);
+      const bool inside = p.position_m.x >= region.x_min_m && p.position_m.x <= region.x_max_m &&
+                          p.position_m.y >= region.y_min_m && p.position_m.y <= region.y_max_m;
+      if (s != nullptr && inside) area += disk_area(s->diameter_m);
+    }
+    return area;
+  }
+
+  void check_random_bed(std::size_t index) {
+    const RandomBed& bed = c_.initial_particles.random_beds[index];
+    const std::string pointer = "/initial_particles/random_beds/" + std::to_string(index);
     const std::size_t errors_before = errors_.size();
     const Region& region = bed.region;
     check_inside_domain(region.x_min_m, region.x_max_m, c_.domain.width_m, "x_min_m", "x_max_m",
@@ -212,8 +319,7 @@ class Checker {
     check_inside_domain(region.y_min_m, region.y_max_m, c_.domain.height_m, "y_min_m", "y_max_m",
                         pointer + "/region");
     const double largest = check_fractions(bed.number_fractions, pointer + "/number_fractions");
-    if (errors_.size() != errors_before)
-      return;
+    if (errors_.size() != errors_before) return;
     const double width = region.x_max_m - region.x_min_m;
     const double height = region.y_max_m - region.y_min_m;
     if (width < largest || height < largest) {
@@ -224,28 +330,32 @@ class Checker {
     }
     const std::vector<std::int64_t> counts =
         split_by_fractions(bed.count, bed.number_fractions, c_.species);
-    double disk_area = 0.0;
+    double own_area = 0.0;
     for (std::size_t s = 0; s < c_.species.size(); ++s) {
-      const double radius = 0.5 * c_.species[s].diameter_m;
-      disk_area += static_cast<double>(counts[s]) * std::numbers::pi * radius * radius;
+      own_area += static_cast<double>(counts[s]) * disk_area(c_.species[s].diameter_m);
     }
-    const double area_fraction = disk_area / (width * height);
+    const double earlier = area_placed_before(index, region);
+    const double area_fraction = (own_area + earlier) / (width * height);
     if (area_fraction > kMaxRandomBedAreaFraction) {
-      const auto fits = static_cast<std::int64_t>(static_cast<double>(bed.count) *
-                                                  kMaxRandomBedAreaFraction / area_fraction);
+      const double room = kMaxRandomBedAreaFraction * width * height - earlier;
+      const auto fits = static_cast<std::int64_t>(
+          std::max(0.0, room / (own_area / static_cast<double>(bed.count))));
       error(pointer + "/count",
-            std::to_string(bed.count) + " particles cover " + format_number(area_fraction) +
+            std::to_string(bed.count) + " particles" +
+                (earlier > 0.0 ? " with the earlier beds and explicit particles" : "") + " cover " +
+                format_number(area_fraction) +
                 " of the region's area; a random non-overlapping bed allows at most " +
                 format_number(kMaxRandomBedAreaFraction) + " (about " + std::to_string(fits) +
-                " particles here): enlarge the region or lower the count");
+                " particles of this bed here): enlarge the region or lower the count");
     }
   }
 
-  void check_explicit_position(const ExplicitParticle& p, double radius,
+  bool check_explicit_position(const ExplicitParticle& p, double radius,
                                const std::string& pointer) {
     const std::array<double, 2> position = {p.position_m.x, p.position_m.y};
     const std::array<double, 2> extent = {c_.domain.width_m, c_.domain.height_m};
     const std::array<bool, 2> wraps = {periodic(Side::left), periodic(Side::bottom)};
+    bool inside_all = true;
     for (std::size_t axis = 0; axis < 2; ++axis) {
       const double low = wraps[axis] ? 0.0 : radius;
       const double high = wraps[axis] ? extent[axis] : extent[axis] - radius;
@@ -257,108 +367,81 @@ class Checker {
                   " m puts the particle outside the domain; allowed: " + "[" + format_number(low) +
                   ", " + format_number(high) + (wraps[axis] ? ")" : "]") + " m");
       }
+      inside_all = inside_all && inside;
     }
-  }
-
-  // Sort and sweep along x; periodic sides are handled by ghost copies (x) and the minimum image
-  // (y). Touching is allowed; overlap is not.
-  void check_explicit_overlaps(const std::vector<double>& radii) {
-    const auto& particles = c_.initial_particles.particles;
-    struct Entry {
-      double x;
-      double y;
-      std::size_t index;
-    };
-    std::vector<Entry> entries;
-    double largest_diameter = 0.0;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      entries.push_back({particles[i].position_m.x, particles[i].position_m.y, i});
-      largest_diameter = std::max(largest_diameter, 2.0 * radii[i]);
-    }
-    if (periodic(Side::left)) {
-      for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (particles[i].position_m.x < largest_diameter) {
-          entries.push_back(
-              {particles[i].position_m.x + c_.domain.width_m, particles[i].position_m.y, i});
-        }
-      }
-    }
-    std::sort(entries.begin(), entries.end(),
-              [](const Entry& a, const Entry& b) { return a.x < b.x; });
-    std::vector<std::pair<std::size_t, std::size_t>> reported;
-    for (std::size_t a = 0; a < entries.size(); ++a) {
-      for (std::size_t b = a + 1;
-           b < entries.size() && entries[b].x - entries[a].x < largest_diameter; ++b) {
-        const std::size_t i = std::min(entries[a].index, entries[b].index);
-        const std::size_t j = std::max(entries[a].index, entries[b].index);
-        if (i == j)
-          continue;
-        double dy = entries[b].y - entries[a].y;
-        if (periodic(Side::bottom)) {
-          dy -= c_.domain.height_m * std::round(dy / c_.domain.height_m);
-        }
-        const double dx = entries[b].x - entries[a].x;
-        const double contact = radii[i] + radii[j];
-        if (dx * dx + dy * dy >= contact * contact * (1.0 - 1e-12))
-          continue;
-        if (std::find(reported.begin(), reported.end(), std::pair{i, j}) != reported.end()) {
-          continue;
-        }
-        reported.emplace_back(i, j);
-        error("/initial_particles/particles/" + std::to_string(j),
-              "overlaps /initial_particles/particles/" + std::to_string(i) + ": centres are " +
-                  format_number(std::hypot(dx, dy)) + " m apart, less than " +
-                  format_number(contact) + " m");
-      }
-    }
+    return inside_all;
   }
 
   void check_initial_particles() {
-    const auto& beds = c_.initial_particles.random_beds;
-    for (std::size_t i = 0; i < beds.size(); ++i) {
-      check_random_bed(beds[i], "/initial_particles/random_beds/" + std::to_string(i));
-    }
+    for (std::size_t i = 0; i < c_.initial_particles.random_beds.size(); ++i)
+      check_random_bed(i);
     const auto& particles = c_.initial_particles.particles;
+    std::vector<Vec2> centres;
     std::vector<double> radii;
-    bool names_good = true;
+    bool all_placed = true;
     for (std::size_t i = 0; i < particles.size(); ++i) {
       const std::string pointer = "/initial_particles/particles/" + std::to_string(i);
       const Species* species = find_species(particles[i].species);
       if (species == nullptr) {
         check_species_name(particles[i].species, pointer + "/species");
-        names_good = false;
+        all_placed = false;
         continue;
       }
+      centres.push_back(particles[i].position_m);
       radii.push_back(0.5 * species->diameter_m);
-      check_explicit_position(particles[i], radii.back(), pointer);
+      all_placed = check_explicit_position(particles[i], radii.back(), pointer) && all_placed;
     }
-    if (names_good)
-      check_explicit_overlaps(radii);
+    if (!all_placed) return;
+    const OverlapBox box{c_.domain.width_m, c_.domain.height_m, periodic(Side::left),
+                         periodic(Side::bottom)};
+    for (const Overlap& overlap : find_overlaps(centres, radii, box)) {
+      error("/initial_particles/particles/" + std::to_string(overlap.second),
+            "overlaps /initial_particles/particles/" + std::to_string(overlap.first) +
+                ": centres are " + format_number(overlap.distance_m) + " m apart, less than " +
+                format_number(overlap.contact_m) + " m");
+    }
   }
 
   void check_feed() {
-    if (!c_.feed)
-      return;
+    if (!c_.feed) return;
     const Feed& feed = *c_.feed;
     const std::size_t errors_before = errors_.size();
+    const Boundary& side = c_.boundaries[feed.side];
     if (periodic(feed.side)) {
       error("/feed/side", "the " + std::string(side_name(feed.side)) +
                               " side is periodic; feed through a wall, inlet or outlet side");
+    } else if ((side.kind == BoundaryKind::outlet &&
+                side.outlet_particles == ParticleExit::remove) ||
+               (side.kind == BoundaryKind::velocity_inlet &&
+                side.inlet_particles == ParticleExit::remove)) {
+      error("/feed/side", "the " + std::string(side_name(feed.side)) +
+                              " side removes particles, so fed particles would leave at once");
     }
     const double length = side_length(c_.domain, feed.side);
     const double from = feed.from_m.value_or(0.0);
     const double to = feed.to_m.value_or(length);
-    if (to > length) {
+    if (from >= length) {
+      error("/feed/from_m", format_number(from) + " m is not on the side; allowed: < " +
+                                format_number(length) + " m");
+    } else if (to > length) {
       error("/feed/to_m", format_number(to) + " m is beyond the side's length; allowed: <= " +
                               format_number(length) + " m");
     }
     const double largest = check_fractions(feed.number_fractions, "/feed/number_fractions");
-    if (to <= from) {
+    if (from < length && to <= from) {
       error("/feed/to_m", "must be greater than from_m (" + format_number(from) + " m)");
-    } else if (to - from < largest) {
+    } else if (from < length && to - from < largest) {
       error("/feed/to_m", "the opening (" + format_number(to - from) +
                               " m) is narrower than the largest particle fed (" +
                               format_number(largest) + " m)");
+    }
+    const double inward_speed = dot(feed.velocity_m_s, inward_normal(feed.side));
+    if (inward_speed <= feed.velocity_disturbance_m_s) {
+      error("/feed/velocity_m_s", "the entry velocity's component into the domain (" +
+                                      format_number(inward_speed) +
+                                      " m/s) must exceed velocity_disturbance_m_s (" +
+                                      format_number(feed.velocity_disturbance_m_s) +
+                                      " m/s), so that every fed particle moves in");
     }
     if (feed.end_s && *feed.end_s <= feed.start_s) {
       error("/feed/end_s", "must be later than start_s (" + format_number(feed.start_s) + " s)");
@@ -367,9 +450,10 @@ class Checker {
       error("/feed/start_s",
             "the feed starts at or after the run ends (" + format_number(c_.time.end_s) + " s)");
     }
-    if (errors_.size() != errors_before)
-      return;
-    double fed_rate = feed.particles_per_s.value_or(0.0);
+    if (errors_.size() != errors_before) return;
+    double rate = feed.particles_per_s.value_or(0.0);
+    const char* rate_key =
+        feed.particles_per_s ? "/feed/particles_per_s" : "/feed/mass_rate_kg_s_per_m";
     if (feed.mass_rate_kg_s_per_m) {
       double mean_mass = 0.0;
       for (const auto& [name, fraction] : feed.number_fractions) {
@@ -377,10 +461,37 @@ class Checker {
           mean_mass += fraction * sphere_mass(s->diameter_m, s->density_kg_m3);
         }
       }
-      fed_rate = feed_particles_per_s(*feed.mass_rate_kg_s_per_m, to - from, mean_mass);
+      rate = feed_particles_per_s(*feed.mass_rate_kg_s_per_m, to - from, mean_mass);
+    }
+    // Fed particles leave the opening at the inward entry speed; they cannot cover more of the
+    // stream they form than a random bed may cover of its region.
+    const double capacity = kMaxRandomBedAreaFraction * (to - from) * inward_speed /
+                            mean_disk_area(feed.number_fractions);
+    if (rate > capacity) {
+      error(rate_key, "feeds " + format_number(rate) + " particles per second, more than the " +
+                          format_number(std::floor(capacity)) + " that an opening of " +
+                          format_number(to - from) + " m at an entry speed of " +
+                          format_number(inward_speed) +
+                          " m/s can take; widen the opening or raise the entry speed");
     }
     const double feed_end = std::min(feed.end_s.value_or(c_.time.end_s), c_.time.end_s);
-    fed_particles_ = fed_rate * (feed_end - feed.start_s);
+    fed_particles_ = rate * (feed_end - feed.start_s);
+  }
+
+  void check_interval(double interval, const std::string& pointer) {
+    const Time& time = c_.time;
+    if (interval < time.dt_s) {
+      error(pointer, "is shorter than the time step; allowed: >= time.dt_s (" +
+                         format_number(time.dt_s) + " s)");
+      return;
+    }
+    const double count = std::floor(time.end_s / interval);
+    if (count > static_cast<double>(limits_.max_snapshots)) {
+      error(pointer,
+            "would write " + format_number(count) + " files over the run; allowed: at most " +
+                std::to_string(limits_.max_snapshots) + " (interval >= " +
+                format_number(time.end_s / static_cast<double>(limits_.max_snapshots)) + " s)");
+    }
   }
 
   void check_time_and_output() {
@@ -391,6 +502,7 @@ class Checker {
     }
     if (time.dt_s > time.end_s) {
       error("/time/dt_s", "is longer than the run (end_s = " + format_number(time.end_s) + " s)");
+      return;
     }
     const double steps = std::ceil(time.end_s / time.dt_s);
     if (steps > static_cast<double>(limits_.max_steps)) {
@@ -399,16 +511,8 @@ class Checker {
                 std::to_string(limits_.max_steps) + " (dt_s >= " +
                 format_number(time.end_s / static_cast<double>(limits_.max_steps)) + " s)");
     }
-    if (c_.output.snapshot_interval_s < time.dt_s) {
-      error("/output/snapshot_interval_s",
-            "is shorter than the time step; allowed: >= time.dt_s (" + format_number(time.dt_s) +
-                " s)");
-    }
-    if (c_.output.checkpoint_interval_s < time.dt_s) {
-      error("/output/checkpoint_interval_s",
-            "is shorter than the time step; allowed: >= time.dt_s (" + format_number(time.dt_s) +
-                " s)");
-    }
+    check_interval(c_.output.snapshot_interval_s, "/output/snapshot_interval_s");
+    check_interval(c_.output.checkpoint_interval_s, "/output/checkpoint_interval_s");
   }
 
   void check_particle_limit() {
@@ -438,6 +542,17 @@ class Checker {
   double fed_particles_ = 0.0;
 };
 
+ContactParameters resolved(const ContactOverride& override_, const ContactParameters& base) {
+  return {override_.restitution.value_or(base.restitution),
+          override_.friction.value_or(base.friction),
+          override_.tangential_restitution.value_or(base.tangential_restitution)};
+}
+
+void fill_override(ContactOverride& override_, const ContactParameters& base) {
+  const ContactParameters full = resolved(override_, base);
+  override_ = {full.restitution, full.friction, full.tangential_restitution};
+}
+
 }  // namespace
 
 double side_length(const Domain& domain, Side side) {
@@ -445,20 +560,22 @@ double side_length(const Domain& domain, Side side) {
 }
 
 void resolve_dependent_defaults(Case& c, bool coupling_mode_given) {
-  if (!c.gas && !coupling_mode_given)
-    c.coupling.mode = CouplingMode::none;
+  if (!c.gas && !coupling_mode_given) c.coupling.mode = CouplingMode::none;
   const auto fill_single_species = [&c](SpeciesFractions& fractions) {
-    if (fractions.empty() && c.species.size() == 1)
-      fractions = {{c.species.front().name, 1.0}};
+    if (fractions.empty() && c.species.size() == 1) fractions = {{c.species.front().name, 1.0}};
   };
   for (RandomBed& bed : c.initial_particles.random_beds)
     fill_single_species(bed.number_fractions);
   if (c.feed) {
     fill_single_species(c.feed->number_fractions);
-    if (!c.feed->from_m)
-      c.feed->from_m = 0.0;
-    if (!c.feed->to_m)
-      c.feed->to_m = side_length(c.domain, c.feed->side);
+    if (!c.feed->from_m) c.feed->from_m = 0.0;
+    if (!c.feed->to_m) c.feed->to_m = side_length(c.domain, c.feed->side);
+  }
+  for (PairOverride& pair : c.collisions.pair_overrides) {
+    fill_override(pair.contact, c.collisions.particle_particle);
+  }
+  for (WallOverride& wall : c.collisions.wall_overrides) {
+    fill_override(wall.contact, c.collisions.particle_wall);
   }
 }
 
@@ -474,8 +591,7 @@ std::vector<std::int64_t> split_by_fractions(std::int64_t count, const SpeciesFr
   for (std::size_t s = 0; s < species.size(); ++s) {
     double fraction = 0.0;
     for (const auto& [name, value] : fractions) {
-      if (name == species[s].name)
-        fraction = value;
+      if (name == species[s].name) fraction = value;
     }
     const double exact = fraction * static_cast<double>(count);
     counts[s] = static_cast<std::int64_t>(std::floor(exact));

@@ -1,8 +1,10 @@
 #include "sim/case/json_reader.hpp"
 
 #include <algorithm>
+
 #include <cmath>
 #include <string>
+#include "sim/case/json_writer.hpp"
 
 namespace riser::spec {
 namespace {
@@ -37,8 +39,7 @@ bool in_range(double value, const NumberRule& rule) {
 }
 
 bool is_identifier(std::string_view text) {
-  if (text.empty() || text.front() < 'a' || text.front() > 'z')
-    return false;
+  if (text.empty() || text.front() < 'a' || text.front() > 'z') return false;
   return std::all_of(text.begin(), text.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
   });
@@ -47,8 +48,7 @@ bool is_identifier(std::string_view text) {
 std::string choice_names(std::span<const Choice> choices) {
   std::string names;
   for (const Choice& choice : choices) {
-    if (!names.empty())
-      names += ", ";
+    if (!names.empty()) names += ", ";
     names += in_quotes(choice.name);
   }
   return names;
@@ -60,8 +60,17 @@ bool is_non_finite_marker(const Json& value) {
   return value.is_string() && value.get_ref<const std::string&>().starts_with(kNonFiniteMarker);
 }
 
-std::string mark_non_finite_literals(std::string_view text) {
-  std::string out;
+std::size_t MarkedText::original_offset(std::size_t marked_offset) const {
+  std::size_t offset = marked_offset;
+  for (const auto& [end, added] : insertions) {
+    if (end <= marked_offset) offset -= added;
+  }
+  return offset;
+}
+
+MarkedText mark_non_finite_literals(std::string_view text) {
+  MarkedText marked;
+  std::string& out = marked.text;
   out.reserve(text.size());
   bool in_string = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -84,15 +93,15 @@ std::string mark_non_finite_literals(std::string_view text) {
     for (const std::string_view literal : {"-Infinity", "Infinity", "NaN", "-NaN"}) {
       if (text.substr(i, literal.size()) == literal) {
         out += "\"" + std::string(kNonFiniteMarkerEscaped) + std::string(literal) + "\"";
+        marked.insertions.emplace_back(out.size(), kNonFiniteMarkerEscaped.size() + 2);
         i += literal.size() - 1;
         replaced = true;
         break;
       }
     }
-    if (!replaced)
-      out += c;
+    if (!replaced) out += c;
   }
-  return out;
+  return marked;
 }
 
 JsonReader::JsonReader(const Json& object, std::string pointer, std::vector<CaseError>& errors)
@@ -139,19 +148,15 @@ std::optional<double> JsonReader::read_number(const Json& value, const std::stri
 
 void JsonReader::number(std::string_view key, double& value, const NumberRule& rule, Need need) {
   const Json* found = member(key, need, "a number " + range_text(rule));
-  if (found == nullptr)
-    return;
-  if (const auto number = read_number(*found, child_pointer(key), rule))
-    value = *number;
+  if (found == nullptr) return;
+  if (const auto number = read_number(*found, child_pointer(key), rule)) value = *number;
 }
 
 void JsonReader::optional_number(std::string_view key, std::optional<double>& value,
                                  const NumberRule& rule) {
   const Json* found = member(key, Need::optional, "");
-  if (found == nullptr)
-    return;
-  if (const auto number = read_number(*found, child_pointer(key), rule))
-    value = *number;
+  if (found == nullptr) return;
+  if (const auto number = read_number(*found, child_pointer(key), rule)) value = *number;
 }
 
 std::optional<std::int64_t> JsonReader::read_integer(const Json& value, const std::string& pointer,
@@ -171,12 +176,18 @@ std::optional<std::int64_t> JsonReader::read_integer(const Json& value, const st
   } else if (value.is_number_float()) {
     const double number = value.get<double>();
     constexpr double exact_limit = 9007199254740992.0;  // 2^53
-    if (std::isfinite(number) && std::floor(number) == number && std::fabs(number) <= exact_limit) {
-      integer = static_cast<std::int64_t>(number);
-    } else {
+    if (std::floor(number) != number) {
       error(pointer, "expected an " + expected + ", got " + format_number(number));
       return std::nullopt;
     }
+    if (std::fabs(number) > exact_limit) {
+      error(pointer, format_number(number) +
+                         " is a decimal beyond 2^53, where it is no longer exact; write it as a "
+                         "plain integer (allowed: " +
+                         expected + ")");
+      return std::nullopt;
+    }
+    integer = static_cast<std::int64_t>(number);
   } else {
     error(pointer, "expected an " + expected + ", got " + type_name(value));
     return std::nullopt;
@@ -191,25 +202,20 @@ std::optional<std::int64_t> JsonReader::read_integer(const Json& value, const st
 void JsonReader::integer(std::string_view key, std::int64_t& value, const IntegerRule& rule,
                          Need need) {
   const Json* found = member(key, need, "an " + range_text(rule));
-  if (found == nullptr)
-    return;
-  if (const auto integer = read_integer(*found, child_pointer(key), rule))
-    value = *integer;
+  if (found == nullptr) return;
+  if (const auto integer = read_integer(*found, child_pointer(key), rule)) value = *integer;
 }
 
 void JsonReader::optional_integer(std::string_view key, std::optional<std::int64_t>& value,
                                   const IntegerRule& rule) {
   const Json* found = member(key, Need::optional, "");
-  if (found == nullptr)
-    return;
-  if (const auto integer = read_integer(*found, child_pointer(key), rule))
-    value = *integer;
+  if (found == nullptr) return;
+  if (const auto integer = read_integer(*found, child_pointer(key), rule)) value = *integer;
 }
 
 void JsonReader::boolean(std::string_view key, bool& value, std::string_view) {
   const Json* found = member(key, Need::optional, "");
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   if (!found->is_boolean()) {
     error(child_pointer(key), "expected true or false, got " + type_name(*found));
     return;
@@ -240,16 +246,13 @@ std::optional<std::string> JsonReader::read_text(const Json& value, const std::s
 
 void JsonReader::text(std::string_view key, std::string& value, const TextRule& rule, Need need) {
   const Json* found = member(key, need, "a string");
-  if (found == nullptr)
-    return;
-  if (auto text = read_text(*found, child_pointer(key), rule))
-    value = std::move(*text);
+  if (found == nullptr) return;
+  if (auto text = read_text(*found, child_pointer(key), rule)) value = std::move(*text);
 }
 
 const Json* JsonReader::array_member(std::string_view key, const ListRule& rule, Need need) {
   const Json* found = member(key, need, "an array");
-  if (found == nullptr)
-    return nullptr;
+  if (found == nullptr) return nullptr;
   const std::string pointer = child_pointer(key);
   if (!found->is_array()) {
     error(pointer, "expected an array, got " + type_name(*found));
@@ -269,13 +272,11 @@ const Json* JsonReader::array_member(std::string_view key, const ListRule& rule,
 void JsonReader::text_list(std::string_view key, std::vector<std::string>& values,
                            const TextRule& item_rule, const ListRule& rule, Need need) {
   const Json* found = array_member(key, rule, need);
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   std::vector<std::string> texts;
   for (std::size_t i = 0; i < found->size(); ++i) {
     auto text = read_text((*found)[i], child_pointer(key) + "/" + std::to_string(i), item_rule);
-    if (!text)
-      return;
+    if (!text) return;
     texts.push_back(std::move(*text));
   }
   values = std::move(texts);
@@ -290,8 +291,7 @@ std::optional<int> JsonReader::read_choice(const Json& value, const std::string&
   const auto& text = value.get_ref<const std::string&>();
   std::vector<std::string_view> names;
   for (std::size_t i = 0; i < choices.size(); ++i) {
-    if (choices[i].name == text)
-      return static_cast<int>(i);
+    if (choices[i].name == text) return static_cast<int>(i);
     names.push_back(choices[i].name);
   }
   error(pointer, "unknown value " + in_quotes(text) + "; allowed: " + choice_names(choices) +
@@ -302,23 +302,19 @@ std::optional<int> JsonReader::read_choice(const Json& value, const std::string&
 void JsonReader::choice(std::string_view key, int& index, std::span<const Choice> choices,
                         std::string_view) {
   const Json* found = member(key, Need::optional, "");
-  if (found == nullptr)
-    return;
-  if (const auto chosen = read_choice(*found, child_pointer(key), choices))
-    index = *chosen;
+  if (found == nullptr) return;
+  if (const auto chosen = read_choice(*found, child_pointer(key), choices)) index = *chosen;
 }
 
 void JsonReader::choice_list(std::string_view key, std::vector<int>& indices,
                              std::span<const Choice> choices, const ListRule& rule) {
   const Json* found = array_member(key, rule, Need::optional);
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   std::vector<int> chosen;
   for (std::size_t i = 0; i < found->size(); ++i) {
     const std::string pointer = child_pointer(key) + "/" + std::to_string(i);
     const auto index = read_choice((*found)[i], pointer, choices);
-    if (!index)
-      return;
+    if (!index) return;
     if (std::find(chosen.begin(), chosen.end(), *index) != chosen.end()) {
       error(pointer, in_quotes(choices[static_cast<std::size_t>(*index)].name) +
                          " is listed twice; allowed: each value at most once");
@@ -331,8 +327,7 @@ void JsonReader::choice_list(std::string_view key, std::vector<int>& indices,
 
 void JsonReader::vec2(std::string_view key, Vec2& value, const NumberRule& rule, Need need) {
   const Json* found = member(key, need, "[x, y] with components " + range_text(rule));
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   const std::string pointer = child_pointer(key);
   if (!found->is_array() || found->size() != 2) {
     error(pointer, "expected [x, y] with components " + range_text(rule) + ", got " +
@@ -342,14 +337,12 @@ void JsonReader::vec2(std::string_view key, Vec2& value, const NumberRule& rule,
   }
   const auto x = read_number((*found)[0], pointer + "/0", rule);
   const auto y = read_number((*found)[1], pointer + "/1", rule);
-  if (x && y)
-    value = {*x, *y};
+  if (x && y) value = {*x, *y};
 }
 
 void JsonReader::fractions(std::string_view key, SpeciesFractions& value, std::string_view) {
   const Json* found = member(key, Need::optional, "");
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   const std::string pointer = child_pointer(key);
   if (!found->is_object()) {
     error(pointer,
@@ -362,24 +355,20 @@ void JsonReader::fractions(std::string_view key, SpeciesFractions& value, std::s
   for (const auto& [name, fraction] : found->items()) {
     const auto number = read_number(fraction, pointer + "/" + pointer_token(name), fraction_rule);
     all_good = all_good && number.has_value();
-    if (number)
-      read.emplace_back(name, *number);
+    if (number) read.emplace_back(name, *number);
   }
-  if (all_good)
-    value = std::move(read);
+  if (all_good) value = std::move(read);
 }
 
 bool JsonReader::expect_object(const Json& value, const std::string& pointer) {
-  if (value.is_object())
-    return true;
+  if (value.is_object()) return true;
   error(pointer, "expected an object, got " + type_name(value));
   return false;
 }
 
 void JsonReader::object(std::string_view key, std::string_view, const Fields& fields, Need need) {
   const Json* found = member(key, need, "an object");
-  if (found == nullptr || !expect_object(*found, child_pointer(key)))
-    return;
+  if (found == nullptr || !expect_object(*found, child_pointer(key))) return;
   JsonReader child(*found, child_pointer(key), errors_);
   fields(child);
   child.finish();
@@ -387,15 +376,14 @@ void JsonReader::object(std::string_view key, std::string_view, const Fields& fi
 
 void JsonReader::nullable_object(std::string_view key, bool& present, std::string_view,
                                  const Fields& fields, Need need) {
-  const Json* found = member(key, need, "an object or null");
-  if (found == nullptr)
-    return;
-  if (found->is_null()) {
+  const Json* found = member(key, need, "an object, or null or \"none\"");
+  if (found == nullptr) return;
+  // "none" says the same as null, and survives a JSON merge patch, where null deletes.
+  if (found->is_null() || (found->is_string() && found->get_ref<const std::string&>() == "none")) {
     present = false;
     return;
   }
-  if (!expect_object(*found, child_pointer(key)))
-    return;
+  if (!expect_object(*found, child_pointer(key))) return;
   present = true;
   JsonReader child(*found, child_pointer(key), errors_);
   fields(child);
@@ -405,13 +393,11 @@ void JsonReader::nullable_object(std::string_view key, bool& present, std::strin
 void JsonReader::object_list(std::string_view key, const ObjectList& list, const ListRule& rule,
                              Need need) {
   const Json* found = array_member(key, rule, need);
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   list.resize(found->size());
   for (std::size_t i = 0; i < found->size(); ++i) {
     const std::string pointer = child_pointer(key) + "/" + std::to_string(i);
-    if (!expect_object((*found)[i], pointer))
-      continue;
+    if (!expect_object((*found)[i], pointer)) continue;
     JsonReader child((*found)[i], pointer, errors_);
     list.visit_item(child, i);
     child.finish();
@@ -424,14 +410,25 @@ void JsonReader::variant(std::string_view tag, int& index, std::span<const Alter
   for (const Alternative& alternative : choices)
     names.push_back({alternative.name, ""});
   const Json* found = member(tag, Need::required, "one of " + choice_names(names));
-  if (found == nullptr)
-    return;
+  if (found == nullptr) return;
   const auto chosen = read_choice(*found, child_pointer(tag), names);
   if (!chosen) {
     variant_failed_ = true;
     return;
   }
   index = *chosen;
+  chosen_kind_ = choices[static_cast<std::size_t>(*chosen)].name;
+  // The other alternatives' keys, so that a key of another kind gets a message that says so.
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (static_cast<int>(i) == *chosen) continue;
+    Json branch = Json::object();
+    SchemaWriter keys(branch);
+    choices[i].fields(keys);
+    for (const auto& [key, schema] : branch["properties"].items()) {
+      std::string& kinds = other_kind_keys_[key];
+      kinds += (kinds.empty() ? "" : ", ") + in_quotes(choices[i].name);
+    }
+  }
   choices[static_cast<std::size_t>(*chosen)].fields(*this);
 }
 
@@ -442,10 +439,8 @@ void JsonReader::exactly_one_of(std::span<const std::string_view> keys) {
     names += (names.empty() ? "" : ", ") + in_quotes(key);
     given += object_.contains(key) ? 1U : 0U;
   }
-  if (given == 0)
-    error(pointer_, "give one of " + names);
-  if (given > 1)
-    error(pointer_, "give only one of " + names);
+  if (given == 0) error(pointer_, "give one of " + names);
+  if (given > 1) error(pointer_, "give only one of " + names);
 }
 
 void JsonReader::root(std::string_view, std::string_view) {
@@ -454,11 +449,14 @@ void JsonReader::root(std::string_view, std::string_view) {
 
 void JsonReader::finish() {
   // When the variant tag itself was wrong, the other keys cannot be judged.
-  if (variant_failed_)
-    return;
+  if (variant_failed_) return;
   for (const auto& [key, value] : object_.items()) {
-    if (std::find(known_keys_.begin(), known_keys_.end(), key) != known_keys_.end())
+    if (std::find(known_keys_.begin(), known_keys_.end(), key) != known_keys_.end()) continue;
+    if (const auto other = other_kind_keys_.find(key); other != other_kind_keys_.end()) {
+      error(child_pointer(key), in_quotes(key) + " applies only to kind " + other->second +
+                                    ", not to " + in_quotes(chosen_kind_));
       continue;
+    }
     std::vector<std::string_view> candidates(known_keys_.begin(), known_keys_.end());
     std::erase(candidates, "$schema");
     error(child_pointer(key), "unknown key " + in_quotes(key) + "; nearest known key: " +

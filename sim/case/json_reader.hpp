@@ -3,6 +3,7 @@
 // Reads one JSON object of a case through the case description, recording every error with its
 // JSON pointer and leaving defaults where a member is absent. Internal to sim/case.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,7 +23,14 @@ using Json = nlohmann::ordered_json;
 inline constexpr std::string_view kNonFiniteMarker = "\x01riser-non-finite:";
 // The marker as it is written inside a JSON string literal.
 inline constexpr std::string_view kNonFiniteMarkerEscaped = "\\u0001riser-non-finite:";
-std::string mark_non_finite_literals(std::string_view text);
+struct MarkedText {
+  std::string text;
+  // (end of a marker in `text`, bytes it added): to map a position back to the original.
+  std::vector<std::pair<std::size_t, std::size_t>> insertions;
+
+  std::size_t original_offset(std::size_t marked_offset) const;
+};
+MarkedText mark_non_finite_literals(std::string_view text);
 bool is_non_finite_marker(const Json& value);
 
 class JsonReader final : public FieldVisitor {
@@ -81,6 +89,8 @@ class JsonReader final : public FieldVisitor {
   std::vector<CaseError>& errors_;
   std::vector<std::string> known_keys_;
   bool variant_failed_ = false;
+  std::string chosen_kind_;
+  std::map<std::string, std::string, std::less<>> other_kind_keys_;  // key -> its kinds
 };
 
 }  // namespace riser::spec

@@ -11,8 +11,7 @@ Json vec2_json(Vec2 value) {
 
 std::string described(std::string_view description, std::string_view unit) {
   std::string text(description);
-  if (!unit.empty())
-    text += " [" + std::string(unit) + "]";
+  if (!unit.empty()) text += " [" + std::string(unit) + "]";
   return text;
 }
 
@@ -25,25 +24,21 @@ Json number_schema(const NumberRule& rule) {
     schema[rule.max_exclusive ? "exclusiveMaximum" : "maximum"] = rule.max;
   }
   schema["description"] = described(rule.description, rule.unit);
-  if (!rule.unit.empty())
-    schema["x-unit"] = rule.unit;
+  if (!rule.unit.empty()) schema["x-unit"] = rule.unit;
   return schema;
 }
 
 Json integer_schema(const IntegerRule& rule) {
   Json schema = {{"type", "integer"}, {"minimum", rule.min}};
-  if (rule.max != std::numeric_limits<std::int64_t>::max())
-    schema["maximum"] = rule.max;
+  if (rule.max != std::numeric_limits<std::int64_t>::max()) schema["maximum"] = rule.max;
   schema["description"] = std::string(rule.description);
   return schema;
 }
 
 Json text_schema(const TextRule& rule) {
   Json schema = {{"type", "string"}, {"maxLength", rule.max_length}};
-  if (rule.identifier)
-    schema["pattern"] = "^[a-z][a-z0-9_]*$";
-  if (!rule.description.empty())
-    schema["description"] = std::string(rule.description);
+  if (rule.identifier) schema["pattern"] = "^[a-z][a-z0-9_]*$";
+  if (!rule.description.empty()) schema["description"] = std::string(rule.description);
   return schema;
 }
 
@@ -59,13 +54,11 @@ Json choice_schema(std::span<const Choice> choices, std::string_view description
 
 Json list_schema(Json items, const ListRule& rule) {
   Json schema = {{"type", "array"}, {"items", std::move(items)}};
-  if (rule.min_items > 0)
-    schema["minItems"] = rule.min_items;
+  if (rule.min_items > 0) schema["minItems"] = rule.min_items;
   if (rule.max_items != std::numeric_limits<std::size_t>::max()) {
     schema["maxItems"] = rule.max_items;
   }
-  if (!rule.description.empty())
-    schema["description"] = std::string(rule.description);
+  if (!rule.description.empty()) schema["description"] = std::string(rule.description);
   return schema;
 }
 
@@ -83,16 +76,14 @@ void JsonWriter::number(std::string_view key, double& value, const NumberRule&, 
 }
 void JsonWriter::optional_number(std::string_view key, std::optional<double>& value,
                                  const NumberRule&) {
-  if (value)
-    object_[std::string(key)] = *value;
+  if (value) object_[std::string(key)] = *value;
 }
 void JsonWriter::integer(std::string_view key, std::int64_t& value, const IntegerRule&, Need) {
   object_[std::string(key)] = value;
 }
 void JsonWriter::optional_integer(std::string_view key, std::optional<std::int64_t>& value,
                                   const IntegerRule&) {
-  if (value)
-    object_[std::string(key)] = *value;
+  if (value) object_[std::string(key)] = *value;
 }
 void JsonWriter::boolean(std::string_view key, bool& value, std::string_view) {
   object_[std::string(key)] = value;
@@ -158,30 +149,26 @@ void JsonWriter::exactly_one_of(std::span<const std::string_view> keys) {
   // An unused list of the group is written as [] by its visit; the group allows only one member.
   for (const std::string_view key : keys) {
     const auto found = object_.find(key);
-    if (found != object_.end() && found->is_array() && found->empty())
-      object_.erase(found);
+    if (found != object_.end() && found->is_array() && found->empty()) object_.erase(found);
   }
 }
 void JsonWriter::root(std::string_view, std::string_view) {}
 
 SchemaWriter::SchemaWriter(Json& node) : node_(node) {
-  if (!node_.contains("properties"))
-    node_["properties"] = Json::object();
+  if (!node_.contains("properties")) node_["properties"] = Json::object();
 }
 
 void SchemaWriter::add(std::string_view key, Json property, Need need) {
   node_["properties"][std::string(key)] = std::move(property);
   if (need == Need::required) {
-    if (!node_.contains("required"))
-      node_["required"] = Json::array();
+    if (!node_.contains("required")) node_["required"] = Json::array();
     node_["required"].push_back(key);
   }
 }
 
 void SchemaWriter::number(std::string_view key, double& value, const NumberRule& rule, Need need) {
   Json schema = number_schema(rule);
-  if (need == Need::optional)
-    schema["default"] = value;
+  if (need == Need::optional) schema["default"] = value;
   add(key, std::move(schema), need);
 }
 void SchemaWriter::optional_number(std::string_view key, std::optional<double>&,
@@ -191,8 +178,7 @@ void SchemaWriter::optional_number(std::string_view key, std::optional<double>&,
 void SchemaWriter::integer(std::string_view key, std::int64_t& value, const IntegerRule& rule,
                            Need need) {
   Json schema = integer_schema(rule);
-  if (need == Need::optional)
-    schema["default"] = value;
+  if (need == Need::optional) schema["default"] = value;
   add(key, std::move(schema), need);
 }
 void SchemaWriter::optional_integer(std::string_view key, std::optional<std::int64_t>&,
@@ -205,8 +191,7 @@ void SchemaWriter::boolean(std::string_view key, bool& value, std::string_view d
 }
 void SchemaWriter::text(std::string_view key, std::string& value, const TextRule& rule, Need need) {
   Json schema = text_schema(rule);
-  if (need == Need::optional)
-    schema["default"] = value;
+  if (need == Need::optional) schema["default"] = value;
   add(key, std::move(schema), need);
 }
 void SchemaWriter::text_list(std::string_view key, std::vector<std::string>&,
@@ -232,8 +217,7 @@ void SchemaWriter::choice_list(std::string_view key, std::vector<int>& indices,
 void SchemaWriter::vec2(std::string_view key, Vec2& value, const NumberRule& rule, Need need) {
   Json schema = list_schema(number_schema(rule), ListRule{.min_items = 2, .max_items = 2});
   schema["description"] = described(std::string(rule.description) + ", as [x, y]", rule.unit);
-  if (need == Need::optional)
-    schema["default"] = vec2_json(value);
+  if (need == Need::optional) schema["default"] = vec2_json(value);
   add(key, std::move(schema), need);
 }
 void SchemaWriter::fractions(std::string_view key, SpeciesFractions&,
@@ -254,12 +238,14 @@ void SchemaWriter::object(std::string_view key, std::string_view description, co
 }
 void SchemaWriter::nullable_object(std::string_view key, bool&, std::string_view description,
                                    const Fields& fields, Need need) {
-  Json schema = object_schema(description);
-  SchemaWriter writer(schema);
+  Json object = object_schema("");
+  object.erase("description");
+  SchemaWriter writer(object);
   fields(writer);
-  schema["type"] = Json::array({"object", "null"});
-  if (need == Need::optional)
-    schema["default"] = nullptr;
+  Json schema = {
+      {"description", std::string(description) + " (\"none\" is the same as null)"},
+      {"anyOf", Json::array({std::move(object), {{"type", "null"}}, {{"const", "none"}}})}};
+  if (need == Need::optional) schema["default"] = nullptr;
   add(key, std::move(schema), need);
 }
 void SchemaWriter::object_list(std::string_view key, const ObjectList& list, const ListRule& rule,
@@ -295,8 +281,7 @@ void SchemaWriter::exactly_one_of(std::span<const std::string_view> keys) {
   Json branches = Json::array();
   for (const std::string_view key : keys)
     branches.push_back({{"required", {key}}});
-  if (!node_.contains("allOf"))
-    node_["allOf"] = Json::array();
+  if (!node_.contains("allOf")) node_["allOf"] = Json::array();
   node_["allOf"].push_back({{"oneOf", std::move(branches)}});
 }
 void SchemaWriter::root(std::string_view title, std::string_view description) {

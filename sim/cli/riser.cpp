@@ -34,7 +34,7 @@ commands:
 
 CASE is a path to a JSON file, or preset:NAME for a preset (see `riser presets`).
 LIMITS bound what a case may ask for:
-  --max-cells N  --max-particles N  --max-end-time SECONDS  --max-steps N
+  --max-cells N  --max-particles N  --max-end-time SECONDS  --max-steps N  --max-snapshots N
 )";
 
 struct CaseSource {
@@ -78,7 +78,8 @@ bool take_limits(std::vector<std::string_view>& args, riser::CaseLimits& limits)
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view option = args[i];
     const bool is_limit = option == "--max-cells" || option == "--max-particles" ||
-                          option == "--max-end-time" || option == "--max-steps";
+                          option == "--max-end-time" || option == "--max-steps" ||
+                          option == "--max-snapshots";
     if (!is_limit) {
       rest.push_back(option);
       continue;
@@ -89,14 +90,11 @@ bool take_limits(std::vector<std::string_view>& args, riser::CaseLimits& limits)
     }
     const std::string_view value = args[++i];
     bool good = false;
-    if (option == "--max-cells")
-      good = parse_limit(value, limits.max_cells);
-    if (option == "--max-particles")
-      good = parse_limit(value, limits.max_particles);
-    if (option == "--max-steps")
-      good = parse_limit(value, limits.max_steps);
-    if (option == "--max-end-time")
-      good = parse_limit(value, limits.max_end_time_s);
+    if (option == "--max-cells") good = parse_limit(value, limits.max_cells);
+    if (option == "--max-particles") good = parse_limit(value, limits.max_particles);
+    if (option == "--max-steps") good = parse_limit(value, limits.max_steps);
+    if (option == "--max-snapshots") good = parse_limit(value, limits.max_snapshots);
+    if (option == "--max-end-time") good = parse_limit(value, limits.max_end_time_s);
     if (!good) {
       std::cerr << "riser: " << option << " takes a positive number, not \"" << value << "\"\n";
       return false;
@@ -114,8 +112,7 @@ void print_errors(std::string_view label, const std::vector<riser::CaseError>& e
 
 int validate(std::vector<std::string_view> args) {
   riser::CaseLimits limits;
-  if (!take_limits(args, limits))
-    return kExitUsage;
+  if (!take_limits(args, limits)) return kExitUsage;
   if (args.empty()) {
     std::cerr << "riser validate: give at least one CASE\n";
     return kExitUsage;
@@ -143,8 +140,7 @@ int validate(std::vector<std::string_view> args) {
 
 int resolve(std::vector<std::string_view> args) {
   riser::CaseLimits limits;
-  if (!take_limits(args, limits))
-    return kExitUsage;
+  if (!take_limits(args, limits)) return kExitUsage;
   std::optional<std::string_view> patch;
   std::vector<std::string_view> cases;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -206,16 +202,13 @@ int main(int argc, char** argv) {
   }
   const std::string_view command = args.front();
   const std::vector<std::string_view> rest(args.begin() + 1, args.end());
-  if (command == "validate")
-    return validate(rest);
-  if (command == "resolve")
-    return resolve(rest);
+  if (command == "validate") return validate(rest);
+  if (command == "resolve") return resolve(rest);
   if (command == "schema" && rest.empty()) {
     std::cout << riser::case_json_schema();
     return kExitOk;
   }
-  if (command == "presets" && rest.empty())
-    return list_presets();
+  if (command == "presets" && rest.empty()) return list_presets();
   std::cerr << "riser: unknown command or arguments: " << command << "\n\n" << kUsage;
   return kExitUsage;
 }

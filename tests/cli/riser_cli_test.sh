@@ -32,7 +32,7 @@ cat >"$work/bad.json" <<'JSON'
  "collisions": {"particle_particle": {"restitution": 1.2}}, "time": {"end_s": 1, "dt_s": NaN}}
 JSON
 check "a bad case exits 2" 2 "$riser" validate "$work/bad.json"
-contains "width error" "$work/err" "bad.json: /domain/width_m: -0.07 is out of range; allowed: (0, 100] m"
+contains "width error" "$work/err" "bad.json: /domain/width_m: -0.07 is out of range; allowed: [0.0001, 100] m"
 contains "restitution error" "$work/err" "/collisions/particle_particle/restitution"
 contains "NaN error" "$work/err" "/time/dt_s: expected a number (0, 1] s, got a non-finite number (NaN)"
 contains "error count" "$work/err" "bad.json: 3 errors"

@@ -24,7 +24,7 @@ inline constexpr std::string_view kMinimalCase = R"({
     "random_beds": [{"count": 100,
                      "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03}}]
   },
-  "feed": {"particles_per_s": 100},
+  "feed": {"particles_per_s": 100, "velocity_m_s": [0, 0.5]},
   "time": {"end_s": 0.1}
 })";
 

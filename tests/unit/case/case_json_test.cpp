@@ -74,6 +74,39 @@ TEST(ParseCase, WithoutGasCouplingDefaultsToNone) {
   EXPECT_EQ(result.value->coupling.mode, CouplingMode::none);
 }
 
+TEST(ParseCase, NoneIsTheSameAsNullAndSurvivesAMergePatch) {
+  const CaseParseResult result = parse_case(patched_case(R"({"gas": "none", "boundaries": {
+      "bottom": {"kind": "wall", "inflow_velocity_m_s": null}, "top": {"kind": "wall"}}})"));
+  ASSERT_TRUE(result.ok()) << describe(result);
+  EXPECT_FALSE(result.value->gas.has_value());
+  EXPECT_NE(write_case_json(*result.value).find("\"gas\": null"), std::string::npos);
+}
+
+TEST(ParseCase, OverridesTakeTheCasesCoefficientsForWhatTheyOmit) {
+  const CaseParseResult result = parse_case(patched_case(R"({"collisions": {
+      "particle_particle": {"restitution": 1.0, "friction": 0.0},
+      "particle_wall": {"restitution": 0.8},
+      "pair_overrides": [{"species": ["sand", "sand"], "friction": 0.1}],
+      "wall_overrides": [{"species": "sand", "tangential_restitution": 0.5}]}})"));
+  ASSERT_TRUE(result.ok()) << describe(result);
+  const ContactOverride& pair = result.value->collisions.pair_overrides.at(0).contact;
+  EXPECT_EQ(pair.restitution, 1.0);
+  EXPECT_EQ(pair.friction, 0.1);
+  EXPECT_EQ(pair.tangential_restitution, 0.33);
+  const ContactOverride& wall = result.value->collisions.wall_overrides.at(0).contact;
+  EXPECT_EQ(wall.restitution, 0.8);
+  EXPECT_EQ(wall.friction, 0.3);
+  EXPECT_EQ(wall.tangential_restitution, 0.5);
+}
+
+TEST(ParseCase, SyntaxErrorsGiveTheLineAndColumnOfTheOriginalText) {
+  const CaseParseResult result = parse_case("{\"a\": [NaN, NaN],\n \"b\": ,}");
+  ASSERT_EQ(result.errors.size(), 1U) << describe(result);
+  EXPECT_NE(result.errors[0].message.find("line 2, column 7"), std::string::npos)
+      << result.errors[0].message;
+  EXPECT_EQ(result.errors[0].message.find("riser-non-finite"), std::string::npos);
+}
+
 TEST(ParseCase, IntegralFloatIsAcceptedAsInteger) {
   const CaseParseResult result = parse_case(patched_case(R"({"gas": {"grid": {"nx": 22.0}}})"));
   ASSERT_TRUE(result.ok()) << describe(result);
@@ -119,7 +152,7 @@ TEST(ParseCase, RangeErrorStatesTheAllowedRangeAndUnit) {
                                                "density_kg_m3": 2650}]})"));
   ASSERT_EQ(result.errors.size(), 1U) << describe(result);
   EXPECT_EQ(result.errors[0].pointer, "/species/0/diameter_m");
-  EXPECT_NE(result.errors[0].message.find("allowed: (0, 0.1] m"), std::string::npos)
+  EXPECT_NE(result.errors[0].message.find("allowed: [1e-06, 0.1] m"), std::string::npos)
       << result.errors[0].message;
 }
 
@@ -148,8 +181,10 @@ TEST(ParseCase, FeedLimitCountsMassRateInParticles) {
   // the 0.1 s run, beyond a limit of 10 000.
   CaseLimits limits;
   limits.max_particles = 10000;
-  const CaseParseResult result = parse_case(
-      patched_case(R"({"feed": {"particles_per_s": null, "mass_rate_kg_s_per_m": 1.0}})"), limits);
+  const CaseParseResult result =
+      parse_case(patched_case(R"({"feed": {"particles_per_s": null, "mass_rate_kg_s_per_m": 1.0,
+                                "velocity_m_s": [0, 2]}})"),
+                 limits);
   EXPECT_EQ(pointers(result), std::vector<std::string>{"/feed/mass_rate_kg_s_per_m"})
       << describe(result);
 }
@@ -203,7 +238,7 @@ struct BadCase {
 
 // clang-format off
 const BadCase kBadCases[] = {
-  {"negative width", R"({"domain": {"width_m": -1}})", "/domain/width_m", "allowed: (0, 100] m"},
+  {"negative width", R"({"domain": {"width_m": -1}})", "/domain/width_m", "allowed: [0.0001, 100] m"},
   {"zero height", R"({"domain": {"height_m": 0}})", "/domain/height_m", "out of range"},
   {"width as text", R"({"domain": {"width_m": "wide"}})", "/domain/width_m", "got a string"},
   {"domain missing", R"({"domain": null})", "/domain", "required"},
@@ -211,7 +246,30 @@ const BadCase kBadCases[] = {
   {"zero time step", R"({"time": {"dt_s": 0}})", "/time/dt_s", "allowed: (0, 1] s"},
   {"fractional cell count", R"({"gas": {"grid": {"nx": 22.5}}})", "/gas/grid/nx", "integer"},
   {"zero cells", R"({"gas": {"grid": {"ny": 0}}})", "/gas/grid/ny", "[1, 1048576]"},
-  {"too many cells", R"({"gas": {"grid": {"nx": 4096, "ny": 4096}}})", "/gas/grid", "limit"},
+  {"too many cells", R"({"gas": {"grid": {"nx": 4096, "ny": 4096}},
+      "species": [{"name": "sand", "diameter_m": 1e-6, "density_kg_m3": 2650}]})", "/gas/grid", "limit"},
+  {"cells smaller than particles", R"({"gas": {"grid": {"nx": 200}}})", "/gas/grid",
+   "allowed: nx <= 100, ny <= 540"},
+  {"gas density near zero", R"({"gas": {"density_kg_m3": 1e-300}})", "/gas/density_kg_m3",
+   "allowed: [0.001, 10000] kg/m^3"},
+  {"particle density near zero", R"({"species": [{"name": "sand", "diameter_m": 7e-4, "density_kg_m3": 1e-300}]})",
+   "/species/0/density_kg_m3", "allowed: [1, 100000] kg/m^3"},
+  {"duplicate key", R"({"domain": {"width_m": 0.07, "height_m": 0.378, "width_m": 0.08},
+      "gas": {"density_kg_m3": 0.32, "viscosity_pa_s": 4.552e-5, "grid": {"nx": 22, "ny": 44}},
+      "time": {"end_s": 0.1}})", "/domain/width_m", "given twice", true},
+  {"duplicate key in a list", R"({"domain": {"width_m": 0.07, "height_m": 0.378}, "gas": null,
+      "species": [{"name": "a", "diameter_m": 1e-3, "density_kg_m3": 1},
+                  {"name": "b", "name": "c", "diameter_m": 1e-3, "density_kg_m3": 1}],
+      "time": {"end_s": 0.1}})", "/species/1/name", "given twice", true},
+  {"inflow without an outlet", R"({"boundaries": {"top": {"kind": "wall"}}, "feed": {"side": "bottom"}})",
+   "/boundaries", "no side is an outlet"},
+  {"negative inflow", R"({"boundaries": {"bottom": {"inflow_velocity_m_s": -6.5}}})",
+   "/boundaries/bottom/inflow_velocity_m_s", "allowed: [0, 1000] m/s"},
+  {"periodic gas under gravity", R"({"boundaries": {"left": {"kind": "periodic"}, "right": {"kind": "periodic"},
+      "bottom": {"kind": "periodic", "inflow_velocity_m_s": null}, "top": {"kind": "periodic"}},
+      "feed": null})", "/gravity_m_s2", "without bound"},
+  {"contact duration beyond the step", R"({"collisions": {"collapse_remedy": {"kind": "tc_model", "contact_duration_s": 1e-4}}})",
+   "/collisions/collapse_remedy/contact_duration_s", "allowed: < time.dt_s (5e-05 s)"},
   {"NaN density", R"({"domain": {"width_m": 0.07, "height_m": 0.378}, "gas": {"density_kg_m3": NaN,
       "viscosity_pa_s": 4.552e-5, "grid": {"nx": 22, "ny": 44}}, "time": {"end_s": 0.1}})",
    "/gas/density_kg_m3", "non-finite", true},
@@ -249,7 +307,7 @@ const BadCase kBadCases[] = {
   {"unknown boundary kind", R"({"boundaries": {"bottom": {"kind": "inlet"}}})", "/boundaries/bottom/kind",
    "allowed: \"wall\", \"velocity_inlet\", \"outlet\", \"periodic\""},
   {"member of another kind", R"({"boundaries": {"top": {"kind": "outlet", "tangential_velocity_m_s": 1}}})",
-   "/boundaries/top/tangential_velocity_m_s", "unknown key"},
+   "/boundaries/top/tangential_velocity_m_s", "applies only to kind \"wall\", not to \"outlet\""},
   {"periodic without its pair", R"({"boundaries": {"left": {"kind": "periodic"}}})", "/boundaries/left/kind",
    "opposite side (right)"},
   {"inlet with two profiles", R"({"boundaries": {"bottom": {"inflow_profile": [
@@ -272,7 +330,8 @@ const BadCase kBadCases[] = {
   {"unknown value names the containing one", R"({"boundaries": {"bottom": {"kind": "inlet"}}})",
    "/boundaries/bottom/kind", "nearest: \"velocity_inlet\""},
   {"remedy parameter of another kind", R"({"collisions": {"collapse_remedy": {"kind": "tc_model",
-      "normal_velocity_m_s": 0.01}}})", "/collisions/collapse_remedy/normal_velocity_m_s", "unknown key"},
+      "normal_velocity_m_s": 0.01}}})", "/collisions/collapse_remedy/normal_velocity_m_s",
+   "applies only to kind \"restitution_threshold\""},
   {"zero runaway guard", R"({"collisions": {"max_collisions_per_particle_per_step": 0}})",
    "/collisions/max_collisions_per_particle_per_step", "[1, 1000000]"},
   {"pair override of unknown species", R"({"collisions": {"pair_overrides": [{"species": ["sand", "sant"]}]}})",
@@ -287,6 +346,10 @@ const BadCase kBadCases[] = {
   {"bed region inverted", R"({"initial_particles": {"random_beds": [{"count": 100,
       "region": {"x_min_m": 0.05, "x_max_m": 0.01, "y_min_m": 0, "y_max_m": 0.03}}]}})",
    "/initial_particles/random_beds/0/region/x_max_m", "greater than x_min_m"},
+  {"beds that cannot fit together", R"({"initial_particles": {"random_beds": [
+      {"count": 2500, "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03}},
+      {"count": 2500, "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03}}]}})",
+   "/initial_particles/random_beds/1/count", "with the earlier beds"},
   {"bed that cannot fit", R"({"initial_particles": {"random_beds": [{"count": 5000,
       "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03}}]}})",
    "/initial_particles/random_beds/0/count", "at most 0.5"},
@@ -319,14 +382,28 @@ const BadCase kBadCases[] = {
   {"feed with two rates", R"({"feed": {"mass_rate_kg_s_per_m": 0.1}})", "/feed", "only one of"},
   {"feed without a rate", R"({"feed": {"particles_per_s": null}})", "/feed", "give one of"},
   {"feed through a periodic side", R"({"boundaries": {"left": {"kind": "periodic"}, "right": {"kind": "periodic"}},
-      "feed": {"side": "left"}})", "/feed/side", "periodic"},
+      "feed": {"side": "left", "velocity_m_s": [0.5, 0]}})", "/feed/side", "periodic"},
+  {"feed at a side that removes particles", R"({"feed": {"side": "top", "velocity_m_s": [0, -0.5]}})",
+   "/feed/side", "removes particles"},
+  {"feed moving out of the domain", R"({"feed": {"velocity_m_s": [0, -0.5]}})", "/feed/velocity_m_s",
+   "must exceed velocity_disturbance_m_s"},
+  {"feed disturbance beyond its speed", R"({"feed": {"velocity_disturbance_m_s": 1}})", "/feed/velocity_m_s",
+   "must exceed velocity_disturbance_m_s (1 m/s)"},
+  {"feed beyond its opening's capacity", R"({"feed": {"particles_per_s": 1e6}})", "/feed/particles_per_s",
+   "more than the 45472"},
+  {"feed opening starting beyond the side", R"({"feed": {"from_m": 0.08}})", "/feed/from_m", "not on the side"},
   {"feed opening beyond the side", R"({"feed": {"to_m": 0.1}})", "/feed/to_m", "beyond the side"},
   {"feed after the run", R"({"feed": {"start_s": 0.2}})", "/feed/start_s", "after the run ends"},
   {"feed as a number", R"({"feed": 5})", "/feed", "expected an object"},
-  {"feed beyond the particle limit", R"({"feed": {"particles_per_s": 5e7}})", "/feed/particles_per_s",
-   "at most 2000000"},
-  {"too many steps", R"({"time": {"dt_s": 1e-9, "end_s": 1}})", "/time/dt_s", "steps"},
-  {"run too long", R"({"time": {"end_s": 20000, "dt_s": 0.01}, "feed": null})", "/time/end_s", "limit"},
+  {"feed beyond the particle limit", R"({"feed": {"particles_per_s": 2.5e7, "velocity_m_s": [0, 300]}})",
+   "/feed/particles_per_s", "at most 2000000"},
+  {"too many steps", R"({"time": {"dt_s": 1e-9, "end_s": 1}, "collisions": {"collapse_remedy": {"kind": "none"}}})",
+   "/time/dt_s", "steps"},
+  {"run too long", R"({"time": {"end_s": 20000, "dt_s": 0.01}, "feed": null,
+      "output": {"snapshot_interval_s": 10, "checkpoint_interval_s": 10}})", "/time/end_s", "limit"},
+  {"too many snapshots", R"({"time": {"end_s": 10}, "output": {"snapshot_interval_s": 5e-4}})",
+   "/output/snapshot_interval_s", "at most 10000"},
+  {"seed written as a huge decimal", R"({"seed": 1e18})", "/seed", "beyond 2^53"},
   {"snapshots faster than steps", R"({"output": {"snapshot_interval_s": 1e-6}})",
    "/output/snapshot_interval_s", "shorter than the time step"},
   {"gas field listed twice", R"({"output": {"gas_fields": ["porosity", "porosity"]}})",

@@ -8,8 +8,8 @@ namespace riser::spec {
 namespace {
 
 TEST(MarkNonFiniteLiterals, MarksBareLiteralsOnly) {
-  const std::string marked = mark_non_finite_literals(R"({"a": NaN, "b": -Infinity, "c": "NaN"})");
-  const Json document = Json::parse(marked);
+  const MarkedText marked = mark_non_finite_literals(R"({"a": NaN, "b": -Infinity, "c": "NaN"})");
+  const Json document = Json::parse(marked.text);
   EXPECT_TRUE(is_non_finite_marker(document["a"]));
   EXPECT_TRUE(is_non_finite_marker(document["b"]));
   EXPECT_FALSE(is_non_finite_marker(document["c"]));
@@ -18,7 +18,15 @@ TEST(MarkNonFiniteLiterals, MarksBareLiteralsOnly) {
 
 TEST(MarkNonFiniteLiterals, LeavesEscapedQuotesInStringsAlone) {
   const std::string text = R"({"a": "say \"NaN\" Infinity"})";
-  EXPECT_EQ(mark_non_finite_literals(text), text);
+  EXPECT_EQ(mark_non_finite_literals(text).text, text);
+}
+
+TEST(MarkNonFiniteLiterals, MapsPositionsBackToTheOriginalText) {
+  const std::string text = R"({"a": NaN, "b": x})";
+  const MarkedText marked = mark_non_finite_literals(text);
+  const std::size_t x_in_marked = marked.text.find('x');
+  EXPECT_EQ(marked.original_offset(x_in_marked), text.find('x'));
+  EXPECT_EQ(marked.original_offset(2), 2U);  // before the marker
 }
 
 TEST(JsonReader, ReportsUnknownKeysAfterTheFieldsAreVisited) {

@@ -68,8 +68,7 @@ TEST(Presets, EveryCaseOfThePaperIsThere) {
 // Table 1 of the paper, as every paper preset must carry it.
 TEST(Presets, PaperPresetsCarryTable1) {
   for (const Preset& preset : presets()) {
-    if (preset.group != "paper")
-      continue;
+    if (preset.group != "paper") continue;
     SCOPED_TRACE(std::string(preset.name));
     const Case c = *parse_case(preset.json).value;
     EXPECT_DOUBLE_EQ(c.domain.width_m, 0.07);
