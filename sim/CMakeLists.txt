@@ -42,8 +42,19 @@ add_library(riser_sim STATIC
   case/json_reader.cpp
   case/json_writer.cpp
   case/presets.cpp
+  events/event_queue.cpp
   models/boundary/inflow_profile.cpp
+  models/collision/collision_operator.cpp
+  particle_scene.cpp
+  particles/contact_table.cpp
+  particles/initial_particles.cpp
+  particles/neighbour_grid.cpp
   particles/overlap_check.cpp
+  particles/particle_model.cpp
+  particles/particle_store.cpp
+  particles/solids_feed.cpp
+  step/collision_sequence.cpp
+  step/particle_forces.cpp
   ${presets_source}
 )
 target_include_directories(riser_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,6 @@
-# Tests. Labels: unit (fast, every run), cli (the riser tool end to end), schema (the checked-in
-# JSON Schema against an independent validator), long (validation runs, on request only:
-# scripts/test --long).
+# Tests. Labels: unit (fast, every run), verification (scenes against analytic and published
+# references), cli (the riser tool end to end), schema (the checked-in JSON Schema against an
+# independent validator), long (validation runs, on request only: scripts/test --long).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -20,6 +20,26 @@ riser_unit_test(presets_test unit/case/presets_test.cpp)
 riser_unit_test(feed_rate_test unit/models/feed/feed_rate_test.cpp)
 riser_unit_test(inflow_profile_test unit/models/boundary/inflow_profile_test.cpp)
 riser_unit_test(overlap_check_test unit/particles/overlap_check_test.cpp)
+riser_unit_test(collision_operator_test unit/models/collision/collision_operator_test.cpp)
+riser_unit_test(collision_time_test unit/models/collision/collision_time_test.cpp)
+riser_unit_test(inelastic_collapse_test unit/models/collision/inelastic_collapse_test.cpp)
+riser_unit_test(event_queue_test unit/events/event_queue_test.cpp)
+riser_unit_test(neighbour_grid_test unit/particles/neighbour_grid_test.cpp)
+riser_unit_test(initial_particles_test unit/particles/initial_particles_test.cpp)
+riser_unit_test(solids_feed_test unit/particles/solids_feed_test.cpp)
+riser_unit_test(collision_sequence_test unit/step/collision_sequence_test.cpp)
+
+# Verification scenes against analytic results and published references.
+function(riser_verification_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE riser_sim GTest::gtest GTest::gtest_main
+                                        nlohmann_json::nlohmann_json)
+  gtest_discover_tests(${name} PROPERTIES LABELS verification DISCOVERY_TIMEOUT 30)
+endfunction()
+riser_verification_test(oblique_impact_test verification/oblique_impact_test.cpp)
+riser_verification_test(granular_cooling_test verification/granular_cooling_test.cpp)
+riser_verification_test(resting_contact_test verification/resting_contact_test.cpp)
+riser_verification_test(determinism_test verification/determinism_test.cpp)
 
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})

@@ -134,7 +134,10 @@ struct Collisions {
   CollapseRemedy collapse_remedy{};
   // Guard against a runaway sequence: a particle in more collisions than this within one time
   // step stops the run with an error naming it and the time.
-  std::int64_t max_collisions_per_particle_per_step = 1000;
+  std::int64_t max_collisions_per_particle_per_step = 10000;
+  // Cells of the collision search, in largest particle diameters (1 is the smallest that works;
+  // a huge value makes one cell: an all-pairs search).
+  double search_cell_diameters = 1.0;
 };
 
 enum class CouplingMode { two_way, one_way, none };

@@ -326,6 +326,13 @@ void describe_collisions(FieldVisitor& v, Collisions& collisions) {
                                        "within one time step stops the run with an error "
                                        "naming it and the time"},
             Need::optional);
+  v.number("search_cell_diameters", collisions.search_cell_diameters,
+           NumberRule{.min = 1.0, .max = 1e9, .unit = "1",
+                      .description = "width of the cells of the collision search, in largest "
+                                     "particle diameters: smaller cells mean fewer candidate "
+                                     "pairs and more cell crossings; a huge value makes one cell "
+                                     "(an all-pairs search)"},
+           Need::optional);
 }
 
 void describe_coupling(FieldVisitor& v, Coupling& coupling) {

@@ -148,6 +148,29 @@ std::string case_json_schema() {
   return schema.dump(2) + "\n";
 }
 
+namespace {
+
+// RFC 7396, except that a patch object that changes the "kind" of the object it patches
+// replaces it: the members of the old kind do not apply to the new one.
+void merge_into(Json& target, const Json& patch) {
+  if (!patch.is_object()) {
+    target = patch;
+    return;
+  }
+  const bool changes_kind = target.is_object() && patch.contains("kind") &&
+                            target.contains("kind") && target["kind"] != patch["kind"];
+  if (!target.is_object() || changes_kind) target = Json::object();
+  for (const auto& [key, value] : patch.items()) {
+    if (value.is_null()) {
+      target.erase(key);
+    } else {
+      merge_into(target[key], value);
+    }
+  }
+}
+
+}  // namespace
+
 std::string merge_patch(std::string_view base_json, std::string_view patch_json) {
   Json base;
   Json patch;
@@ -161,7 +184,7 @@ std::string merge_patch(std::string_view base_json, std::string_view patch_json)
   } catch (const Json::parse_error& error) {
     throw std::invalid_argument(std::string("overrides are not valid JSON: ") + error.what());
   }
-  base.merge_patch(patch);
+  merge_into(base, patch);
   return base.dump(2) + "\n";
 }
 

@@ -30,7 +30,8 @@ std::string write_case_json(const Case& c);
 // The JSON Schema (draft 2020-12) of a case file, as configs/case.schema.json holds it.
 std::string case_json_schema();
 
-// RFC 7396 merge patch: the base document with `patch` applied (null members delete).
+// RFC 7396 merge patch: the base document with `patch` applied (null members delete), except
+// that a patch object that changes the "kind" of the object it patches replaces that object.
 // Throws std::invalid_argument naming the document that is not valid JSON.
 std::string merge_patch(std::string_view base_json, std::string_view patch_json);
 

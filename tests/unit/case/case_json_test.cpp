@@ -226,6 +226,16 @@ TEST(MergePatch, NullDeletesAndObjectsMerge) {
   EXPECT_THROW(merge_patch("{", "{}"), std::invalid_argument);
 }
 
+TEST(MergePatch, ChangingTheKindReplacesTheObject) {
+  const std::string patched =
+      merge_patch(R"({"remedy": {"kind": "tc_model", "contact_duration_s": 1e-5}, "n": 1})",
+                  R"({"remedy": {"kind": "none"}})");
+  EXPECT_EQ(patched, "{\n  \"remedy\": {\n    \"kind\": \"none\"\n  },\n  \"n\": 1\n}\n");
+  const std::string same_kind = merge_patch(R"({"r": {"kind": "a", "x": 1}})",
+                                            R"({"r": {"kind": "a", "y": 2}})");
+  EXPECT_NE(same_kind.find("\"x\": 1"), std::string::npos);
+}
+
 // One bad case: a merge patch of the minimal case (or, for text JSON cannot express, the whole
 // document), the JSON pointer of the one error it must give, and a word the message must hold.
 struct BadCase {

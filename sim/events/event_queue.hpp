@@ -1,0 +1,48 @@
+#pragma once
+
+// The future-event list of the collision sequence: one entry per particle, holding that
+// particle's earliest predicted event, in an indexed binary min-heap ordered by (time, particle)
+// so that ties resolve the same way every run. Updating a particle's entry costs O(log N).
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace riser {
+
+enum class EventKind : std::uint8_t { none, pair, wall, exit, cell_crossing };
+
+struct Event {
+  double time = std::numeric_limits<double>::infinity();
+  EventKind kind = EventKind::none;
+  std::uint8_t detail = 0;         // the side of a wall or exit event
+  std::uint32_t partner = 0;       // the other particle of a pair event
+  std::uint32_t partner_count = 0; // its event count when predicted; stale if it has changed
+};
+
+class EventQueue {
+ public:
+  // n particles, each with no event.
+  void reset(std::size_t n);
+  void set(std::size_t particle, const Event& event);
+  // The particle whose event comes first.
+  std::size_t top() const { return heap_.front(); }
+  const Event& event(std::size_t particle) const { return events_[particle]; }
+  std::size_t size() const { return events_.size(); }
+
+ private:
+  bool before(std::size_t a, std::size_t b) const {
+    const double ta = events_[a].time;
+    const double tb = events_[b].time;
+    return ta < tb || (ta == tb && a < b);
+  }
+  void sift_up(std::size_t slot);
+  void sift_down(std::size_t slot);
+  void swap_slots(std::size_t a, std::size_t b);
+
+  std::vector<Event> events_;       // by particle
+  std::vector<std::size_t> heap_;   // particles, heap-ordered
+  std::vector<std::size_t> slot_;   // by particle: its index in heap_
+};
+
+}  // namespace riser

@@ -1,0 +1,61 @@
+#pragma once
+
+// A scene of particles without gas: the particle half of the simulator, driven step by step the
+// same way by the tests, the benchmarks and (with the gas stages added) the coupled riser.
+// Each step runs stage 1 (forces: gravity) and stage 2 (feed, then the collision sequence with
+// outflow), each timed.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/case/case.hpp"
+#include "sim/particles/particle_model.hpp"
+#include "sim/particles/particle_store.hpp"
+#include "sim/particles/solids_feed.hpp"
+#include "sim/step/collision_sequence.hpp"
+
+namespace riser {
+
+struct ParticleStepReport {
+  SequenceReport sequence;
+  FeedReport feed;
+  double forces_s = 0.0;     // wall time of stage 1
+  double collisions_s = 0.0; // wall time of stage 2 (feed and sequence)
+};
+
+// Particles that entered and left over the run so far.
+struct ParticleTally {
+  std::vector<std::int64_t> fed;                     // by species
+  std::vector<std::array<std::int64_t, 2>> left;     // by species, then origin
+  std::int64_t dropped = 0;
+  std::int64_t pair_collisions = 0;
+  std::int64_t wall_collisions = 0;
+};
+
+class ParticleScene {
+ public:
+  // Places the initial particles; throws SimulationError when a bed cannot be placed.
+  explicit ParticleScene(const Case& c);
+
+  ParticleStepReport step();
+
+  const ParticleStore& particles() const { return store_; }
+  const ParticleModel& model() const { return model_; }
+  const ParticleTally& tally() const { return tally_; }
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double dt() const { return dt_; }
+
+ private:
+  ParticleModel model_;
+  ParticleStore store_;
+  CollisionSequence sequence_;
+  SolidsFeed feed_;
+  ParticleTally tally_;
+  double dt_;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace riser

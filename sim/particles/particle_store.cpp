@@ -1,0 +1,57 @@
+#include "sim/particles/particle_store.hpp"
+
+#include <limits>
+
+#include "sim/models/feed/feed_rate.hpp"
+
+namespace riser {
+
+std::size_t ParticleStore::add(const NewParticle& particle) {
+  position.push_back(particle.position);
+  velocity.push_back(particle.velocity);
+  spin.push_back(particle.spin);
+  radius.push_back(particle.radius);
+  inverse_mass.push_back(1.0 / sphere_mass(2.0 * particle.radius, particle.density));
+  species.push_back(particle.species);
+  id.push_back(next_id++);
+  origin.push_back(particle.origin);
+  removed.push_back(0);
+  local_time.push_back(0.0);
+  last_collision_time.push_back(-std::numeric_limits<double>::infinity());
+  event_count.push_back(0);
+  return size() - 1;
+}
+
+void ParticleStore::compact() {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (removed[i] != 0) continue;
+    if (kept != i) {
+      position[kept] = position[i];
+      velocity[kept] = velocity[i];
+      spin[kept] = spin[i];
+      radius[kept] = radius[i];
+      inverse_mass[kept] = inverse_mass[i];
+      species[kept] = species[i];
+      id[kept] = id[i];
+      origin[kept] = origin[i];
+      removed[kept] = 0;
+      local_time[kept] = local_time[i];
+      last_collision_time[kept] = last_collision_time[i];
+      event_count[kept] = event_count[i];
+    }
+    ++kept;
+  }
+  for (auto* column : {&spin, &radius, &inverse_mass, &local_time, &last_collision_time}) {
+    column->resize(kept);
+  }
+  position.resize(kept);
+  velocity.resize(kept);
+  species.resize(kept);
+  id.resize(kept);
+  origin.resize(kept);
+  removed.resize(kept);
+  event_count.resize(kept);
+}
+
+}  // namespace riser

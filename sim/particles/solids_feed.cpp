@@ -1,0 +1,116 @@
+#include "sim/particles/solids_feed.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/core/simulation_error.hpp"
+#include "sim/models/feed/feed_rate.hpp"
+
+namespace riser {
+namespace {
+
+constexpr Vec2 inward_normal(Side side) {
+  switch (side) {
+    case Side::left: return {1.0, 0.0};
+    case Side::right: return {-1.0, 0.0};
+    case Side::bottom: return {0.0, 1.0};
+    case Side::top: return {0.0, -1.0};
+  }
+  return {};
+}
+
+}  // namespace
+
+SolidsFeed::SolidsFeed(const Case& c)
+    : feed_(c.feed),
+      species_(c.species),
+      width_(c.domain.width_m),
+      height_(c.domain.height_m),
+      rng_(static_cast<std::uint64_t>(c.seed), static_cast<std::uint64_t>(RngStream::feed)) {
+  if (!feed_) return;
+  side_ = feed_->side;
+  from_ = feed_->from_m.value_or(0.0);
+  const bool along_x = side_ == Side::bottom || side_ == Side::top;
+  to_ = feed_->to_m.value_or(along_x ? width_ : height_);
+  double running = 0.0;
+  double mean_mass = 0.0;
+  for (const Species& s : species_) {
+    double fraction = 0.0;
+    for (const auto& [name, value] : feed_->number_fractions) {
+      if (name == s.name) fraction = value;
+    }
+    running += fraction;
+    cumulative_fractions_.push_back(running);
+    mean_mass += fraction * sphere_mass(s.diameter_m, s.density_kg_m3);
+  }
+  rate_ = feed_->particles_per_s
+              ? *feed_->particles_per_s
+              : feed_particles_per_s(feed_->mass_rate_kg_s_per_m.value_or(0.0), to_ - from_,
+                                     mean_mass);
+}
+
+FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store, double run_time,
+                              double dt, bool check_overlap) {
+  FeedReport report;
+  report.fed_by_species.assign(species_.size(), 0);
+  if (!feed_) return report;
+  // Particles due since the feed started, from the absolute time so that no round-off
+  // accumulates; 1e-9 of a particle absorbs the rounding of t = steps x dt.
+  const double active_end = std::min(run_time + dt, feed_->end_s.value_or(run_time + dt));
+  const double due = rate_ * std::max(0.0, active_end - feed_->start_s);
+  const auto due_so_far = static_cast<std::int64_t>(std::floor(due + 1e-9));
+  const std::int64_t count = due_so_far - released_ + backlog_;
+  released_ = due_so_far;
+  backlog_ = 0;
+
+  const Vec2 normal = inward_normal(side_);
+  const Vec2 along = side_ == Side::bottom || side_ == Side::top ? Vec2{1.0, 0.0} : Vec2{0.0, 1.0};
+  const Vec2 origin = side_ == Side::right ? Vec2{width_, 0.0}
+                      : side_ == Side::top ? Vec2{0.0, height_}
+                                           : Vec2{};
+  const double entry_speed = dot(feed_->velocity_m_s, normal);
+  const double a = feed_->velocity_disturbance_m_s;
+  for (std::int64_t k = 0; k < count; ++k) {
+    const double draw = rng_.uniform() * cumulative_fractions_.back();
+    const auto s = static_cast<std::size_t>(
+        std::upper_bound(cumulative_fractions_.begin(), cumulative_fractions_.end(), draw) -
+        cumulative_fractions_.begin());
+    const std::size_t species = std::min(s, species_.size() - 1);
+    const double radius = 0.5 * species_[species].diameter_m;
+    NewParticle particle{.radius = radius,
+                         .density = species_[species].density_kg_m3,
+                         .species = static_cast<std::uint8_t>(species),
+                         .origin = ParticleOrigin::fed};
+    bool placed = false;
+    for (int attempt = 0; attempt < kFeedAttempts && !placed; ++attempt) {
+      const double position_along = rng_.uniform(from_ + radius, to_ - radius);
+      const double depth = radius + rng_.uniform() * entry_speed * dt;
+      particle.position = origin + position_along * along + depth * normal;
+      placed = !check_overlap || sequence.is_free(store, particle.position, radius);
+    }
+    if (!placed) {
+      switch (feed_->when_blocked) {
+        case FeedBlocked::defer: ++backlog_; break;
+        case FeedBlocked::drop: ++report.dropped; break;
+        case FeedBlocked::fail: {
+          std::ostringstream message;
+          message << "solids feed blocked at t = " << run_time
+                  << " s: no free place in the feed opening after " << kFeedAttempts
+                  << " attempts (feed.when_blocked is \"fail\"); lower the feed rate, widen the "
+                     "opening or raise the entry speed";
+          throw SimulationError(message.str());
+        }
+      }
+      continue;
+    }
+    particle.velocity = feed_->velocity_m_s + Vec2{rng_.uniform(-a, a), rng_.uniform(-a, a)};
+    sequence.insert(store, particle);
+    ++report.fed;
+    ++report.fed_by_species[species];
+  }
+  report.backlog = backlog_;
+  return report;
+}
+
+}  // namespace riser

@@ -1,0 +1,56 @@
+#pragma once
+
+// The continuous solids feed (paper section 4: "the inlet solid flux was set constant"): each
+// step inserts the particles due at the case's rate through the feed opening, at random places
+// free of overlap, in the strip the entering stream sweeps in one step.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "sim/case/case.hpp"
+#include "sim/core/rng.hpp"
+#include "sim/step/collision_sequence.hpp"
+
+namespace riser {
+
+// Attempts at a free place for one fed particle before it counts as blocked.
+inline constexpr int kFeedAttempts = 20;
+
+struct FeedReport {
+  std::int64_t fed = 0;
+  std::int64_t dropped = 0;
+  std::int64_t backlog = 0;       // particles due but waiting for room (when_blocked = defer)
+  std::vector<std::int64_t> fed_by_species;
+};
+
+class SolidsFeed {
+ public:
+  explicit SolidsFeed(const Case& c);
+
+  double particles_per_s() const { return rate_; }
+
+  // Inserts the particles due in [run_time, run_time + dt]; call between begin_step and run of
+  // the collision sequence. Throws SimulationError for a blocked particle when when_blocked is
+  // fail.
+  FeedReport insert(CollisionSequence& sequence, ParticleStore& store, double run_time, double dt,
+                    bool check_overlap);
+
+  std::int64_t backlog() const { return backlog_; }
+
+ private:
+  std::optional<Feed> feed_;
+  std::vector<Species> species_;
+  std::vector<double> cumulative_fractions_;  // by species index
+  Side side_ = Side::bottom;
+  double from_ = 0.0;
+  double to_ = 0.0;
+  double width_ = 0.0;
+  double height_ = 0.0;
+  double rate_ = 0.0;
+  std::int64_t released_ = 0;  // particles that have come due so far
+  std::int64_t backlog_ = 0;
+  Rng rng_;
+};
+
+}  // namespace riser

@@ -1,0 +1,256 @@
+#include "sim/step/collision_sequence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/core/simulation_error.hpp"
+#include "sim/models/collision/collision_operator.hpp"
+#include "sim/models/collision/collision_time.hpp"
+#include "sim/models/collision/inelastic_collapse.hpp"
+
+namespace riser {
+namespace {
+
+constexpr Vec2 inward_normal(Side side) {
+  switch (side) {
+    case Side::left: return {1.0, 0.0};
+    case Side::right: return {-1.0, 0.0};
+    case Side::bottom: return {0.0, 1.0};
+    case Side::top: return {0.0, -1.0};
+  }
+  return {};
+}
+
+// Cells of the search: at least the largest diameter (so that touching disks are neighbours),
+// or the whole domain when there is no collision search.
+double search_cell_size(const ParticleModel& model) {
+  if (!model.collisions) return std::max(model.width_m, model.height_m);
+  const double diameter = model.largest_diameter();
+  if (diameter <= 0.0) return std::max(model.width_m, model.height_m);
+  return std::max(1.0, model.cell_size_in_diameters) * diameter;
+}
+
+}  // namespace
+
+CollisionSequence::CollisionSequence(const ParticleModel& model)
+    : model_(model),
+      grid_({model.width_m, model.height_m, model.periodic_x(), model.periodic_y()},
+            search_cell_size(model)) {}
+
+void CollisionSequence::begin_step(const ParticleStore& store) {
+  grid_.clear(store.size());
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    if (store.removed[i] == 0) grid_.insert(i, grid_.cell_at(store.position[i]));
+  }
+}
+
+Vec2 CollisionSequence::minimum_image(Vec2 r) const {
+  if (model_.periodic_x()) r.x -= model_.width_m * std::round(r.x / model_.width_m);
+  if (model_.periodic_y()) r.y -= model_.height_m * std::round(r.y / model_.height_m);
+  return r;
+}
+
+bool CollisionSequence::is_free(const ParticleStore& store, Vec2 position, double radius) const {
+  std::array<std::uint32_t, 9> cells{};
+  const std::size_t count = grid_.neighbour_cells(grid_.cell_at(position), cells);
+  for (std::size_t c = 0; c < count; ++c) {
+    for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
+      const double contact = radius + store.radius[j];
+      if (norm_squared(minimum_image(position - store.position[j])) < contact * contact) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::size_t CollisionSequence::insert(ParticleStore& store, const NewParticle& particle) {
+  const std::size_t i = store.add(particle);
+  grid_.insert(i, grid_.cell_at(particle.position));
+  return i;
+}
+
+void CollisionSequence::sync(ParticleStore& s, std::size_t i, double now) const {
+  s.position[i] += (now - s.local_time[i]) * s.velocity[i];
+  s.local_time[i] = now;
+}
+
+Vec2 CollisionSequence::position_at(const ParticleStore& s, std::size_t j, double now) const {
+  return s.position[j] + (now - s.local_time[j]) * s.velocity[j];
+}
+
+void CollisionSequence::predict(ParticleStore& s, std::size_t i, double now) {
+  sync(s, i, now);
+  const Vec2 p = s.position[i];
+  const Vec2 v = s.velocity[i];
+  Event best;
+  const auto consider = [&best, now](std::optional<double> delay, const Event& candidate) {
+    if (delay && now + *delay < best.time) {
+      best = candidate;
+      best.time = now + *delay;
+    }
+  };
+
+  const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
+  const std::array<double, 4> approach = {-v.x, v.x, -v.y, v.y};
+  for (const Side side : kAllSides) {
+    const auto k = static_cast<std::size_t>(side);
+    const SideAction action = model_.sides[k].action;
+    if (action == SideAction::periodic) continue;
+    const bool reflect = action == SideAction::reflect;
+    consider(plane_contact_time(distance[k], approach[k], reflect ? s.radius[i] : 0.0),
+             Event{.kind = reflect ? EventKind::wall : EventKind::exit,
+                   .detail = static_cast<std::uint8_t>(k)});
+  }
+
+  if (model_.collisions) {
+    std::array<std::uint32_t, 9> cells{};
+    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
+    for (std::size_t c = 0; c < count; ++c) {
+      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone;
+           j = grid_.next(j)) {
+        if (j == i) continue;
+        const Vec2 r = minimum_image(p - position_at(s, j, now));
+        consider(pair_collision_time(r, v - s.velocity[j], s.radius[i] + s.radius[j]),
+                 Event{.kind = EventKind::pair, .partner = j, .partner_count = s.event_count[j]});
+      }
+    }
+  }
+
+  const CellExit exit = grid_.exit(grid_.cell_of(i), p, v);
+  consider(exit.time, Event{.kind = EventKind::cell_crossing});
+  queue_.set(i, best);
+}
+
+void CollisionSequence::count_collision(const ParticleStore& s, std::size_t i, double now,
+                                        double run_time) {
+  const std::int64_t count = ++collisions_in_step_[i];
+  report_.most_collisions_of_one_particle =
+      std::max(report_.most_collisions_of_one_particle, count);
+  if (count <= model_.max_collisions_per_particle) return;
+  std::ostringstream message;
+  message << "runaway collision sequence at t = " << run_time + now << " s: particle "
+          << s.id[i] << " (species " << model_.species[s.species[i]].name << ", at ("
+          << s.position[i].x << ", " << s.position[i].y << ") m) took part in more than "
+          << model_.max_collisions_per_particle
+          << " collisions within one time step; use a collapse remedy "
+             "(collisions.collapse_remedy) or raise "
+             "collisions.max_collisions_per_particle_per_step";
+  throw SimulationError(message.str());
+}
+
+void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_t j, double now,
+                                     double run_time) {
+  sync(s, i, now);
+  sync(s, j, now);
+  const Vec2 r = minimum_image(s.position[i] - s.position[j]);
+  const Vec2 normal = r / norm(r);
+  ContactCoefficients k = model_.contacts.pair(s.species[i], s.species[j]);
+  const double t = run_time + now;
+  const double approach = -dot(s.velocity[i] - s.velocity[j], normal);
+  k.restitution = effective_restitution(model_.remedy, k.restitution,
+                                        t - s.last_collision_time[i],
+                                        t - s.last_collision_time[j], approach);
+  const CollisionBody a{s.velocity[i], s.spin[i], s.radius[i], s.inverse_mass[i]};
+  const CollisionBody b{s.velocity[j], s.spin[j], s.radius[j], s.inverse_mass[j]};
+  const CollisionOutcome out =
+      model_.spins ? collide(normal, a, b, k) : collide_smooth(normal, a, b, k.restitution);
+  s.velocity[i] = out.velocity_a;
+  s.velocity[j] = out.velocity_b;
+  s.spin[i] = out.spin_a;
+  s.spin[j] = out.spin_b;
+  s.last_collision_time[i] = t;
+  s.last_collision_time[j] = t;
+  ++s.event_count[i];
+  ++s.event_count[j];
+  ++report_.pair_collisions;
+  count_collision(s, i, now, run_time);
+  count_collision(s, j, now, run_time);
+  predict(s, i, now);
+  predict(s, j, now);
+}
+
+void CollisionSequence::collide_wall(ParticleStore& s, std::size_t i, Side side, double now,
+                                     double run_time) {
+  sync(s, i, now);
+  const Vec2 normal = inward_normal(side);
+  ContactCoefficients k = model_.contacts.wall(s.species[i]);
+  const double t = run_time + now;
+  const double since = t - s.last_collision_time[i];
+  const CollisionBody wall{model_.sides[static_cast<std::size_t>(side)].wall_velocity, 0.0, 0.0,
+                           0.0};
+  const double approach = -dot(s.velocity[i] - wall.velocity, normal);
+  k.restitution = effective_restitution(model_.remedy, k.restitution, since, since, approach);
+  const CollisionBody a{s.velocity[i], s.spin[i], s.radius[i], s.inverse_mass[i]};
+  const CollisionOutcome out =
+      model_.spins ? collide(normal, a, wall, k) : collide_smooth(normal, a, wall, k.restitution);
+  s.velocity[i] = out.velocity_a;
+  s.spin[i] = out.spin_a;
+  s.last_collision_time[i] = t;
+  ++s.event_count[i];
+  ++report_.wall_collisions;
+  count_collision(s, i, now, run_time);
+  predict(s, i, now);
+}
+
+void CollisionSequence::leave(ParticleStore& s, std::size_t i) {
+  s.removed[i] = 1;
+  ++s.event_count[i];
+  grid_.erase(i);
+  queue_.set(i, Event{});
+  ++report_.left[s.species[i]][static_cast<std::size_t>(s.origin[i])];
+}
+
+void CollisionSequence::cross_cell(ParticleStore& s, std::size_t i, double now) {
+  sync(s, i, now);
+  const CellExit exit = grid_.exit(grid_.cell_of(i), s.position[i], s.velocity[i]);
+  s.position[i] += exit.wrap;
+  grid_.move(i, exit.cell);
+  ++report_.cell_crossings;
+  predict(s, i, now);
+}
+
+SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double dt) {
+  report_ = SequenceReport{};
+  report_.left.assign(model_.species.size(), {0, 0});
+  const std::size_t n = s.size();
+  collisions_in_step_.assign(n, 0);
+  queue_.reset(n);
+  std::fill(s.local_time.begin(), s.local_time.end(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.removed[i] == 0) predict(s, i, 0.0);
+  }
+  while (n > 0) {
+    const std::size_t i = queue_.top();
+    const Event event = queue_.event(i);
+    if (!(event.time <= dt)) break;
+    switch (event.kind) {
+      case EventKind::pair:
+        if (s.removed[event.partner] != 0 || s.event_count[event.partner] != event.partner_count) {
+          ++report_.stale_events;
+          predict(s, i, event.time);
+        } else {
+          collide_pair(s, i, event.partner, event.time, run_time);
+        }
+        break;
+      case EventKind::wall:
+        collide_wall(s, i, static_cast<Side>(event.detail), event.time, run_time);
+        break;
+      case EventKind::exit:
+        sync(s, i, event.time);
+        leave(s, i);
+        break;
+      case EventKind::cell_crossing: cross_cell(s, i, event.time); break;
+      case EventKind::none: queue_.set(i, Event{}); break;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.removed[i] == 0) sync(s, i, dt);
+    s.local_time[i] = 0.0;
+  }
+  s.compact();
+  return report_;
+}
+
+}  // namespace riser

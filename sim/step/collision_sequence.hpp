@@ -1,0 +1,62 @@
+#pragma once
+
+// Stage 2 of a time step: free flight over dt with the event-driven sequence of binary
+// collisions (paper section 2.2, "collision step and free flight step"). Velocities were already
+// changed by the forces of stage 1; particles now move on straight lines, collide with each
+// other and with walls in time order, wrap through periodic sides and leave through sides that
+// remove them. Each particle holds one predicted event; an event is stale when its partner's
+// motion changed since, and only the particles whose motion changes are predicted again.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/events/event_queue.hpp"
+#include "sim/particles/neighbour_grid.hpp"
+#include "sim/particles/particle_model.hpp"
+#include "sim/particles/particle_store.hpp"
+
+namespace riser {
+
+struct SequenceReport {
+  std::int64_t pair_collisions = 0;
+  std::int64_t wall_collisions = 0;
+  std::int64_t cell_crossings = 0;
+  std::int64_t stale_events = 0;
+  std::int64_t most_collisions_of_one_particle = 0;
+  // Particles that left through a removing side: [species][origin].
+  std::vector<std::array<std::int64_t, 2>> left;
+};
+
+class CollisionSequence {
+ public:
+  explicit CollisionSequence(const ParticleModel& model);
+
+  // Bins the particles for the step; new particles may then be placed with is_free and insert.
+  void begin_step(const ParticleStore& store);
+  bool is_free(const ParticleStore& store, Vec2 position, double radius) const;
+  std::size_t insert(ParticleStore& store, const NewParticle& particle);
+
+  // Flight and collisions from run_time to run_time + dt; removed particles are dropped at the
+  // end. Throws SimulationError when a particle exceeds the runaway guard.
+  SequenceReport run(ParticleStore& store, double run_time, double dt);
+
+ private:
+  void sync(ParticleStore& s, std::size_t i, double now) const;
+  Vec2 position_at(const ParticleStore& s, std::size_t j, double now) const;
+  Vec2 minimum_image(Vec2 r) const;
+  void predict(ParticleStore& s, std::size_t i, double now);
+  void collide_pair(ParticleStore& s, std::size_t i, std::size_t j, double now, double run_time);
+  void collide_wall(ParticleStore& s, std::size_t i, Side side, double now, double run_time);
+  void leave(ParticleStore& s, std::size_t i);
+  void cross_cell(ParticleStore& s, std::size_t i, double now);
+  void count_collision(const ParticleStore& s, std::size_t i, double now, double run_time);
+
+  const ParticleModel& model_;
+  NeighbourGrid grid_;
+  EventQueue queue_;
+  std::vector<std::int64_t> collisions_in_step_;
+  SequenceReport report_;
+};
+
+}  // namespace riser

@@ -1,0 +1,75 @@
+// The indexed-heap event queue (sim/events/event_queue.cpp) against a linear-scan reference on
+// seeded random update streams (the typed-test idea of DynamO's event_sorters_test).
+
+#include "sim/events/event_queue.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/core/rng.hpp"
+
+namespace riser {
+namespace {
+
+// The obvious queue: scan every entry for the earliest, ties to the lower index.
+class ReferenceQueue {
+ public:
+  void reset(std::size_t n) { events_.assign(n, Event{}); }
+  void set(std::size_t particle, const Event& event) { events_[particle] = event; }
+  std::size_t top() const {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < events_.size(); ++i) {
+      if (events_[i].time < events_[best].time) best = i;
+    }
+    return best;
+  }
+  const Event& event(std::size_t particle) const { return events_[particle]; }
+
+ private:
+  std::vector<Event> events_;
+};
+
+template <typename Queue>
+class EventQueueTest : public testing::Test {};
+using Queues = testing::Types<EventQueue, ReferenceQueue>;
+TYPED_TEST_SUITE(EventQueueTest, Queues);
+
+// Drives a queue and the reference with the same random stream; the heap must agree at every
+// step on which event comes first and when.
+TYPED_TEST(EventQueueTest, AgreesWithTheReferenceOnRandomUpdates) {
+  for (const std::size_t n : {1U, 2U, 7U, 100U, 1000U}) {
+    TypeParam queue;
+    ReferenceQueue reference;
+    queue.reset(n);
+    reference.reset(n);
+    Rng rng(n, 0);
+    for (int k = 0; k < 20000; ++k) {
+      const auto particle = static_cast<std::size_t>(rng.next() % n);
+      Event event;
+      // Coarse times make ties, which must resolve to the lower index.
+      if (rng.uniform() < 0.9) event.time = static_cast<double>(rng.next() % 50);
+      queue.set(particle, event);
+      reference.set(particle, event);
+      ASSERT_EQ(queue.event(queue.top()).time, reference.event(reference.top()).time);
+      ASSERT_EQ(queue.top(), reference.top()) << "n = " << n << ", update " << k;
+    }
+  }
+}
+
+TYPED_TEST(EventQueueTest, PoppingInOrderGivesSortedTimes) {
+  TypeParam queue;
+  const std::size_t n = 500;
+  queue.reset(n);
+  Rng rng(9, 0);
+  for (std::size_t i = 0; i < n; ++i) queue.set(i, Event{.time = rng.uniform()});
+  double previous = -1.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = queue.top();
+    EXPECT_GE(queue.event(i).time, previous);
+    previous = queue.event(i).time;
+    queue.set(i, Event{});  // retire it
+  }
+  EXPECT_EQ(queue.event(queue.top()).time, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace
+}  // namespace riser

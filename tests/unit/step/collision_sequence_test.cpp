@@ -1,0 +1,162 @@
+// The event-driven collision sequence (sim/step/collision_sequence.cpp), through ParticleScene:
+// exact two-body results, invariants of many-body runs, walls, periodic sides, outflow, the
+// runaway guard, and agreement between the cell search and an all-pairs search.
+
+#include "sim/step/collision_sequence.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/core/simulation_error.hpp"
+#include "tests/support/scene.hpp"
+
+namespace riser {
+namespace {
+
+using test::count_overlaps;
+using test::kinetic_energy;
+using test::momentum;
+
+// A closed 0.1 m box without gas or gravity holding the given particles (JSON list).
+Case box_case(const std::string& particles, const std::string& extra = "") {
+  const std::string text = R"({"domain": {"width_m": 0.1, "height_m": 0.1}, "gas": null,
+    "gravity_m_s2": [0, 0],
+    "species": [{"name": "bead", "diameter_m": 1e-3, "density_kg_m3": 2500}],
+    "time": {"dt_s": 1e-3, "end_s": 1}, "output": {"snapshot_interval_s": 0.01},
+    "initial_particles": {"particles": )" + particles + "}" + extra + "}";
+  const CaseParseResult result = parse_case(text);
+  std::string errors;
+  for (const CaseError& error : result.errors) errors += "\n  " + error.to_string();
+  EXPECT_TRUE(result.ok()) << errors;
+  return result.value.value_or(Case{});
+}
+
+TEST(CollisionSequence, HeadOnPairCollidesAtTheRightTimeAndPlace) {
+  // Beads 1 mm wide, centres 10 mm apart, closing at 2 m/s: contact after 4.5 ms, then with
+  // e = 0.5 and equal masses they separate at 1 m/s. After 10 ms each has moved 4.5 mm in and
+  // then 0.5 m/s x 5.5 ms = 2.75 mm back.
+  ParticleScene scene(box_case(R"([
+      {"position_m": [0.045, 0.05], "velocity_m_s": [1, 0], "species": "bead"},
+      {"position_m": [0.055, 0.05], "velocity_m_s": [-1, 0], "species": "bead"}])",
+                               R"(, "collisions": {"particle_particle": {"restitution": 0.5},
+                                     "collapse_remedy": {"kind": "none"}})"));
+  for (int k = 0; k < 10; ++k) scene.step();
+  const ParticleStore& s = scene.particles();
+  EXPECT_NEAR(s.velocity[0].x, -0.5, 1e-12);
+  EXPECT_NEAR(s.velocity[1].x, 0.5, 1e-12);
+  EXPECT_NEAR(s.position[0].x, 0.0495 - 0.00275, 1e-12);
+  EXPECT_NEAR(s.position[1].x, 0.0505 + 0.00275, 1e-12);
+  EXPECT_EQ(scene.tally().pair_collisions, 1);
+}
+
+TEST(CollisionSequence, WithoutCollisionsParticlesPassThroughButWallsStillReflect) {
+  ParticleScene scene(box_case(R"([
+      {"position_m": [0.045, 0.05], "velocity_m_s": [1, 0], "species": "bead"},
+      {"position_m": [0.055, 0.05], "velocity_m_s": [-1, 0], "species": "bead"}])",
+                               R"(, "collisions": {"enabled": false,
+                                     "particle_wall": {"restitution": 1.0}})"));
+  for (int k = 0; k < 10; ++k) scene.step();
+  EXPECT_NEAR(scene.particles().position[0].x, 0.055, 1e-12);  // passed straight through
+  for (int k = 0; k < 50; ++k) scene.step();                   // 60 ms: reaches a wall
+  EXPECT_EQ(scene.tally().pair_collisions, 0);
+  EXPECT_EQ(scene.tally().wall_collisions, 2);
+  EXPECT_NEAR(scene.particles().velocity[0].x, -1.0, 1e-12);
+}
+
+// A dense random elastic gas in a periodic box: momentum and energy conserved to round-off,
+// never an overlap.
+TEST(CollisionSequence, ElasticPeriodicGasConservesMomentumAndEnergy) {
+  Case c = test::preset_case("granular_gas_cooling", R"({
+      "collisions": {"particle_particle": {"restitution": 1.0}, "collapse_remedy": {"kind": "none"}},
+      "initial_particles": {"random_beds": [{"count": 2000,
+          "region": {"x_min_m": 0, "x_max_m": 0.1, "y_min_m": 0, "y_max_m": 0.1},
+          "velocity_m_s": [0.3, -0.2], "velocity_disturbance_m_s": 1.0}]}})");
+  ParticleScene scene(c);
+  const Vec2 p0 = momentum(scene.particles());
+  const double e0 = kinetic_energy(scene.particles());
+  for (int k = 0; k < 40; ++k) {
+    scene.step();
+    ASSERT_EQ(count_overlaps(scene), 0U) << "step " << k;
+  }
+  const Vec2 p1 = momentum(scene.particles());
+  EXPECT_GT(scene.tally().pair_collisions, 10000);
+  const double scale = 2000 * scene.particles().mass_of(0) * 1.0;
+  EXPECT_NEAR(p1.x, p0.x, 1e-12 * scale);
+  EXPECT_NEAR(p1.y, p0.y, 1e-12 * scale);
+  EXPECT_NEAR(kinetic_energy(scene.particles()), e0, 1e-11 * e0);
+  for (const Vec2 p : scene.particles().position) {
+    ASSERT_GE(p.x, 0.0);
+    ASSERT_LT(p.x, 0.1);
+    ASSERT_GE(p.y, 0.0);
+    ASSERT_LT(p.y, 0.1);
+  }
+}
+
+// The cell search must find exactly the collisions an all-pairs search finds.
+TEST(CollisionSequence, CellSearchAgreesWithAllPairs) {
+  const std::string patch = R"({"collisions": {"particle_particle": {"restitution": 0.9,
+      "friction": 0.3}, "search_cell_diameters": %s},
+      "initial_particles": {"random_beds": [{"count": 300,
+          "region": {"x_min_m": 0, "x_max_m": 0.1, "y_min_m": 0, "y_max_m": 0.1},
+          "velocity_disturbance_m_s": 1.0}]}})";
+  const auto with_cells = [&patch](const char* cells) {
+    std::string text = patch;
+    text.replace(text.find("%s"), 2, cells);
+    return test::preset_case("granular_gas_cooling", text);
+  };
+  ParticleScene cells(with_cells("1"));
+  ParticleScene all_pairs(with_cells("1e9"));
+  // Hard-sphere dynamics amplify round-off at every collision (the searches sync particles at
+  // different events), so the comparison is over the first 10 steps, within 1e-10.
+  for (int k = 0; k < 10; ++k) {
+    cells.step();
+    all_pairs.step();
+  }
+  EXPECT_GT(cells.tally().pair_collisions, 100);
+  EXPECT_EQ(cells.tally().pair_collisions, all_pairs.tally().pair_collisions);
+  const ParticleStore& a = cells.particles();
+  const ParticleStore& b = all_pairs.particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_NEAR(a.position[i].x, b.position[i].x, 1e-10) << i;
+    ASSERT_NEAR(a.velocity[i].y, b.velocity[i].y, 1e-10) << i;
+  }
+}
+
+TEST(CollisionSequence, OutletRemovesAndCountsBySpeciesAndOrigin) {
+  Case c = box_case(R"([
+      {"position_m": [0.05, 0.09], "velocity_m_s": [0, 2], "species": "bead"},
+      {"position_m": [0.02, 0.05], "velocity_m_s": [0, -1], "species": "bead"}])",
+                    R"(, "boundaries": {"top": {"kind": "outlet"}}, "feed": {"particles_per_s": 1000,
+                        "velocity_m_s": [0, 5]}, "collisions": {"enabled": false})");
+  ParticleScene scene(c);
+  for (int k = 0; k < 100; ++k) scene.step();
+  // The initial particle at y = 0.09 leaves after 5 ms; the other falls, bounces and stays.
+  EXPECT_EQ(scene.tally().left[0][0], 1);
+  // Fed ones rise 0.1 m at 5 m/s in 20 ms: about 100 fed over 0.1 s, about 80 of them left.
+  EXPECT_EQ(scene.tally().fed[0], 100);
+  EXPECT_NEAR(static_cast<double>(scene.tally().left[0][1]), 80.0, 2.0);
+  EXPECT_EQ(static_cast<std::int64_t>(scene.particles().size()),
+            2 + scene.tally().fed[0] - scene.tally().left[0][0] - scene.tally().left[0][1]);
+}
+
+TEST(CollisionSequence, RunawayGuardNamesTheParticleAndTheTime) {
+  // A plastic (e = 0) column on the floor without a remedy collapses inelastically.
+  Case c = test::preset_case("bouncing_column", R"({
+      "collisions": {"particle_particle": {"restitution": 0.0}, "particle_wall": {"restitution": 0.0},
+                     "collapse_remedy": {"kind": "none"}, "max_collisions_per_particle_per_step": 1000}})");
+  ParticleScene scene(c);
+  try {
+    for (int k = 0; k < 20000; ++k) scene.step();
+    FAIL() << "the collapse was not caught";
+  } catch (const SimulationError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("runaway collision sequence at t = "), std::string::npos) << message;
+    EXPECT_NE(message.find("particle "), std::string::npos) << message;
+    EXPECT_NE(message.find("collapse_remedy"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace riser

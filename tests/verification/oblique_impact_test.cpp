@@ -1,0 +1,85 @@
+// Verification: oblique impact of a sphere on a wall against the closed-form hard-sphere rebound
+// of Wang and Mason (1992) (paper section 2.1), across the sticking/sliding transition, run
+// through the whole particle scene (preset verify/oblique_wall_impact).
+//
+// For a sphere without spin hitting the floor with velocity (v_t, -v_n):
+//   normal:   v_n' = e v_n
+//   sticking: tan(theta) = v_t / v_n <= 7 mu (1 + e) / (2 (1 + beta0)), and then
+//             v_t' = (5 - 2 beta0) / 7 v_t,  R w' = -5 (1 + beta0) / 7 v_t
+//   sliding:  v_t' = v_t - mu (1 + e) v_n,  R w' = -5/2 mu (1 + e) v_n
+// (w counter-clockwise positive: a sphere sliding to +x on the floor is spun clockwise.)
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "sim/case/case_validation.hpp"
+#include "tests/support/scene.hpp"
+
+namespace riser {
+namespace {
+
+constexpr double kE = 0.9;
+constexpr double kMu = 0.3;
+constexpr double kBeta0 = 0.33;
+
+struct Rebound {
+  double tangential;
+  double normal;
+  double surface_spin;  // R w
+};
+
+Rebound closed_form(double v_t, double v_n) {
+  const double critical = 7.0 * kMu * (1.0 + kE) / (2.0 * (1.0 + kBeta0));
+  if (v_t / v_n <= critical) {
+    return {(5.0 - 2.0 * kBeta0) / 7.0 * v_t, kE * v_n, -5.0 * (1.0 + kBeta0) / 7.0 * v_t};
+  }
+  return {v_t - kMu * (1.0 + kE) * v_n, kE * v_n, -2.5 * kMu * (1.0 + kE) * v_n};
+}
+
+Rebound simulate(double angle_degrees) {
+  const double speed = 1.0;
+  const double angle = angle_degrees * std::numbers::pi / 180.0;
+  const double v_t = speed * std::sin(angle);
+  const double v_n = speed * std::cos(angle);
+  const std::string patch = R"({"initial_particles": {"particles": [{"position_m": [0.01, 0.0015],
+      "velocity_m_s": [)" + spec::format_number(v_t) + ", " + spec::format_number(-v_n) +
+                            R"(], "species": "sand"}]}})";
+  ParticleScene scene(test::preset_case("oblique_wall_impact", patch));
+  while (scene.tally().wall_collisions == 0) scene.step();
+  const ParticleStore& s = scene.particles();
+  return {s.velocity[0].x, s.velocity[0].y, s.radius[0] * s.spin[0]};
+}
+
+TEST(ObliqueImpact, MatchesTheClosedFormAcrossTheStickingSlidingTransition) {
+  // The transition of this e, mu, beta0 is at atan(7 0.3 1.9 / 2.66) = 56.3 degrees.
+  for (double angle = 5.0; angle < 89.0; angle += 5.0) {
+    SCOPED_TRACE(angle);
+    const double theta = angle * std::numbers::pi / 180.0;
+    const Rebound expected = closed_form(std::sin(theta), std::cos(theta));
+    const Rebound got = simulate(angle);
+    EXPECT_NEAR(got.tangential, expected.tangential, 1e-12);
+    EXPECT_NEAR(got.normal, expected.normal, 1e-12);
+    EXPECT_NEAR(got.surface_spin, expected.surface_spin, 1e-12);
+  }
+}
+
+TEST(ObliqueImpact, ReboundAngleFollowsTheTwoBranches) {
+  // Walton's rebound plot in contact-velocity terms: the slip v_t + R w after impact is
+  // -beta0 v_t (sticking) or v_t - 7/2 mu (1 + e) v_n (sliding), whichever is larger.
+  for (double angle = 5.0; angle < 89.0; angle += 5.0) {
+    const double theta = angle * std::numbers::pi / 180.0;
+    const double v_t = std::sin(theta);
+    const double v_n = std::cos(theta);
+    const Rebound got = simulate(angle);
+    const double slip_after = got.tangential + got.surface_spin;
+    const double sliding_slip = v_t - 3.5 * kMu * (1.0 + kE) * v_n;
+    const double expected = std::max(-kBeta0 * v_t, sliding_slip);
+    EXPECT_NEAR(slip_after, expected, 1e-12) << angle;
+  }
+}
+
+}  // namespace
+}  // namespace riser
