@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(riser_bench_case bench_case.cpp)
 target_link_libraries(riser_bench_case PRIVATE riser_sim benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(riser_bench_collisions bench_collisions.cpp)
+target_link_libraries(riser_bench_collisions PRIVATE riser_sim benchmark::benchmark
+                                                     benchmark::benchmark_main)

@@ -16,13 +16,18 @@ ParticleScene::ParticleScene(const Case& c)
 ParticleStepReport ParticleScene::step() {
   ParticleStepReport report;
   {
+    // Fed particles enter first, so that they feel the forces of their first step too.
+    const StageTimer timer(report.collisions_s);
+    if (store_.size() >= kSortFrom && steps_ % kSortInterval == 0) sequence_.sort_by_cell(store_);
+    sequence_.begin_step(store_);
+    report.feed = feed_.insert(sequence_, store_, time_, dt_, model_.collisions);
+  }
+  {
     const StageTimer timer(report.forces_s);
     apply_gravity(store_, model_.gravity_m_s2, dt_);
   }
   {
     const StageTimer timer(report.collisions_s);
-    sequence_.begin_step(store_);
-    report.feed = feed_.insert(sequence_, store_, time_, dt_, model_.collisions);
     report.sequence = sequence_.run(store_, time_, dt_);
   }
   for (std::size_t s = 0; s < tally_.fed.size(); ++s) {

@@ -21,6 +21,21 @@ inline constexpr int kCaseSchemaVersion = 1;
 enum class Side { left, right, bottom, top };
 inline constexpr std::array<Side, 4> kAllSides = {Side::left, Side::right, Side::bottom, Side::top};
 
+// Unit normal of a side, pointing into the domain.
+constexpr Vec2 inward_normal(Side side) {
+  switch (side) {
+    case Side::left:
+      return {1.0, 0.0};
+    case Side::right:
+      return {-1.0, 0.0};
+    case Side::bottom:
+      return {0.0, 1.0};
+    case Side::top:
+      return {0.0, -1.0};
+  }
+  return {};
+}
+
 enum class BoundaryKind { wall, velocity_inlet, outlet, periodic };
 // What a side does to a particle that reaches it.
 enum class ParticleExit { reflect, remove };

@@ -327,7 +327,9 @@ void describe_collisions(FieldVisitor& v, Collisions& collisions) {
                                        "naming it and the time"},
             Need::optional);
   v.number("search_cell_diameters", collisions.search_cell_diameters,
-           NumberRule{.min = 1.0, .max = 1e9, .unit = "1",
+           NumberRule{.min = 1.0,
+                      .max = 1e9,
+                      .unit = "1",
                       .description = "width of the cells of the collision search, in largest "
                                      "particle diameters: smaller cells mean fewer candidate "
                                      "pairs and more cell crossings; a huge value makes one cell "

@@ -35,21 +35,6 @@ constexpr Side opposite(Side side) {
   return side;
 }
 
-// Unit normal of a side, pointing into the domain.
-constexpr Vec2 inward_normal(Side side) {
-  switch (side) {
-    case Side::left:
-      return {1.0, 0.0};
-    case Side::right:
-      return {-1.0, 0.0};
-    case Side::bottom:
-      return {0.0, 1.0};
-    case Side::top:
-      return {0.0, -1.0};
-  }
-  return {};
-}
-
 double disk_area(double diameter) {
   return std::numbers::pi * 0.25 * diameter * diameter;
 }

@@ -22,7 +22,8 @@ class Rng {
   // Independent streams of one seed: the stream number is mixed into the seeding.
   Rng(std::uint64_t seed, std::uint64_t stream) {
     std::uint64_t mix = seed ^ (0x632be59bd9b4e019ULL * (stream + 1));
-    for (std::uint64_t& word : state_) word = splitmix64(mix);
+    for (std::uint64_t& word : state_)
+      word = splitmix64(mix);
   }
 
   std::uint64_t next() {

@@ -15,9 +15,9 @@ enum class EventKind : std::uint8_t { none, pair, wall, exit, cell_crossing };
 struct Event {
   double time = std::numeric_limits<double>::infinity();
   EventKind kind = EventKind::none;
-  std::uint8_t detail = 0;         // the side of a wall or exit event
-  std::uint32_t partner = 0;       // the other particle of a pair event
-  std::uint32_t partner_count = 0; // its event count when predicted; stale if it has changed
+  std::uint8_t detail = 0;          // the side of a wall or exit event
+  std::uint32_t partner = 0;        // the other particle of a pair event
+  std::uint32_t partner_count = 0;  // its event count when predicted; stale if it has changed
 };
 
 class EventQueue {
@@ -40,9 +40,9 @@ class EventQueue {
   void sift_down(std::size_t slot);
   void swap_slots(std::size_t a, std::size_t b);
 
-  std::vector<Event> events_;       // by particle
-  std::vector<std::size_t> heap_;   // particles, heap-ordered
-  std::vector<std::size_t> slot_;   // by particle: its index in heap_
+  std::vector<Event> events_;      // by particle
+  std::vector<std::size_t> heap_;  // particles, heap-ordered
+  std::vector<std::size_t> slot_;  // by particle: its index in heap_
 };
 
 }  // namespace riser

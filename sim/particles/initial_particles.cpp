@@ -35,8 +35,7 @@ class Placement {
     std::array<std::uint32_t, 9> cells{};
     const std::size_t count = grid_.neighbour_cells(grid_.cell_at(position), cells);
     for (std::size_t c = 0; c < count; ++c) {
-      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone;
-           j = grid_.next(j)) {
+      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
         Vec2 r = position - store.position[j];
         if (periodic_x_) r.x -= width_ * std::round(r.x / width_);
         if (periodic_y_) r.y -= height_ * std::round(r.y / height_);
@@ -106,7 +105,8 @@ void place_bed(const Case& c, std::size_t index, Placement& placement, ParticleS
 
 void place_initial_particles(const Case& c, ParticleStore& store) {
   double largest = 0.0;
-  for (const Species& s : c.species) largest = std::max(largest, s.diameter_m);
+  for (const Species& s : c.species)
+    largest = std::max(largest, s.diameter_m);
   if (largest == 0.0) return;
   Placement placement(c, largest);
   for (const ExplicitParticle& p : c.initial_particles.particles) {

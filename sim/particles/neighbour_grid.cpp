@@ -7,9 +7,11 @@ namespace riser {
 namespace {
 
 std::uint32_t cells_along(double extent, double min_cell_size) {
-  const double count = std::floor(extent / min_cell_size);
-  // Beyond 2^20 cells per axis the cost is in the empty cells, not in the search.
-  return static_cast<std::uint32_t>(std::clamp(count, 1.0, 1048576.0));
+  // A margin of 1e-9 keeps rounding from making a cell narrower than the minimum, which would
+  // let touching disks sit two cells apart. At most 46340 cells per axis keeps nx * ny (the
+  // cell index) within 31 bits.
+  const double count = std::floor(extent / (min_cell_size * (1.0 + 1e-9)));
+  return static_cast<std::uint32_t>(std::clamp(count, 1.0, 46340.0));
 }
 
 }  // namespace
@@ -115,10 +117,12 @@ CellExit NeighbourGrid::exit(std::uint32_t cell, Vec2 position, Vec2 velocity) c
     }
     best = {time, make_cell(next_index), wrap};
   };
-  along(position.x, velocity.x, cx, nx_, cell_w_, geometry_.periodic_x, geometry_.width_m,
-        [&](std::uint32_t x) { return cy * nx_ + x; }, Vec2{1.0, 0.0});
-  along(position.y, velocity.y, cy, ny_, cell_h_, geometry_.periodic_y, geometry_.height_m,
-        [&](std::uint32_t y) { return y * nx_ + cx; }, Vec2{0.0, 1.0});
+  along(
+      position.x, velocity.x, cx, nx_, cell_w_, geometry_.periodic_x, geometry_.width_m,
+      [&](std::uint32_t x) { return cy * nx_ + x; }, Vec2{1.0, 0.0});
+  along(
+      position.y, velocity.y, cy, ny_, cell_h_, geometry_.periodic_y, geometry_.height_m,
+      [&](std::uint32_t y) { return y * nx_ + cx; }, Vec2{0.0, 1.0});
   return best;
 }
 

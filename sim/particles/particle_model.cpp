@@ -7,7 +7,8 @@ namespace {
 
 SideBehaviour behaviour(const Boundary& boundary, Side side) {
   switch (boundary.kind) {
-    case BoundaryKind::periodic: return {SideAction::periodic, {}};
+    case BoundaryKind::periodic:
+      return {SideAction::periodic, {}};
     case BoundaryKind::outlet:
       return {boundary.outlet_particles == ParticleExit::remove ? SideAction::remove
                                                                 : SideAction::reflect,
@@ -45,7 +46,8 @@ ParticleModel::ParticleModel(const Case& c)
 
 double ParticleModel::largest_diameter() const {
   double largest = 0.0;
-  for (const Species& s : species) largest = std::max(largest, s.diameter_m);
+  for (const Species& s : species)
+    largest = std::max(largest, s.diameter_m);
   return largest;
 }
 

@@ -22,6 +22,38 @@ std::size_t ParticleStore::add(const NewParticle& particle) {
   return size() - 1;
 }
 
+namespace {
+
+template <typename T>
+void permute(std::vector<T>& column, const std::vector<std::size_t>& order,
+             std::vector<T>& scratch) {
+  scratch.resize(column.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    scratch[k] = column[order[k]];
+  column.swap(scratch);
+}
+
+}  // namespace
+
+void ParticleStore::reorder(const std::vector<std::size_t>& order) {
+  std::vector<Vec2> vectors;
+  std::vector<double> doubles;
+  permute(position, order, vectors);
+  permute(velocity, order, vectors);
+  for (auto* column : {&spin, &radius, &inverse_mass, &local_time, &last_collision_time}) {
+    permute(*column, order, doubles);
+  }
+  std::vector<std::uint8_t> bytes;
+  permute(species, order, bytes);
+  permute(removed, order, bytes);
+  std::vector<std::uint64_t> ids;
+  permute(id, order, ids);
+  std::vector<ParticleOrigin> origins;
+  permute(origin, order, origins);
+  std::vector<std::uint32_t> counts;
+  permute(event_count, order, counts);
+}
+
 void ParticleStore::compact() {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < size(); ++i) {

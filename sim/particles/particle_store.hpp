@@ -34,6 +34,9 @@ class ParticleStore {
   // Removes the particles whose `removed` flag is set, keeping the order of the others.
   void compact();
 
+  // Puts particle order[k] at index k (order is a permutation of the indices).
+  void reorder(const std::vector<std::size_t>& order);
+
   double mass_of(std::size_t i) const { return 1.0 / inverse_mass[i]; }
 
   std::vector<Vec2> position;
@@ -46,9 +49,9 @@ class ParticleStore {
   std::vector<ParticleOrigin> origin;
   std::vector<std::uint8_t> removed;
   // Event bookkeeping of the collision sequence.
-  std::vector<double> local_time;            // s since the start of the current step
-  std::vector<double> last_collision_time;   // s since the start of the run; -inf if none
-  std::vector<std::uint32_t> event_count;    // changes whenever the particle's motion changes
+  std::vector<double> local_time;           // s since the start of the current step
+  std::vector<double> last_collision_time;  // s since the start of the run; -inf if none
+  std::vector<std::uint32_t> event_count;   // changes whenever the particle's motion changes
 
   std::uint64_t next_id = 0;
 };

@@ -8,20 +8,6 @@
 #include "sim/models/feed/feed_rate.hpp"
 
 namespace riser {
-namespace {
-
-constexpr Vec2 inward_normal(Side side) {
-  switch (side) {
-    case Side::left: return {1.0, 0.0};
-    case Side::right: return {-1.0, 0.0};
-    case Side::bottom: return {0.0, 1.0};
-    case Side::top: return {0.0, -1.0};
-  }
-  return {};
-}
-
-}  // namespace
-
 SolidsFeed::SolidsFeed(const Case& c)
     : feed_(c.feed),
       species_(c.species),
@@ -44,10 +30,9 @@ SolidsFeed::SolidsFeed(const Case& c)
     cumulative_fractions_.push_back(running);
     mean_mass += fraction * sphere_mass(s.diameter_m, s.density_kg_m3);
   }
-  rate_ = feed_->particles_per_s
-              ? *feed_->particles_per_s
-              : feed_particles_per_s(feed_->mass_rate_kg_s_per_m.value_or(0.0), to_ - from_,
-                                     mean_mass);
+  rate_ = feed_->particles_per_s ? *feed_->particles_per_s
+                                 : feed_particles_per_s(feed_->mass_rate_kg_s_per_m.value_or(0.0),
+                                                        to_ - from_, mean_mass);
 }
 
 FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store, double run_time,
@@ -91,8 +76,12 @@ FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store,
     }
     if (!placed) {
       switch (feed_->when_blocked) {
-        case FeedBlocked::defer: ++backlog_; break;
-        case FeedBlocked::drop: ++report.dropped; break;
+        case FeedBlocked::defer:
+          ++backlog_;
+          break;
+        case FeedBlocked::drop:
+          ++report.dropped;
+          break;
         case FeedBlocked::fail: {
           std::ostringstream message;
           message << "solids feed blocked at t = " << run_time

@@ -20,7 +20,7 @@ inline constexpr int kFeedAttempts = 20;
 struct FeedReport {
   std::int64_t fed = 0;
   std::int64_t dropped = 0;
-  std::int64_t backlog = 0;       // particles due but waiting for room (when_blocked = defer)
+  std::int64_t backlog = 0;  // particles due but waiting for room (when_blocked = defer)
   std::vector<std::int64_t> fed_by_species;
 };
 

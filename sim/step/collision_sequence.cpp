@@ -12,16 +12,6 @@
 namespace riser {
 namespace {
 
-constexpr Vec2 inward_normal(Side side) {
-  switch (side) {
-    case Side::left: return {1.0, 0.0};
-    case Side::right: return {-1.0, 0.0};
-    case Side::bottom: return {0.0, 1.0};
-    case Side::top: return {0.0, -1.0};
-  }
-  return {};
-}
-
 // Cells of the search: at least the largest diameter (so that touching disks are neighbours),
 // or the whole domain when there is no collision search.
 double search_cell_size(const ParticleModel& model) {
@@ -37,6 +27,17 @@ CollisionSequence::CollisionSequence(const ParticleModel& model)
     : model_(model),
       grid_({model.width_m, model.height_m, model.periodic_x(), model.periodic_y()},
             search_cell_size(model)) {}
+
+void CollisionSequence::sort_by_cell(ParticleStore& store) {
+  std::vector<std::pair<std::uint32_t, std::size_t>> keyed(store.size());
+  for (std::size_t i = 0; i < store.size(); ++i)
+    keyed[i] = {grid_.cell_at(store.position[i]), i};
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> order(store.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+    order[k] = keyed[k].second;
+  store.reorder(order);
+}
 
 void CollisionSequence::begin_step(const ParticleStore& store) {
   grid_.clear(store.size());
@@ -84,6 +85,7 @@ void CollisionSequence::predict(ParticleStore& s, std::size_t i, double now) {
   sync(s, i, now);
   const Vec2 p = s.position[i];
   const Vec2 v = s.velocity[i];
+  const double speed = norm(v);
   Event best;
   const auto consider = [&best, now](std::optional<double> delay, const Event& candidate) {
     if (delay && now + *delay < best.time) {
@@ -108,11 +110,11 @@ void CollisionSequence::predict(ParticleStore& s, std::size_t i, double now) {
     std::array<std::uint32_t, 9> cells{};
     const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
     for (std::size_t c = 0; c < count; ++c) {
-      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone;
-           j = grid_.next(j)) {
+      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
         if (j == i) continue;
         const Vec2 r = minimum_image(p - position_at(s, j, now));
-        consider(pair_collision_time(r, v - s.velocity[j], s.radius[i] + s.radius[j]),
+        consider(pair_collision_time(r, v - s.velocity[j], s.radius[i] + s.radius[j],
+                                     speed + norm(s.velocity[j])),
                  Event{.kind = EventKind::pair, .partner = j, .partner_count = s.event_count[j]});
       }
     }
@@ -130,9 +132,9 @@ void CollisionSequence::count_collision(const ParticleStore& s, std::size_t i, d
       std::max(report_.most_collisions_of_one_particle, count);
   if (count <= model_.max_collisions_per_particle) return;
   std::ostringstream message;
-  message << "runaway collision sequence at t = " << run_time + now << " s: particle "
-          << s.id[i] << " (species " << model_.species[s.species[i]].name << ", at ("
-          << s.position[i].x << ", " << s.position[i].y << ") m) took part in more than "
+  message << "runaway collision sequence at t = " << run_time + now << " s: particle " << s.id[i]
+          << " (species " << model_.species[s.species[i]].name << ", at (" << s.position[i].x
+          << ", " << s.position[i].y << ") m) took part in more than "
           << model_.max_collisions_per_particle
           << " collisions within one time step; use a collapse remedy "
              "(collisions.collapse_remedy) or raise "
@@ -149,8 +151,7 @@ void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_
   ContactCoefficients k = model_.contacts.pair(s.species[i], s.species[j]);
   const double t = run_time + now;
   const double approach = -dot(s.velocity[i] - s.velocity[j], normal);
-  k.restitution = effective_restitution(model_.remedy, k.restitution,
-                                        t - s.last_collision_time[i],
+  k.restitution = effective_restitution(model_.remedy, k.restitution, t - s.last_collision_time[i],
                                         t - s.last_collision_time[j], approach);
   const CollisionBody a{s.velocity[i], s.spin[i], s.radius[i], s.inverse_mass[i]};
   const CollisionBody b{s.velocity[j], s.spin[j], s.radius[j], s.inverse_mass[j]};
@@ -221,10 +222,22 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
   for (std::size_t i = 0; i < n; ++i) {
     if (s.removed[i] == 0) predict(s, i, 0.0);
   }
+  // All events of the step (collisions, stale events, cell crossings) are bounded too, by the
+  // guard times the particle count, so that no step can run for hours.
+  const auto event_budget = static_cast<std::int64_t>(n) * model_.max_collisions_per_particle;
+  std::int64_t events = 0;
   while (n > 0) {
     const std::size_t i = queue_.top();
     const Event event = queue_.event(i);
     if (!(event.time <= dt)) break;
+    if (++events > event_budget) {
+      std::ostringstream message;
+      message << "runaway collision sequence at t = " << run_time + event.time << " s: more than "
+              << event_budget << " events in one time step (particle " << s.id[i]
+              << " is next); use a collapse remedy (collisions.collapse_remedy) or raise "
+                 "collisions.max_collisions_per_particle_per_step";
+      throw SimulationError(message.str());
+    }
     switch (event.kind) {
       case EventKind::pair:
         if (s.removed[event.partner] != 0 || s.event_count[event.partner] != event.partner_count) {
@@ -241,8 +254,12 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
         sync(s, i, event.time);
         leave(s, i);
         break;
-      case EventKind::cell_crossing: cross_cell(s, i, event.time); break;
-      case EventKind::none: queue_.set(i, Event{}); break;
+      case EventKind::cell_crossing:
+        cross_cell(s, i, event.time);
+        break;
+      case EventKind::none:
+        queue_.set(i, Event{});
+        break;
     }
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -32,6 +32,9 @@ class CollisionSequence {
  public:
   explicit CollisionSequence(const ParticleModel& model);
 
+  // Orders the particles by search cell, so that neighbours sit near each other in memory.
+  void sort_by_cell(ParticleStore& store);
+
   // Bins the particles for the step; new particles may then be placed with is_free and insert.
   void begin_step(const ParticleStore& store);
   bool is_free(const ParticleStore& store, Vec2 position, double radius) const;

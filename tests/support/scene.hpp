@@ -21,20 +21,34 @@ inline Case preset_case(std::string_view name, std::string_view patch = "{}") {
   EXPECT_NE(preset, nullptr) << name;
   const CaseParseResult result = parse_case(merge_patch(preset->json, patch));
   std::string errors;
-  for (const CaseError& error : result.errors) errors += "\n  " + error.to_string();
+  for (const CaseError& error : result.errors)
+    errors += "\n  " + error.to_string();
   EXPECT_TRUE(result.ok()) << name << errors;
   return result.value.value_or(Case{});
 }
 
-// Overlaps deeper than `relative_depth` of the contact distance: hard spheres never overlap,
-// but touching pairs sit at the contact distance to within round-off.
+// Overlaps deeper than `relative_depth` of the contact distance, between particles or with a
+// reflecting side: hard spheres never overlap, but touching pairs sit at the contact distance
+// to within round-off.
 inline std::size_t count_overlaps(const ParticleScene& scene, double relative_depth = 1e-9) {
   const ParticleStore& s = scene.particles();
   const ParticleModel& m = scene.model();
   std::size_t deep = 0;
-  for (const Overlap& overlap :
-       find_overlaps(s.position, s.radius, {m.width_m, m.height_m, m.periodic_x(),
-                                            m.periodic_y()})) {
+  const auto reflects = [&m](Side side) {
+    return m.sides[static_cast<std::size_t>(side)].action == SideAction::reflect;
+  };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double reach = s.radius[i] * (1.0 - relative_depth);
+    const Vec2 p = s.position[i];
+    if ((reflects(Side::left) && p.x < reach) ||
+        (reflects(Side::right) && m.width_m - p.x < reach) ||
+        (reflects(Side::bottom) && p.y < reach) ||
+        (reflects(Side::top) && m.height_m - p.y < reach)) {
+      ++deep;
+    }
+  }
+  for (const Overlap& overlap : find_overlaps(
+           s.position, s.radius, {m.width_m, m.height_m, m.periodic_x(), m.periodic_y()})) {
     if (overlap.distance_m < overlap.contact_m * (1.0 - relative_depth)) ++deep;
   }
   return deep;
@@ -52,7 +66,8 @@ inline double kinetic_energy(const ParticleStore& s) {
 
 inline Vec2 momentum(const ParticleStore& s) {
   Vec2 total{};
-  for (std::size_t i = 0; i < s.size(); ++i) total += s.mass_of(i) * s.velocity[i];
+  for (std::size_t i = 0; i < s.size(); ++i)
+    total += s.mass_of(i) * s.velocity[i];
   return total;
 }
 

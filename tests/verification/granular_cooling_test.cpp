@@ -19,7 +19,8 @@ namespace {
 double granular_temperature(const ParticleStore& s) {
   const Vec2 mean = test::momentum(s) / (static_cast<double>(s.size()) * s.mass_of(0));
   double sum = 0.0;
-  for (const Vec2 v : s.velocity) sum += norm_squared(v - mean);
+  for (const Vec2 v : s.velocity)
+    sum += norm_squared(v - mean);
   return 0.5 * s.mass_of(0) * sum / static_cast<double>(s.size());
 }
 
@@ -31,10 +32,11 @@ TEST(GranularCooling, TemperatureFollowsHaffsLaw) {
   const double phi = n * std::numbers::pi * sigma * sigma / 4.0;
   const double g = (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
   const double e = 0.9;
-  const double a = (1.0 - e * e) * std::sqrt(std::numbers::pi) * n * sigma * g /
-                   std::sqrt(s.mass_of(0));
+  const double a =
+      (1.0 - e * e) * std::sqrt(std::numbers::pi) * n * sigma * g / std::sqrt(s.mass_of(0));
   // Start the comparison once the uniform initial velocities have relaxed (a few collisions).
-  while (scene.time() < 0.02 - 1e-12) scene.step();
+  while (scene.time() < 0.02 - 1e-12)
+    scene.step();
   const double t_start = scene.time();
   const double t0_temperature = granular_temperature(s);
   const double t0 = 2.0 / (a * std::sqrt(t0_temperature));

@@ -45,10 +45,12 @@ Rebound simulate(double angle_degrees) {
   const double v_t = speed * std::sin(angle);
   const double v_n = speed * std::cos(angle);
   const std::string patch = R"({"initial_particles": {"particles": [{"position_m": [0.01, 0.0015],
-      "velocity_m_s": [)" + spec::format_number(v_t) + ", " + spec::format_number(-v_n) +
-                            R"(], "species": "sand"}]}})";
+      "velocity_m_s": [)" + spec::format_number(v_t) +
+                            ", " + spec::format_number(-v_n) + R"(], "species": "sand"}]}})";
   ParticleScene scene(test::preset_case("oblique_wall_impact", patch));
-  while (scene.tally().wall_collisions == 0) scene.step();
+  for (int k = 0; k < 100 && scene.tally().wall_collisions == 0; ++k)
+    scene.step();
+  EXPECT_EQ(scene.tally().wall_collisions, 1);
   const ParticleStore& s = scene.particles();
   return {s.velocity[0].x, s.velocity[0].y, s.radius[0] * s.spin[0]};
 }
@@ -66,18 +68,20 @@ TEST(ObliqueImpact, MatchesTheClosedFormAcrossTheStickingSlidingTransition) {
   }
 }
 
-TEST(ObliqueImpact, ReboundAngleFollowsTheTwoBranches) {
-  // Walton's rebound plot in contact-velocity terms: the slip v_t + R w after impact is
-  // -beta0 v_t (sticking) or v_t - 7/2 mu (1 + e) v_n (sliding), whichever is larger.
+TEST(ObliqueImpact, ReboundAngleAgainstIncidentAngle) {
+  // tan(rebound) = v_t' / v_n': in the sticking range (5 - 2 beta0) / (7 e) tan(incident), then
+  // (tan(incident) - mu (1 + e)) / e, rising from the transition to near 90 degrees.
+  double previous = -1.0;
   for (double angle = 5.0; angle < 89.0; angle += 5.0) {
-    const double theta = angle * std::numbers::pi / 180.0;
-    const double v_t = std::sin(theta);
-    const double v_n = std::cos(theta);
+    const double incident = std::tan(angle * std::numbers::pi / 180.0);
+    const double critical = 7.0 * kMu * (1.0 + kE) / (2.0 * (1.0 + kBeta0));
+    const double expected = incident <= critical ? (5.0 - 2.0 * kBeta0) / (7.0 * kE) * incident
+                                                 : (incident - kMu * (1.0 + kE)) / kE;
     const Rebound got = simulate(angle);
-    const double slip_after = got.tangential + got.surface_spin;
-    const double sliding_slip = v_t - 3.5 * kMu * (1.0 + kE) * v_n;
-    const double expected = std::max(-kBeta0 * v_t, sliding_slip);
-    EXPECT_NEAR(slip_after, expected, 1e-12) << angle;
+    const double rebound = got.tangential / got.normal;
+    EXPECT_NEAR(rebound, expected, 1e-11) << angle;
+    EXPECT_GT(rebound, previous) << "the rebound angle grows with the incident angle";
+    previous = rebound;
   }
 }
 

@@ -33,11 +33,13 @@ CollisionOutcome collide(Vec2 normal, const CollisionBody& a, const CollisionBod
                          const ContactCoefficients& coefficients) {
   CollisionOutcome outcome{a.velocity, b.velocity, a.spin, b.spin, {}, false};
   const Vec2 v_c = contact_velocity(normal, a, b);
-  const double normal_speed = dot(v_c, normal);
+  // The spins add nothing along n; taking the normal speed from the centres keeps their
+  // rounding out of the decision the collision times made.
+  const double normal_speed = dot(a.velocity - b.velocity, normal);
   if (normal_speed >= 0.0) return outcome;
 
   const double b2 = a.inverse_mass + b.inverse_mass;  // B2 of eq 6
-  const double b1 = 3.5 * b2;                          // B1 of eq 6
+  const double b1 = 3.5 * b2;                         // B1 of eq 6
   const double normal_impulse = -(1.0 + coefficients.restitution) * normal_speed / b2;  // eq 7
   Vec2 impulse = normal_impulse * normal;
   double torque_arm = 0.0;  // n x J: only the tangential impulse has a moment about the centre
@@ -49,7 +51,7 @@ CollisionOutcome collide(Vec2 normal, const CollisionBody& a, const CollisionBod
     const double beta0 = coefficients.tangential_restitution;
     outcome.sticking = coefficients.friction * normal_impulse * b1 >= (1.0 + beta0) * slip_speed;
     const double tangential_impulse = outcome.sticking
-                                          ? -(1.0 + beta0) * slip_speed / b1         // eq 9
+                                          ? -(1.0 + beta0) * slip_speed / b1          // eq 9
                                           : -coefficients.friction * normal_impulse;  // eq 10
     impulse += tangential_impulse * tangent;
     torque_arm = tangential_impulse * cross(normal, tangent);

@@ -2,6 +2,7 @@
 
 // Times to contact for straight-line motion (free flight between the velocity updates of a step).
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -14,11 +15,20 @@ namespace riser {
 // Tildesley), with r^2 - s^2 where eq 11 prints (r - s)^2, in the cancellation-free form
 // t = (r^2 - s^2) / (-b + sqrt(b^2 - v^2 (r^2 - s^2))), b = r.v. Touching (or, by round-off,
 // slightly overlapping) disks that approach collide now.
-inline std::optional<double> pair_collision_time(Vec2 r, Vec2 v, double s) {
+// For touching disks, an approach within round-off is none: slower than 1e-14 of the relative
+// speed |v| or of `speed_scale`, the speeds of the disks themselves (|v_a| + |v_b|). After a
+// plastic collision a touching pair moves together to within the rounding of its velocities;
+// an impulse that small cannot change them, and the pair would collide now again and again.
+inline std::optional<double> pair_collision_time(Vec2 r, Vec2 v, double s,
+                                                 double speed_scale = 0.0) {
   const double b = dot(r, v);
   if (b >= 0.0) return std::nullopt;
   const double gap = norm_squared(r) - s * s;
-  if (gap <= 0.0) return 0.0;
+  if (gap <= 0.0) {
+    const double resolvable = std::max(norm_squared(v), speed_scale * speed_scale);
+    if (b * b <= 1e-28 * norm_squared(r) * resolvable) return std::nullopt;
+    return 0.0;
+  }
   const double discriminant = b * b - norm_squared(v) * gap;
   if (discriminant < 0.0) return std::nullopt;
   return gap / (-b + std::sqrt(discriminant));

@@ -27,7 +27,8 @@ inline double effective_restitution(const CollapseRemedy& remedy, double restitu
                  : restitution;
     case CollapseRemedyKind::restitution_threshold:
       return approach_speed < remedy.normal_velocity_m_s ? 1.0 : restitution;
-    case CollapseRemedyKind::none: return restitution;
+    case CollapseRemedyKind::none:
+      return restitution;
   }
   return restitution;
 }

@@ -231,8 +231,8 @@ TEST(MergePatch, ChangingTheKindReplacesTheObject) {
       merge_patch(R"({"remedy": {"kind": "tc_model", "contact_duration_s": 1e-5}, "n": 1})",
                   R"({"remedy": {"kind": "none"}})");
   EXPECT_EQ(patched, "{\n  \"remedy\": {\n    \"kind\": \"none\"\n  },\n  \"n\": 1\n}\n");
-  const std::string same_kind = merge_patch(R"({"r": {"kind": "a", "x": 1}})",
-                                            R"({"r": {"kind": "a", "y": 2}})");
+  const std::string same_kind =
+      merge_patch(R"({"r": {"kind": "a", "x": 1}})", R"({"r": {"kind": "a", "y": 2}})");
   EXPECT_NE(same_kind.find("\"x\": 1"), std::string::npos);
 }
 

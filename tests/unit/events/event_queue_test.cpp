@@ -28,16 +28,11 @@ class ReferenceQueue {
   std::vector<Event> events_;
 };
 
-template <typename Queue>
-class EventQueueTest : public testing::Test {};
-using Queues = testing::Types<EventQueue, ReferenceQueue>;
-TYPED_TEST_SUITE(EventQueueTest, Queues);
-
-// Drives a queue and the reference with the same random stream; the heap must agree at every
+// Drives the heap and the reference with the same random stream; they must agree at every
 // step on which event comes first and when.
-TYPED_TEST(EventQueueTest, AgreesWithTheReferenceOnRandomUpdates) {
+TEST(EventQueue, AgreesWithTheReferenceOnRandomUpdates) {
   for (const std::size_t n : {1U, 2U, 7U, 100U, 1000U}) {
-    TypeParam queue;
+    EventQueue queue;
     ReferenceQueue reference;
     queue.reset(n);
     reference.reset(n);
@@ -55,12 +50,13 @@ TYPED_TEST(EventQueueTest, AgreesWithTheReferenceOnRandomUpdates) {
   }
 }
 
-TYPED_TEST(EventQueueTest, PoppingInOrderGivesSortedTimes) {
-  TypeParam queue;
+TEST(EventQueue, PoppingInOrderGivesSortedTimes) {
+  EventQueue queue;
   const std::size_t n = 500;
   queue.reset(n);
   Rng rng(9, 0);
-  for (std::size_t i = 0; i < n; ++i) queue.set(i, Event{.time = rng.uniform()});
+  for (std::size_t i = 0; i < n; ++i)
+    queue.set(i, Event{.time = rng.uniform()});
   double previous = -1.0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = queue.top();

@@ -11,16 +11,18 @@ namespace {
 
 TEST(NeighbourGrid, CellsAreAtLeastTheMinimumSize) {
   const NeighbourGrid grid({0.07, 0.378, false, false}, 7e-4);
-  EXPECT_EQ(grid.nx(), 100U);
-  EXPECT_EQ(grid.ny(), 540U);
-  EXPECT_GE(grid.cell_width(), 7e-4 * (1 - 1e-12));
+  EXPECT_EQ(grid.nx(), 99U);  // 0.07 / 7e-4 is 100 but rounds to just under; 99 cells are safe
+  EXPECT_EQ(grid.ny(), 539U);
+  EXPECT_GE(grid.cell_width(), 7e-4);
+  EXPECT_GE(grid.cell_height(), 7e-4);
   EXPECT_EQ(NeighbourGrid({0.07, 0.378, false, false}, 1.0).nx(), 1U);
 }
 
 TEST(NeighbourGrid, MembersMoveBetweenCells) {
-  NeighbourGrid grid({1.0, 1.0, false, false}, 0.25);
+  NeighbourGrid grid({1.0, 1.0, false, false}, 0.249);
   grid.clear(3);
-  for (std::size_t i = 0; i < 3; ++i) grid.insert(i, 5);
+  for (std::size_t i = 0; i < 3; ++i)
+    grid.insert(i, 5);
   grid.move(1, 6);
   std::vector<std::uint32_t> in_five;
   for (std::uint32_t j = grid.first(5); j != NeighbourGrid::kNone; j = grid.next(j)) {
@@ -35,19 +37,19 @@ TEST(NeighbourGrid, MembersMoveBetweenCells) {
 
 TEST(NeighbourGrid, NeighbourBlockStopsAtWallsAndWrapsWhenPeriodic) {
   std::array<std::uint32_t, 9> cells{};
-  const NeighbourGrid walled({1.0, 1.0, false, false}, 0.25);  // 4 x 4
+  const NeighbourGrid walled({1.0, 1.0, false, false}, 0.249);  // 4 x 4
   EXPECT_EQ(walled.neighbour_cells(0, cells), 4U);
   EXPECT_EQ(walled.neighbour_cells(5, cells), 9U);
-  const NeighbourGrid periodic({1.0, 1.0, true, true}, 0.25);
+  const NeighbourGrid periodic({1.0, 1.0, true, true}, 0.249);
   EXPECT_EQ(periodic.neighbour_cells(0, cells), 9U);
   EXPECT_NE(std::find(cells.begin(), cells.end(), 15U), cells.end());  // the opposite corner
   // Two cells per periodic axis: the block holds each cell once.
-  const NeighbourGrid narrow({1.0, 1.0, true, true}, 0.5);
+  const NeighbourGrid narrow({1.0, 1.0, true, true}, 0.499);
   EXPECT_EQ(narrow.neighbour_cells(0, cells), 4U);
 }
 
 TEST(NeighbourGrid, ExitIsTheNearerFaceAheadAndWrapsAtPeriodicEdges) {
-  const NeighbourGrid grid({1.0, 1.0, true, false}, 0.25);
+  const NeighbourGrid grid({1.0, 1.0, true, false}, 0.249);
   // In cell (1, 1) at (0.3, 0.3) moving (1, 0.5): x face 0.5 at 0.2 s, y face 0.5 at 0.4 s.
   const CellExit ahead = grid.exit(grid.cell_at({0.3, 0.3}), {0.3, 0.3}, {1.0, 0.5});
   EXPECT_DOUBLE_EQ(ahead.time, 0.2);

@@ -25,7 +25,8 @@ Case feed_case(const std::string& feed_patch) {
 
 TEST(SolidsFeed, FeedsItsRateAndItsFractions) {
   ParticleScene scene(feed_case(R"({"particles_per_s": 5500})"));
-  for (int k = 0; k < 2000; ++k) scene.step();  // 0.1 s
+  for (int k = 0; k < 2000; ++k)
+    scene.step();  // 0.1 s
   const auto& fed = scene.tally().fed;
   EXPECT_EQ(fed[0] + fed[1], 550);  // exact: the carry keeps the fractional remainder
   // Half of each by number: binomial standard deviation sqrt(550 / 4) = 11.7; allow 4 of them.
@@ -34,8 +35,10 @@ TEST(SolidsFeed, FeedsItsRateAndItsFractions) {
 
 TEST(SolidsFeed, MassRateFeedsTheEquivalentCount) {
   // 0.0667 kg/(s m) over 0.07 m of the half-half mixture (mean mass 8.487e-7 kg): 5500 per s.
-  ParticleScene scene(feed_case(R"({"mass_rate_kg_s_per_m": 0.066682641567, "particles_per_s": null})"));
-  for (int k = 0; k < 2000; ++k) scene.step();
+  ParticleScene scene(
+      feed_case(R"({"mass_rate_kg_s_per_m": 0.066682641567, "particles_per_s": null})"));
+  for (int k = 0; k < 2000; ++k)
+    scene.step();
   EXPECT_NEAR(static_cast<double>(scene.tally().fed[0] + scene.tally().fed[1]), 550.0, 1.0);
 }
 
@@ -43,7 +46,8 @@ TEST(SolidsFeed, FedParticlesEnterThroughTheOpeningWithoutOverlap) {
   Case c = test::preset_case("inelastic", R"({"initial_particles": null,
       "feed": {"from_m": 0.02, "to_m": 0.05}})");
   ParticleScene scene(c);
-  for (int k = 0; k < 20; ++k) scene.step();
+  for (int k = 0; k < 20; ++k)
+    scene.step();
   const ParticleStore& s = scene.particles();
   ASSERT_GT(s.size(), 0U);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -61,26 +65,29 @@ TEST(SolidsFeed, BlockedParticlesWaitOrAreDroppedOrFail) {
   const std::string blocked = R"({"particles_per_s": 1200, "from_m": 0.03, "to_m": 0.032,
       "velocity_m_s": [0, 0.5], "velocity_disturbance_m_s": 0, "when_blocked": ")";
   {
-    ParticleScene scene(test::preset_case("inelastic", R"({"initial_particles": null, "feed": )" +
-                                                           blocked + R"(defer"}})"));
+    ParticleScene scene(test::preset_case(
+        "inelastic", R"({"initial_particles": null, "feed": )" + blocked + R"(defer"}})"));
     FeedReport last;
-    for (int k = 0; k < 4000; ++k) last = scene.step().feed;
+    for (int k = 0; k < 4000; ++k)
+      last = scene.step().feed;
     EXPECT_GT(last.backlog, 0);
     EXPECT_EQ(scene.tally().dropped, 0);
   }
   {
-    ParticleScene scene(test::preset_case("inelastic", R"({"initial_particles": null, "feed": )" +
-                                                           blocked + R"(drop"}})"));
-    for (int k = 0; k < 4000; ++k) scene.step();
+    ParticleScene scene(test::preset_case(
+        "inelastic", R"({"initial_particles": null, "feed": )" + blocked + R"(drop"}})"));
+    for (int k = 0; k < 4000; ++k)
+      scene.step();
     EXPECT_GT(scene.tally().dropped, 0);
     EXPECT_EQ(scene.tally().fed[0] + scene.tally().dropped, 240);
   }
   {
-    ParticleScene scene(test::preset_case("inelastic", R"({"initial_particles": null, "feed": )" +
-                                                           blocked + R"(fail"}})"));
+    ParticleScene scene(test::preset_case(
+        "inelastic", R"({"initial_particles": null, "feed": )" + blocked + R"(fail"}})"));
     EXPECT_THROW(
         {
-          for (int k = 0; k < 4000; ++k) scene.step();
+          for (int k = 0; k < 4000; ++k)
+            scene.step();
         },
         SimulationError);
   }

@@ -24,10 +24,12 @@ Case box_case(const std::string& particles, const std::string& extra = "") {
     "gravity_m_s2": [0, 0],
     "species": [{"name": "bead", "diameter_m": 1e-3, "density_kg_m3": 2500}],
     "time": {"dt_s": 1e-3, "end_s": 1}, "output": {"snapshot_interval_s": 0.01},
-    "initial_particles": {"particles": )" + particles + "}" + extra + "}";
+    "initial_particles": {"particles": )" +
+                           particles + "}" + extra + "}";
   const CaseParseResult result = parse_case(text);
   std::string errors;
-  for (const CaseError& error : result.errors) errors += "\n  " + error.to_string();
+  for (const CaseError& error : result.errors)
+    errors += "\n  " + error.to_string();
   EXPECT_TRUE(result.ok()) << errors;
   return result.value.value_or(Case{});
 }
@@ -41,7 +43,8 @@ TEST(CollisionSequence, HeadOnPairCollidesAtTheRightTimeAndPlace) {
       {"position_m": [0.055, 0.05], "velocity_m_s": [-1, 0], "species": "bead"}])",
                                R"(, "collisions": {"particle_particle": {"restitution": 0.5},
                                      "collapse_remedy": {"kind": "none"}})"));
-  for (int k = 0; k < 10; ++k) scene.step();
+  for (int k = 0; k < 10; ++k)
+    scene.step();
   const ParticleStore& s = scene.particles();
   EXPECT_NEAR(s.velocity[0].x, -0.5, 1e-12);
   EXPECT_NEAR(s.velocity[1].x, 0.5, 1e-12);
@@ -56,9 +59,11 @@ TEST(CollisionSequence, WithoutCollisionsParticlesPassThroughButWallsStillReflec
       {"position_m": [0.055, 0.05], "velocity_m_s": [-1, 0], "species": "bead"}])",
                                R"(, "collisions": {"enabled": false,
                                      "particle_wall": {"restitution": 1.0}})"));
-  for (int k = 0; k < 10; ++k) scene.step();
+  for (int k = 0; k < 10; ++k)
+    scene.step();
   EXPECT_NEAR(scene.particles().position[0].x, 0.055, 1e-12);  // passed straight through
-  for (int k = 0; k < 50; ++k) scene.step();                   // 60 ms: reaches a wall
+  for (int k = 0; k < 50; ++k)
+    scene.step();  // 60 ms: reaches a wall
   EXPECT_EQ(scene.tally().pair_collisions, 0);
   EXPECT_EQ(scene.tally().wall_collisions, 2);
   EXPECT_NEAR(scene.particles().velocity[0].x, -1.0, 1e-12);
@@ -120,18 +125,23 @@ TEST(CollisionSequence, CellSearchAgreesWithAllPairs) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_NEAR(a.position[i].x, b.position[i].x, 1e-10) << i;
+    ASSERT_NEAR(a.position[i].y, b.position[i].y, 1e-10) << i;
+    ASSERT_NEAR(a.velocity[i].x, b.velocity[i].x, 1e-10) << i;
     ASSERT_NEAR(a.velocity[i].y, b.velocity[i].y, 1e-10) << i;
+    ASSERT_NEAR(a.spin[i], b.spin[i], 1e-6) << i;  // rad/s; R w ~ 1e-10 m/s
   }
 }
 
 TEST(CollisionSequence, OutletRemovesAndCountsBySpeciesAndOrigin) {
-  Case c = box_case(R"([
+  Case c =
+      box_case(R"([
       {"position_m": [0.05, 0.09], "velocity_m_s": [0, 2], "species": "bead"},
       {"position_m": [0.02, 0.05], "velocity_m_s": [0, -1], "species": "bead"}])",
-                    R"(, "boundaries": {"top": {"kind": "outlet"}}, "feed": {"particles_per_s": 1000,
+               R"(, "boundaries": {"top": {"kind": "outlet"}}, "feed": {"particles_per_s": 1000,
                         "velocity_m_s": [0, 5]}, "collisions": {"enabled": false})");
   ParticleScene scene(c);
-  for (int k = 0; k < 100; ++k) scene.step();
+  for (int k = 0; k < 100; ++k)
+    scene.step();
   // The initial particle at y = 0.09 leaves after 5 ms; the other falls, bounces and stays.
   EXPECT_EQ(scene.tally().left[0][0], 1);
   // Fed ones rise 0.1 m at 5 m/s in 20 ms: about 100 fed over 0.1 s, about 80 of them left.
@@ -148,12 +158,15 @@ TEST(CollisionSequence, RunawayGuardNamesTheParticleAndTheTime) {
                      "collapse_remedy": {"kind": "none"}, "max_collisions_per_particle_per_step": 1000}})");
   ParticleScene scene(c);
   try {
-    for (int k = 0; k < 20000; ++k) scene.step();
+    for (int k = 0; k < 20000; ++k)
+      scene.step();
     FAIL() << "the collapse was not caught";
   } catch (const SimulationError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("runaway collision sequence at t = "), std::string::npos) << message;
-    EXPECT_NE(message.find("particle "), std::string::npos) << message;
+    // The bottom bead (id 0) is the one caught between the floor and the column.
+    EXPECT_NE(message.find("particle 0 (species bead, at (0.01, "), std::string::npos) << message;
+    EXPECT_GT(std::stod(message.substr(message.find("t = ") + 4)), 0.0) << message;
     EXPECT_NE(message.find("collapse_remedy"), std::string::npos) << message;
   }
 }

@@ -69,8 +69,8 @@ TEST(CollisionOperator, ConservesLinearAndPairAngularMomentum) {
       return c.a.inertia() * wa + c.a.mass * cross(c.position_a, va) + c.b.inertia() * wb +
              c.b.mass * cross(Vec2{}, vb);
     };
-    const double l_before = angular(c.body_a.velocity, c.body_a.spin, c.body_b.velocity,
-                                    c.body_b.spin);
+    const double l_before =
+        angular(c.body_a.velocity, c.body_a.spin, c.body_b.velocity, c.body_b.spin);
     const double l_after = angular(out.velocity_a, out.spin_a, out.velocity_b, out.spin_b);
     const double l_scale = std::fabs(c.a.inertia() * c.body_a.spin) +
                            std::fabs(c.b.inertia() * c.body_b.spin) +
@@ -118,8 +118,8 @@ TEST(CollisionOperator, StickingReversesTangentialContactVelocityTimesBeta0) {
       const double j_n = dot(out.impulse, c.normal);
       const Vec2 j_t = out.impulse - j_n * c.normal;
       ASSERT_NEAR(norm(j_t), c.coefficients.friction * j_n, 1e-12 * j_n);
-      ASSERT_GT(dot(slip_after, slip), -c.coefficients.tangential_restitution *
-                                           norm_squared(slip) * (1.0 + 1e-12));
+      ASSERT_GT(dot(slip_after, slip),
+                -c.coefficients.tangential_restitution * norm_squared(slip) * (1.0 + 1e-12));
     }
   }
   EXPECT_GT(sticking, kCollisions / 10);  // both branches are exercised
@@ -172,12 +172,16 @@ TEST(CollisionOperator, HeadOnEqualMassesExchangeVelocitiesTimesRestitution) {
 }
 
 TEST(CollisionOperator, WallIsAnInfiniteMassAtItsOwnVelocity) {
-  // A particle at rest hit by a wall moving at 1 m/s along it: friction drags it along.
+  // A particle falling at 1 m/s without spin onto a floor that slides at 1 m/s: friction
+  // (sliding, since mu (1 + e) v_n 7/2 = 0.7 < 1 m/s of slip) drags it along at
+  // mu (1 + e) v_n = 0.2 m/s and spins it, R w = 5/2 of that, counter-clockwise.
   const CollisionBody particle{{0.0, -1.0}, 0.0, 1e-3, 1.0 / 1e-6};
   const CollisionBody wall{{1.0, 0.0}, 0.0, 0.0, 0.0};
   const CollisionOutcome out = collide({0.0, 1.0}, particle, wall, {1.0, 0.1, 0.0});
+  EXPECT_FALSE(out.sticking);
   EXPECT_DOUBLE_EQ(out.velocity_a.y, 1.0);
-  EXPECT_GT(out.velocity_a.x, 0.0);
+  EXPECT_NEAR(out.velocity_a.x, 0.2, 1e-15);
+  EXPECT_NEAR(particle.radius * out.spin_a, 0.5, 1e-15);
   EXPECT_EQ(out.velocity_b, wall.velocity);
 }
 

@@ -38,6 +38,17 @@ TEST(PairCollisionTime, TouchingAndApproachingCollidesNow) {
   EXPECT_FALSE(pair_collision_time({0.2 - 1e-17, 0.0}, {1.0, 0.0}, 0.2).has_value());
 }
 
+TEST(PairCollisionTime, AnApproachBelowRoundOffIsNone) {
+  // Touching, sliding past at 1 m/s with a normal approach of 1e-16 m/s (after e = 0).
+  EXPECT_FALSE(pair_collision_time({0.2, 0.0}, {-1e-16, 1.0}, 0.2).has_value());
+  // Apart, however slow the approach, they meet.
+  EXPECT_TRUE(pair_collision_time({0.3, 0.0}, {-1e-16, 1e-17}, 0.2).has_value());
+  EXPECT_EQ(pair_collision_time({0.2, 0.0}, {-1e-9, 1.0}, 0.2), 0.0);
+  // Moving together at 0.03 m/s, closing at 6e-19 m/s: below the rounding of their velocities.
+  EXPECT_FALSE(pair_collision_time({0.2, 0.0}, {-6e-19, 0.0}, 0.2, 0.06).has_value());
+  EXPECT_EQ(pair_collision_time({0.2, 0.0}, {-6e-19, 0.0}, 0.2), 0.0);
+}
+
 TEST(PairCollisionTime, TinyGapsKeepTheirRelativeAccuracy) {
   // A gap of 1e-12 m at a contact distance of 1e-3 m. The input r = s + gap is itself rounded
   // to 2e-19 m (2e-7 of the gap), so that is the accuracy to ask for. Exact: gap / speed.
@@ -56,7 +67,8 @@ TEST(PairCollisionTime, FarApproachesAgreeWithTheRootInExtendedPrecision) {
     const Vec2 v{-1000.0, 0.0};
     const double s = 2e-4;
     const long double b = static_cast<long double>(dot(r, v));
-    const long double c = static_cast<long double>(norm_squared(r)) - static_cast<long double>(s) * s;
+    const long double c =
+        static_cast<long double>(norm_squared(r)) - static_cast<long double>(s) * s;
     const long double v2 = static_cast<long double>(norm_squared(v));
     const long double exact = (-b - std::sqrt(b * b - v2 * c)) / v2;
     const auto t = pair_collision_time(r, v, s);

@@ -1,0 +1,93 @@
+// Cost of the particle half of a time step (stage 1 forces + stage 2 collision sequence) for a
+// granular gas at an area fraction of 0.1, like the lower part of the paper's riser (its initial
+// bed covers 0.14 of the bottom 3 cm): sand of 0.7 mm, e = 0.9, mu = 0.3, velocities of up to
+// 1 m/s, the paper's step of 5e-5 s, in a periodic square sized for N particles.
+//
+// Every N runs the same 20 steps after 5 of start-up, so that all see the same state of the
+// cooling gas. Counters: particle-steps per second, collisions per second. BM_ParticleStep/N over N
+// = 1e3 to 1e6 gives the cost exponent (bench/fit_exponent.py); BM_ParticleStepAllPairs/7000
+// against BM_ParticleStep/7000 gives the speed-up of the cell search over an all-pairs search.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "sim/case/case_json.hpp"
+#include "sim/particle_scene.hpp"
+
+namespace {
+
+constexpr double kAreaFraction = 0.1;
+constexpr double kDiameter = 7e-4;
+
+riser::Case gas_case(std::int64_t count, double search_cell_diameters) {
+  const double disk = std::numbers::pi * kDiameter * kDiameter / 4.0;
+  const double side = std::sqrt(static_cast<double>(count) * disk / kAreaFraction);
+  const std::string l = riser::spec::format_number(side);
+  const std::string text = R"({"domain": {"width_m": )" + l + R"(, "height_m": )" + l + R"(},
+    "boundaries": {"left": {"kind": "periodic"}, "right": {"kind": "periodic"},
+                   "bottom": {"kind": "periodic"}, "top": {"kind": "periodic"}},
+    "gas": null, "gravity_m_s2": [0, 0],
+    "species": [{"name": "sand", "diameter_m": 7e-4, "density_kg_m3": 2650}],
+    "collisions": {"search_cell_diameters": )" +
+                           riser::spec::format_number(search_cell_diameters) + R"(},
+    "initial_particles": {"random_beds": [{"count": )" +
+                           std::to_string(count) + R"(,
+        "region": {"x_min_m": 0, "x_max_m": )" +
+                           l + R"(, "y_min_m": 0, "y_max_m": )" + l + R"(},
+        "velocity_disturbance_m_s": 1.0}]},
+    "time": {"dt_s": 5e-5, "end_s": 100}, "output": {"snapshot_interval_s": 1}})";
+  riser::CaseLimits limits;
+  limits.max_particles = 10'000'000;
+  riser::CaseParseResult result = riser::parse_case(text, limits);
+  if (!result.ok()) {
+    std::string errors;
+    for (const riser::CaseError& error : result.errors)
+      errors += error.to_string() + "\n";
+    throw std::invalid_argument("benchmark case is invalid:\n" + errors);
+  }
+  return *result.value;
+}
+
+void run_steps(benchmark::State& state, double search_cell_diameters) {
+  const std::int64_t count = state.range(0);
+  auto scene = std::make_unique<riser::ParticleScene>(gas_case(count, search_cell_diameters));
+  for (int k = 0; k < 5; ++k)
+    scene->step();  // past the start-up of the first predictions
+  std::int64_t collisions = 0;
+  for (auto _ : state) {
+    const riser::ParticleStepReport report = scene->step();
+    collisions += report.sequence.pair_collisions + report.sequence.wall_collisions;
+  }
+  const auto steps = static_cast<double>(state.iterations());
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(steps * static_cast<double>(count), benchmark::Counter::kIsRate);
+  state.counters["collisions_per_s"] =
+      benchmark::Counter(static_cast<double>(collisions), benchmark::Counter::kIsRate);
+  state.counters["collisions_per_step"] = static_cast<double>(collisions) / steps;
+  state.SetComplexityN(count);
+}
+
+void BM_ParticleStep(benchmark::State& state) {
+  run_steps(state, 1.0);
+}
+BENCHMARK(BM_ParticleStep)
+    ->Arg(1000)
+    ->Arg(7000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
+
+// One cell holding everything: every prediction scans all particles.
+void BM_ParticleStepAllPairs(benchmark::State& state) {
+  run_steps(state, 1e9);
+}
+BENCHMARK(BM_ParticleStepAllPairs)->Arg(7000)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
