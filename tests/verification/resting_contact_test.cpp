@@ -56,7 +56,8 @@ TEST(RestingContact, BedOf2000SettlesOnTheFloorIn2Seconds) {
   EXPECT_EQ(result.overlaps, 0U);
   EXPECT_LT(result.final_energy, 3.0 * result.rest_level);
   EXPECT_LT(result.final_energy, 1e-3 * result.largest_energy);
-  // Measured: 1.6e5 collisions in the worst step (80 per particle); the bound is 6 times that.
+  // Measured: 0.9e5 to 1.6e5 collisions in the worst step (45 to 80 per particle) as the code
+  // evolved; the bound is 6 times the larger.
   EXPECT_LT(result.most_collisions_in_a_step, 1'000'000);
   RecordProperty("most_collisions_in_a_step", std::to_string(result.most_collisions_in_a_step));
 }
