@@ -4,12 +4,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-function(riser_unit_test name)
+function(riser_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE riser_sim GTest::gtest GTest::gtest_main
                                         nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+endfunction()
+function(riser_unit_test name)
+  riser_gtest(${name} unit ${ARGN})
 endfunction()
 
 riser_unit_test(case_error_test unit/case/case_error_test.cpp)
@@ -33,10 +36,7 @@ riser_unit_test(collision_sequence_fuzz_test unit/step/collision_sequence_fuzz_t
 
 # Verification scenes against analytic results and published references.
 function(riser_verification_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE riser_sim GTest::gtest GTest::gtest_main
-                                        nlohmann_json::nlohmann_json)
-  gtest_discover_tests(${name} PROPERTIES LABELS verification DISCOVERY_TIMEOUT 30)
+  riser_gtest(${name} verification ${ARGN})
 endfunction()
 riser_verification_test(oblique_impact_test verification/oblique_impact_test.cpp)
 riser_verification_test(granular_cooling_test verification/granular_cooling_test.cpp)

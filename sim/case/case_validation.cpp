@@ -377,8 +377,8 @@ class Checker {
       all_placed = check_explicit_position(particles[i], radii.back(), pointer) && all_placed;
     }
     if (!all_placed) return;
-    const OverlapBox box{c_.domain.width_m, c_.domain.height_m, periodic(Side::left),
-                         periodic(Side::bottom)};
+    const Box box{c_.domain.width_m, c_.domain.height_m, periodic(Side::left),
+                  periodic(Side::bottom)};
     for (const Overlap& overlap : find_overlaps(centres, radii, box)) {
       error("/initial_particles/particles/" + std::to_string(overlap.second),
             "overlaps /initial_particles/particles/" + std::to_string(overlap.first) +

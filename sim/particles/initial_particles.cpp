@@ -23,11 +23,9 @@ std::uint8_t species_index(const Case& c, const std::string& name) {
 class Placement {
  public:
   Placement(const Case& c, double largest_diameter)
-      : periodic_x_(c.boundaries.left.kind == BoundaryKind::periodic),
-        periodic_y_(c.boundaries.bottom.kind == BoundaryKind::periodic),
-        width_(c.domain.width_m),
-        height_(c.domain.height_m),
-        grid_({width_, height_, periodic_x_, periodic_y_}, largest_diameter) {
+      : box_{c.domain.width_m, c.domain.height_m, c.boundaries.left.kind == BoundaryKind::periodic,
+             c.boundaries.bottom.kind == BoundaryKind::periodic},
+        grid_(box_, largest_diameter) {
     grid_.clear(0);
   }
 
@@ -36,9 +34,7 @@ class Placement {
     const std::size_t count = grid_.neighbour_cells(grid_.cell_at(position), cells);
     for (std::size_t c = 0; c < count; ++c) {
       for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
-        Vec2 r = position - store.position[j];
-        if (periodic_x_) r.x -= width_ * std::round(r.x / width_);
-        if (periodic_y_) r.y -= height_ * std::round(r.y / height_);
+        const Vec2 r = box_.minimum_image(position - store.position[j]);
         const double contact = radius + store.radius[j];
         if (norm_squared(r) < contact * contact) return false;
       }
@@ -52,10 +48,7 @@ class Placement {
   }
 
  private:
-  bool periodic_x_;
-  bool periodic_y_;
-  double width_;
-  double height_;
+  Box box_;
   NeighbourGrid grid_;
 };
 

@@ -16,7 +16,7 @@ std::uint32_t cells_along(double extent, double min_cell_size) {
 
 }  // namespace
 
-NeighbourGrid::NeighbourGrid(const GridGeometry& geometry, double min_cell_size)
+NeighbourGrid::NeighbourGrid(const Box& geometry, double min_cell_size)
     : geometry_(geometry),
       nx_(cells_along(geometry.width_m, min_cell_size)),
       ny_(cells_along(geometry.height_m, min_cell_size)),

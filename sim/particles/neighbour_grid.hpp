@@ -10,16 +10,10 @@
 #include <limits>
 #include <vector>
 
+#include "sim/core/box.hpp"
 #include "sim/core/vec2.hpp"
 
 namespace riser {
-
-struct GridGeometry {
-  double width_m = 0.0;
-  double height_m = 0.0;
-  bool periodic_x = false;
-  bool periodic_y = false;
-};
 
 // Where a particle leaves its cell: when, and to which cell; a periodic edge also shifts the
 // position by one period (`wrap`).
@@ -34,7 +28,7 @@ class NeighbourGrid {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
   // Cells of at least `min_cell_size` (> 0) on each side, as many as fit.
-  NeighbourGrid(const GridGeometry& geometry, double min_cell_size);
+  NeighbourGrid(const Box& geometry, double min_cell_size);
 
   std::uint32_t nx() const { return nx_; }
   std::uint32_t ny() const { return ny_; }
@@ -64,7 +58,7 @@ class NeighbourGrid {
   CellExit exit(std::uint32_t cell, Vec2 position, Vec2 velocity) const;
 
  private:
-  GridGeometry geometry_;
+  Box geometry_;
   std::uint32_t nx_;
   std::uint32_t ny_;
   double cell_w_;

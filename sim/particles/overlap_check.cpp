@@ -12,14 +12,10 @@ std::int64_t cell_of(double coordinate, double cell_size, std::int64_t cells) {
   return std::clamp<std::int64_t>(cell, 0, cells - 1);
 }
 
-double minimum_image(double delta, double period, bool periodic) {
-  return periodic ? delta - period * std::round(delta / period) : delta;
-}
-
 }  // namespace
 
 std::vector<Overlap> find_overlaps(std::span<const Vec2> centres, std::span<const double> radii,
-                                   const OverlapBox& box) {
+                                   const Box& box) {
   std::vector<Overlap> overlaps;
   if (centres.empty()) return overlaps;
   const double largest = 2.0 * *std::max_element(radii.begin(), radii.end());
@@ -63,8 +59,9 @@ std::vector<Overlap> find_overlaps(std::span<const Vec2> centres, std::span<cons
       const auto first = std::lower_bound(binned.begin(), binned.end(), std::pair{key, i + 1});
       for (auto it = first; it != binned.end() && it->first == key; ++it) {
         const std::size_t j = it->second;
-        const double dx = minimum_image(centres[j].x - centres[i].x, box.width_m, box.periodic_x);
-        const double dy = minimum_image(centres[j].y - centres[i].y, box.height_m, box.periodic_y);
+        const Vec2 r = box.minimum_image(centres[j] - centres[i]);
+        const double dx = r.x;
+        const double dy = r.y;
         const double contact = radii[i] + radii[j];
         const double distance_squared = dx * dx + dy * dy;
         if (distance_squared < contact * contact * (1.0 - 1e-12)) {

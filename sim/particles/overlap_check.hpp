@@ -10,16 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "sim/core/box.hpp"
 #include "sim/core/vec2.hpp"
 
 namespace riser {
-
-struct OverlapBox {
-  double width_m = 0.0;
-  double height_m = 0.0;
-  bool periodic_x = false;
-  bool periodic_y = false;
-};
 
 struct Overlap {
   std::size_t first;   // the lower index
@@ -30,6 +24,6 @@ struct Overlap {
 
 // Centres must lie in [0, width] x [0, height].
 std::vector<Overlap> find_overlaps(std::span<const Vec2> centres, std::span<const double> radii,
-                                   const OverlapBox& box);
+                                   const Box& box);
 
 }  // namespace riser

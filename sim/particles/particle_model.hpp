@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/case/case.hpp"
+#include "sim/core/box.hpp"
 #include "sim/particles/contact_table.hpp"
 
 namespace riser {
@@ -38,6 +39,7 @@ struct ParticleModel {
   bool periodic_x() const { return sides[0].action == SideAction::periodic; }
   bool periodic_y() const { return sides[2].action == SideAction::periodic; }
   double largest_diameter() const;
+  Box box() const { return {width_m, height_m, periodic_x(), periodic_y()}; }
 };
 
 }  // namespace riser

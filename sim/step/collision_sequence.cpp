@@ -24,9 +24,7 @@ double search_cell_size(const ParticleModel& model) {
 }  // namespace
 
 CollisionSequence::CollisionSequence(const ParticleModel& model)
-    : model_(model),
-      grid_({model.width_m, model.height_m, model.periodic_x(), model.periodic_y()},
-            search_cell_size(model)) {}
+    : model_(model), grid_(model.box(), search_cell_size(model)) {}
 
 void CollisionSequence::sort_by_cell(ParticleStore& store) {
   std::vector<std::pair<std::uint32_t, std::size_t>> keyed(store.size());
@@ -47,9 +45,7 @@ void CollisionSequence::begin_step(const ParticleStore& store) {
 }
 
 Vec2 CollisionSequence::minimum_image(Vec2 r) const {
-  if (model_.periodic_x()) r.x -= model_.width_m * std::round(r.x / model_.width_m);
-  if (model_.periodic_y()) r.y -= model_.height_m * std::round(r.y / model_.height_m);
-  return r;
+  return model_.box().minimum_image(r);
 }
 
 bool CollisionSequence::is_free(const ParticleStore& store, Vec2 position, double radius) const {

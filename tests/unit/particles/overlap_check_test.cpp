@@ -11,10 +11,11 @@ namespace riser {
 namespace {
 
 std::vector<Overlap> all_pairs(const std::vector<Vec2>& centres, const std::vector<double>& radii,
-                               const OverlapBox& box) {
+                               const Box& box) {
   std::vector<Overlap> found;
   for (std::size_t j = 0; j < centres.size(); ++j) {
     for (std::size_t i = 0; i < j; ++i) {
+      // Written out, not box.minimum_image, so that the reference shares no code with the check.
       double dx = centres[j].x - centres[i].x;
       double dy = centres[j].y - centres[i].y;
       if (box.periodic_x) dx -= box.width_m * std::round(dx / box.width_m);
@@ -36,10 +37,10 @@ void expect_same(const std::vector<Overlap>& a, const std::vector<Overlap>& b) {
   }
 }
 
-class OverlapCheck : public testing::TestWithParam<OverlapBox> {};
+class OverlapCheck : public testing::TestWithParam<Box> {};
 
 TEST_P(OverlapCheck, FindsExactlyThePairsThatAllPairsFinds) {
-  const OverlapBox box = GetParam();
+  const Box box = GetParam();
   std::mt19937_64 random(42);
   std::uniform_real_distribution<double> x(0.0, box.width_m);
   std::uniform_real_distribution<double> y(0.0, box.height_m);
@@ -56,10 +57,9 @@ TEST_P(OverlapCheck, FindsExactlyThePairsThatAllPairsFinds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Boxes, OverlapCheck,
-                         testing::Values(OverlapBox{0.05, 0.05, false, false},
-                                         OverlapBox{0.05, 0.05, true, true},
-                                         OverlapBox{0.003, 0.4, true, false},
-                                         OverlapBox{0.4, 0.0025, false, true}));
+                         testing::Values(Box{0.05, 0.05, false, false}, Box{0.05, 0.05, true, true},
+                                         Box{0.003, 0.4, true, false},
+                                         Box{0.4, 0.0025, false, true}));
 
 TEST(OverlapCheck, TouchingIsNotOverlap) {
   const std::vector<Vec2> centres = {{0.01, 0.01}, {0.012, 0.01}};
