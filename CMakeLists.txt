@@ -15,6 +15,7 @@ set_property(CACHE RISER_SANITIZER PROPERTY STRINGS none address undefined "addr
 include(cmake/RiserCompilerOptions.cmake)
 
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(sim)
 add_subdirectory(server)

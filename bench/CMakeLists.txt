@@ -5,3 +5,7 @@ target_link_libraries(riser_bench_case PRIVATE riser_sim benchmark::benchmark be
 add_executable(riser_bench_collisions bench_collisions.cpp)
 target_link_libraries(riser_bench_collisions PRIVATE riser_sim benchmark::benchmark
                                                      benchmark::benchmark_main)
+
+add_executable(riser_bench_linear_solvers bench_linear_solvers.cpp)
+target_link_libraries(riser_bench_linear_solvers PRIVATE riser_sim benchmark::benchmark
+                                                         benchmark::benchmark_main)

@@ -43,6 +43,7 @@ add_library(riser_sim STATIC
   case/json_writer.cpp
   case/presets.cpp
   events/event_queue.cpp
+  gas/linear_solvers.cpp
   models/boundary/inflow_profile.cpp
   models/collision/collision_operator.cpp
   particle_scene.cpp
@@ -60,7 +61,7 @@ add_library(riser_sim STATIC
 target_include_directories(riser_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riser_sim
   PUBLIC riser_compiler_options
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 add_executable(riser cli/riser.cpp)
 target_link_libraries(riser PRIVATE riser_sim)

@@ -1,0 +1,170 @@
+#include "sim/gas/linear_solvers.hpp"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <cmath>
+
+namespace riser {
+namespace {
+
+struct Neighbours {
+  std::int32_t east;
+  std::int32_t west;
+  std::int32_t north;
+  std::int32_t south;  // -1 where there is none
+};
+
+Neighbours neighbours(const Stencil5System& a, std::int32_t i, std::int32_t j) {
+  const auto index = [&a](std::int32_t x, std::int32_t y) { return y * a.nx + x; };
+  Neighbours n{-1, -1, -1, -1};
+  if (i + 1 < a.nx)
+    n.east = index(i + 1, j);
+  else if (a.periodic_x)
+    n.east = index(0, j);
+  if (i > 0)
+    n.west = index(i - 1, j);
+  else if (a.periodic_x)
+    n.west = index(a.nx - 1, j);
+  if (j + 1 < a.ny)
+    n.north = index(i, j + 1);
+  else if (a.periodic_y)
+    n.north = index(i, 0);
+  if (j > 0)
+    n.south = index(i, j - 1);
+  else if (a.periodic_y)
+    n.south = index(i, a.ny - 1);
+  return n;
+}
+
+double neighbour_sum(const Stencil5& row, const Neighbours& n, const std::vector<double>& x) {
+  const auto value = [&x](std::int32_t k) { return k < 0 ? 0.0 : x[static_cast<std::size_t>(k)]; };
+  return row.e * value(n.east) + row.w * value(n.west) + row.n * value(n.north) +
+         row.s * value(n.south);
+}
+
+// Thomas algorithm for -lower x[k-1] + diagonal x[k] - upper x[k+1] = rhs. With periodic
+// lines the wrap-around terms are moved to the right-hand side (they lag by one sweep).
+void tdma(const std::vector<double>& lower, const std::vector<double>& diagonal,
+          const std::vector<double>& upper, std::vector<double>& rhs) {
+  const std::size_t m = rhs.size();
+  if (m == 0) return;
+  std::vector<double> c(m);
+  std::vector<double> d(m);
+  c[0] = upper[0] / diagonal[0];
+  d[0] = rhs[0] / diagonal[0];
+  for (std::size_t k = 1; k < m; ++k) {
+    const double denominator = diagonal[k] - lower[k] * c[k - 1];
+    c[k] = upper[k] / denominator;
+    d[k] = (rhs[k] + lower[k] * d[k - 1]) / denominator;
+  }
+  rhs[m - 1] = d[m - 1];
+  for (std::size_t k = m - 1; k-- > 0;)
+    rhs[k] = d[k] + c[k] * rhs[k + 1];
+}
+
+// One sweep of TDMA along every row (along_x) or every column: the unknowns of a line are solved
+// together with the neighbours off the line (and a periodic wrap) taken from the current x.
+void sweep_lines(const Stencil5System& a, std::vector<double>& x, bool along_x) {
+  const std::int32_t lines = along_x ? a.ny : a.nx;
+  const std::int32_t length = along_x ? a.nx : a.ny;
+  const auto m = static_cast<std::size_t>(length);
+  std::vector<double> lower(m), diagonal(m), upper(m), rhs(m);
+  const auto value = [&x](std::int32_t q) { return q < 0 ? 0.0 : x[static_cast<std::size_t>(q)]; };
+  for (std::int32_t line = 0; line < lines; ++line) {
+    for (std::int32_t k = 0; k < length; ++k) {
+      const std::int32_t i = along_x ? k : line;
+      const std::int32_t j = along_x ? line : k;
+      const Stencil5& row = a.rows[static_cast<std::size_t>(j * a.nx + i)];
+      const Neighbours n = neighbours(a, i, j);
+      const double before = along_x ? row.w : row.s;  // coefficient of the previous on the line
+      const double after = along_x ? row.e : row.n;
+      const std::int32_t previous = along_x ? n.west : n.south;
+      const std::int32_t next = along_x ? n.east : n.north;
+      const double across = along_x ? row.n * value(n.north) + row.s * value(n.south)
+                                    : row.e * value(n.east) + row.w * value(n.west);
+      const auto slot = static_cast<std::size_t>(k);
+      lower[slot] = k > 0 ? before : 0.0;
+      upper[slot] = k + 1 < length ? after : 0.0;
+      diagonal[slot] = row.p;
+      rhs[slot] = row.b + across + (k == 0 ? before * value(previous) : 0.0) +
+                  (k + 1 == length ? after * value(next) : 0.0);
+    }
+    tdma(lower, diagonal, upper, rhs);
+    for (std::int32_t k = 0; k < length; ++k) {
+      const std::int32_t i = along_x ? k : line;
+      const std::int32_t j = along_x ? line : k;
+      x[static_cast<std::size_t>(j * a.nx + i)] = rhs[static_cast<std::size_t>(k)];
+    }
+  }
+}
+
+LinearSolveReport solve_direct(const Stencil5System& a, std::vector<double>& x) {
+  const auto size = static_cast<Eigen::Index>(a.rows.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(a.rows.size() * 5);
+  Eigen::VectorXd rhs(size);
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      const std::int32_t k = j * a.nx + i;
+      const Stencil5& row = a.rows[static_cast<std::size_t>(k)];
+      const Neighbours n = neighbours(a, i, j);
+      entries.emplace_back(k, k, row.p);
+      if (n.east >= 0) entries.emplace_back(k, n.east, -row.e);
+      if (n.west >= 0) entries.emplace_back(k, n.west, -row.w);
+      if (n.north >= 0) entries.emplace_back(k, n.north, -row.n);
+      if (n.south >= 0) entries.emplace_back(k, n.south, -row.s);
+      rhs[k] = row.b;
+    }
+  }
+  Eigen::SparseMatrix<double> matrix(size, size);
+  matrix.setFromTriplets(entries.begin(), entries.end());  // sums duplicates (tiny periodic axes)
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(matrix);
+  LinearSolveReport report;
+  report.iterations = 1;
+  if (lu.info() != Eigen::Success) {
+    report.residual = stencil5_residual(a, x);
+    return report;
+  }
+  const Eigen::VectorXd solution = lu.solve(rhs);
+  for (Eigen::Index k = 0; k < size; ++k)
+    x[static_cast<std::size_t>(k)] = solution[k];
+  report.residual = stencil5_residual(a, x);
+  report.converged = std::isfinite(report.residual);
+  return report;
+}
+
+}  // namespace
+
+double stencil5_residual(const Stencil5System& a, const std::vector<double>& x) {
+  double residual = 0.0;
+  double scale = 0.0;
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j * a.nx + i);
+      const Stencil5& row = a.rows[k];
+      const double balance = row.b + neighbour_sum(row, neighbours(a, i, j), x) - row.p * x[k];
+      residual += std::fabs(balance);
+      scale += std::fabs(row.b) + std::fabs(row.p * x[k]);
+    }
+  }
+  return scale > 0.0 ? residual / scale : residual;
+}
+
+LinearSolveReport solve_stencil5(const Stencil5System& system, std::vector<double>& x,
+                                 LinearSolver solver, double tolerance, int max_sweeps) {
+  if (solver == LinearSolver::sparse_lu) return solve_direct(system, x);
+  LinearSolveReport report;
+  report.residual = stencil5_residual(system, x);
+  while (report.residual > tolerance && report.iterations < max_sweeps) {
+    sweep_lines(system, x, true);
+    sweep_lines(system, x, false);
+    ++report.iterations;
+    report.residual = stencil5_residual(system, x);
+    if (!std::isfinite(report.residual)) break;
+  }
+  report.converged = report.residual <= tolerance;
+  return report;
+}
+
+}  // namespace riser

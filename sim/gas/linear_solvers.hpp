@@ -1,0 +1,52 @@
+#pragma once
+
+// Solvers for the five-point systems of the finite-volume gas equations (Patankar 1980):
+//   a_P x_P = a_E x_E + a_W x_W + a_N x_N + a_S x_S + b
+// on an nx x ny block of unknowns, with neighbours wrapping along periodic axes. Two solvers:
+// a direct sparse LU (Eigen) and Patankar's line-by-line TDMA, alternating sweeps along rows and
+// columns until the residual falls below the tolerance.
+
+#include <cstdint>
+#include <vector>
+
+namespace riser {
+
+struct Stencil5 {
+  double p = 1.0;
+  double e = 0.0;
+  double w = 0.0;
+  double n = 0.0;
+  double s = 0.0;
+  double b = 0.0;
+};
+
+struct Stencil5System {
+  std::int32_t nx = 0;
+  std::int32_t ny = 0;
+  bool periodic_x = false;
+  bool periodic_y = false;
+  std::vector<Stencil5> rows;  // row j * nx + i
+
+  Stencil5& at(std::int32_t i, std::int32_t j) {
+    return rows[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                static_cast<std::size_t>(i)];
+  }
+};
+
+enum class LinearSolver { sparse_lu, line_tdma };
+
+struct LinearSolveReport {
+  int iterations = 0;     // sweeps of line_tdma; 1 for sparse_lu
+  double residual = 0.0;  // |b + sum a_nb x_nb - a_P x_P| summed, over the same sum of |b|
+  bool converged = false;
+};
+
+// Solves in place, starting from x; line_tdma stops at `tolerance` or after `max_sweeps`.
+LinearSolveReport solve_stencil5(const Stencil5System& system, std::vector<double>& x,
+                                 LinearSolver solver, double tolerance = 1e-10,
+                                 int max_sweeps = 10000);
+
+// The relative residual of x, as LinearSolveReport::residual.
+double stencil5_residual(const Stencil5System& system, const std::vector<double>& x);
+
+}  // namespace riser

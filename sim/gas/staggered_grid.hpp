@@ -1,0 +1,93 @@
+#pragma once
+
+// The uniform staggered (MAC) grid of the gas (paper section 4, Fig. 3): pressure and porosity
+// at cell centres, u on the faces between horizontal neighbours, v on the faces between
+// vertical neighbours. Each location has its own index type, converted only explicitly, and
+// fields are indexed only by their location's type, so that p[u_face] does not compile
+// (after Aphros' IdxCell / IdxFace).
+
+#include <cstdint>
+#include <vector>
+
+namespace riser {
+
+template <typename Location>
+struct GridIndex {
+  std::int32_t value = 0;
+
+  constexpr GridIndex() = default;
+  constexpr explicit GridIndex(std::int32_t v) : value(v) {}
+  friend constexpr bool operator==(GridIndex, GridIndex) = default;
+  friend constexpr auto operator<=>(GridIndex, GridIndex) = default;
+};
+
+struct CellLocation {};
+struct UFaceLocation {};
+struct VFaceLocation {};
+
+using CellIdx = GridIndex<CellLocation>;
+using UFaceIdx = GridIndex<UFaceLocation>;  // faces x = i dx, i in [0, nx], rows j in [0, ny)
+using VFaceIdx = GridIndex<VFaceLocation>;  // faces y = j dy, j in [0, ny], columns i in [0, nx)
+
+template <typename Index, typename T = double>
+class Field {
+ public:
+  Field() = default;
+  Field(std::size_t size, T value) : values_(size, value) {}
+
+  T& operator[](Index index) { return values_[static_cast<std::size_t>(index.value)]; }
+  const T& operator[](Index index) const { return values_[static_cast<std::size_t>(index.value)]; }
+  std::size_t size() const { return values_.size(); }
+  std::vector<T>& values() { return values_; }
+  const std::vector<T>& values() const { return values_; }
+
+ private:
+  std::vector<T> values_;
+};
+
+using CellField = Field<CellIdx>;
+using UFaceField = Field<UFaceIdx>;
+using VFaceField = Field<VFaceIdx>;
+
+class StaggeredGrid {
+ public:
+  StaggeredGrid(std::int32_t nx, std::int32_t ny, double width_m, double height_m)
+      : nx_(nx), ny_(ny), dx_(width_m / nx), dy_(height_m / ny) {}
+
+  std::int32_t nx() const { return nx_; }
+  std::int32_t ny() const { return ny_; }
+  double dx() const { return dx_; }
+  double dy() const { return dy_; }
+
+  std::int32_t cell_count() const { return nx_ * ny_; }
+  std::int32_t u_face_count() const { return (nx_ + 1) * ny_; }
+  std::int32_t v_face_count() const { return nx_ * (ny_ + 1); }
+
+  CellIdx cell(std::int32_t i, std::int32_t j) const { return CellIdx(j * nx_ + i); }
+  UFaceIdx u_face(std::int32_t i, std::int32_t j) const { return UFaceIdx(j * (nx_ + 1) + i); }
+  VFaceIdx v_face(std::int32_t i, std::int32_t j) const { return VFaceIdx(j * nx_ + i); }
+
+  // The faces of a cell: west and east u faces, south and north v faces.
+  UFaceIdx west(std::int32_t i, std::int32_t j) const { return u_face(i, j); }
+  UFaceIdx east(std::int32_t i, std::int32_t j) const { return u_face(i + 1, j); }
+  VFaceIdx south(std::int32_t i, std::int32_t j) const { return v_face(i, j); }
+  VFaceIdx north(std::int32_t i, std::int32_t j) const { return v_face(i, j + 1); }
+
+  CellField cell_field(double value = 0.0) const {
+    return CellField(static_cast<std::size_t>(cell_count()), value);
+  }
+  UFaceField u_field(double value = 0.0) const {
+    return UFaceField(static_cast<std::size_t>(u_face_count()), value);
+  }
+  VFaceField v_field(double value = 0.0) const {
+    return VFaceField(static_cast<std::size_t>(v_face_count()), value);
+  }
+
+ private:
+  std::int32_t nx_;
+  std::int32_t ny_;
+  double dx_;
+  double dy_;
+};
+
+}  // namespace riser
