@@ -43,6 +43,7 @@ add_library(riser_sim STATIC
   case/json_writer.cpp
   case/presets.cpp
   events/event_queue.cpp
+  gas/gas_solver.cpp
   gas/linear_solvers.cpp
   models/boundary/inflow_profile.cpp
   models/collision/collision_operator.cpp

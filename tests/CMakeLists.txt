@@ -35,6 +35,7 @@ riser_unit_test(collision_sequence_test unit/step/collision_sequence_test.cpp)
 riser_unit_test(collision_sequence_fuzz_test unit/step/collision_sequence_fuzz_test.cpp)
 riser_unit_test(staggered_grid_test unit/gas/staggered_grid_test.cpp)
 riser_unit_test(linear_solvers_test unit/gas/linear_solvers_test.cpp)
+riser_unit_test(gas_solver_test unit/gas/gas_solver_test.cpp)
 
 # Verification scenes against analytic results and published references.
 function(riser_verification_test name)

@@ -1,0 +1,138 @@
+// The gas phase (sim/gas/gas_solver.cpp): plane Poiseuille flow against the analytic profile,
+// with the error falling at second order as the grid is refined.
+
+#include "sim/gas/gas_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/core/simulation_error.hpp"
+#include "tests/support/scene.hpp"
+
+namespace riser {
+namespace {
+
+// Steady channel flow driven by a body force g along periodic x between walls at y = 0 and h:
+// u(y) = g y (h - y) / (2 nu). Returns the largest error of u over the channel, over u_max.
+double poiseuille_error(int ny) {
+  const Case c = test::preset_case("poiseuille_channel",
+                                   R"({"gas": {"grid": {"ny": )" + std::to_string(ny) + "}}}");
+  GasPhase solver(c);
+  for (int k = 0; k < 600; ++k)
+    solver.step(c.time.dt_s);
+  const double h = c.domain.height_m;
+  const double nu = c.gas->viscosity_pa_s / c.gas->density_kg_m3;
+  const double g = c.gravity_m_s2.x;
+  const double u_max = g * h * h / (8.0 * nu);
+  double worst = 0.0;
+  const StaggeredGrid& grid = solver.grid();
+  for (std::int32_t j = 0; j < grid.ny(); ++j) {
+    const double y = (j + 0.5) * grid.dy();
+    const double exact = g * y * (h - y) / (2.0 * nu);
+    for (std::int32_t i = 0; i <= grid.nx(); ++i) {
+      worst = std::max(worst, std::fabs(solver.state().u[grid.u_face(i, j)] - exact));
+      EXPECT_NEAR(solver.state().v[grid.v_face(i % grid.nx(), j)], 0.0, 1e-9 * u_max);
+    }
+  }
+  return worst / u_max;
+}
+
+TEST(GasSolver, PoiseuilleProfileConvergesAtSecondOrder) {
+  const double coarse = poiseuille_error(8);
+  const double medium = poiseuille_error(16);
+  const double fine = poiseuille_error(32);
+  EXPECT_LT(medium, 0.01);
+  // Halving the cells divides the error by about 4 (order 2); ask for at least 3.
+  EXPECT_GT(coarse / medium, 3.0) << coarse << " " << medium;
+  EXPECT_GT(medium / fine, 3.0) << medium << " " << fine;
+  RecordProperty("poiseuille_errors", std::to_string(coarse) + " " + std::to_string(medium) + " " +
+                                          std::to_string(fine));
+}
+
+TEST(GasSolver, UniformPorosityLeavesTheChannelFlowUnchanged) {
+  // Every term of eqs 17-18 carries eps, so a uniform eps cancels.
+  const Case c = test::preset_case("poiseuille_channel");
+  GasPhase clear(c);
+  GasPhase porous(c);
+  for (double& eps : porous.state().eps.values())
+    eps = 0.5;
+  porous.state().eps_old = porous.state().eps;
+  for (int k = 0; k < 100; ++k) {
+    clear.step(c.time.dt_s);
+    porous.step(c.time.dt_s);
+  }
+  const auto& a = clear.state().u.values();
+  const auto& b = porous.state().u.values();
+  for (std::size_t f = 0; f < a.size(); ++f)
+    EXPECT_NEAR(a[f], b[f], 1e-9 * 0.01) << f;
+}
+
+TEST(GasSolver, EmptyRiserKeepsOutflowEqualToInflow) {
+  // The paper's riser without particles (Table 1 gas, 6.5 m/s, 22 x 44): 200 steps of 5e-5 s
+  // here; tests labelled long run the full second.
+  const Case c = test::preset_case("empty_riser");
+  GasPhase gas(c);
+  const double inflow = 6.5 * c.domain.width_m;
+  for (int k = 0; k < 200; ++k) {
+    const GasStepReport report = gas.step(c.time.dt_s);
+    ASSERT_LT(std::fabs(gas.net_inflow()), 1e-12 * inflow) << "step " << k;
+    ASSERT_LT(report.continuity_residual, 1e-9) << "step " << k;
+    ASSERT_LE(report.simple_iterations, c.gas->solver.max_simple_iterations);
+  }
+  // Plug flow develops wall layers: the centreline speeds up, nothing reverses at the inlet.
+  const StaggeredGrid& grid = gas.grid();
+  const double centre = gas.state().v[grid.v_face(grid.nx() / 2, grid.ny() / 2)];
+  EXPECT_GT(centre, 6.5);
+  EXPECT_LT(centre, 1.5 * 6.5);
+}
+
+TEST(GasSolver, ChangingPorosityBalancesMassInEveryCell) {
+  // A porosity wave travelling through a closed box: its total is constant (a whole period of
+  // sin across the box), so no gas leaves, but it must flow out of the cells that fill and into
+  // those that empty, cell by cell (eq 17 with d(eps)/dt), to solver precision.
+  const Case c = test::preset_case("lid_driven_cavity", R"({"gas": {"grid": {"nx": 16, "ny": 16},
+              "solver": {"max_simple_iterations": 500}},
+      "boundaries": {"top": {"kind": "wall", "tangential_velocity_m_s": 0}},
+      "time": {"dt_s": 0.01}})");
+  GasPhase gas(c);
+  const StaggeredGrid& grid = gas.grid();
+  const auto set_porosity = [&](int k) {
+    for (std::int32_t j = 0; j < grid.ny(); ++j) {
+      for (std::int32_t i = 0; i < grid.nx(); ++i) {
+        const double x = (i + 0.5) / grid.nx();
+        gas.state().eps[grid.cell(i, j)] =
+            0.8 + 0.1 * std::sin(2.0 * 3.141592653589793 * x - 0.3 * k);
+      }
+    }
+  };
+  set_porosity(0);
+  gas.state().eps_old = gas.state().eps;
+  double largest_flow = 0.0;
+  for (int k = 1; k <= 20; ++k) {
+    set_porosity(k);
+    const GasStepReport report = gas.step(c.time.dt_s);
+    EXPECT_LT(report.continuity_residual, 1e-9) << "step " << k;
+    for (const double u : gas.state().u.values())
+      largest_flow = std::max(largest_flow, std::fabs(u));
+  }
+  EXPECT_GT(largest_flow, 1e-3);  // the wave does move gas
+}
+
+TEST(GasSolver, SimpleThatCannotConvergeIsAnErrorNamingTheStep) {
+  const Case c = test::preset_case("empty_riser", R"({"gas": {"solver": {
+      "max_simple_iterations": 1, "simple_tolerance": 1e-12}}})");
+  GasPhase gas(c);
+  try {
+    gas.step(c.time.dt_s);
+    FAIL() << "no error";
+  } catch (const SimulationError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("SIMPLE did not converge at step 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("gas.solver.max_simple_iterations"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace riser
