@@ -9,3 +9,6 @@ target_link_libraries(riser_bench_collisions PRIVATE riser_sim benchmark::benchm
 add_executable(riser_bench_linear_solvers bench_linear_solvers.cpp)
 target_link_libraries(riser_bench_linear_solvers PRIVATE riser_sim benchmark::benchmark
                                                          benchmark::benchmark_main)
+
+add_executable(riser_bench_gas bench_gas.cpp)
+target_link_libraries(riser_bench_gas PRIVATE riser_sim benchmark::benchmark benchmark::benchmark_main)

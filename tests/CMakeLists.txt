@@ -46,6 +46,9 @@ riser_verification_test(granular_cooling_test verification/granular_cooling_test
 riser_verification_test(resting_contact_test verification/resting_contact_test.cpp)
 riser_verification_test(determinism_test verification/determinism_test.cpp)
 
+# Long validation runs, on request (scripts/test --long).
+riser_gtest(empty_riser_long_test long verification/empty_riser_long_test.cpp)
+
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.riser PROPERTIES LABELS cli)

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "sim/core/simulation_error.hpp"
@@ -49,6 +51,53 @@ TEST(GasSolver, PoiseuilleProfileConvergesAtSecondOrder) {
   EXPECT_GT(medium / fine, 3.0) << medium << " " << fine;
   RecordProperty("poiseuille_errors", std::to_string(coarse) + " " + std::to_string(medium) + " " +
                                           std::to_string(fine));
+}
+
+// Ghia, Ghia and Shin (1982), J. Comput. Phys. 48, 387, Table I and II, Re = 100: u on the
+// vertical centreline against y, and v on the horizontal centreline against x (lid at y = 1).
+constexpr double kGhiaY[] = {0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000,
+                             0.4531, 0.2813, 0.1719, 0.1016, 0.0703, 0.0625, 0.0547};
+constexpr double kGhiaU[] = {0.84123,  0.78871,  0.73722,  0.68717,  0.23151,
+                             0.00332,  -0.13641, -0.20581, -0.21090, -0.15662,
+                             -0.10150, -0.06434, -0.04775, -0.04192, -0.03717};
+constexpr double kGhiaX[] = {0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5000,
+                             0.2344, 0.2266, 0.1563, 0.0938, 0.0781, 0.0703, 0.0625};
+constexpr double kGhiaV[] = {-0.05906, -0.07391, -0.08864, -0.10313, -0.16914,
+                             -0.22445, -0.24533, 0.05454,  0.17527,  0.17507,
+                             0.16077,  0.12317,  0.10890,  0.10091,  0.09233};
+
+TEST(GasSolver, LidDrivenCavityAtRe100MatchesGhia) {
+  // 32 x 32 cells, first-order upwind, run 30 s (30 lid passages) to steady state.
+  const Case c = test::preset_case("lid_driven_cavity", R"({"gas": {"grid": {"nx": 32, "ny": 32},
+      "solver": {"max_simple_iterations": 500}}, "time": {"dt_s": 0.2}})");
+  GasPhase gas(c);
+  for (int k = 0; k < 150; ++k)
+    gas.step(c.time.dt_s);
+  const StaggeredGrid& g = gas.grid();
+  // u faces of column nx/2 lie on x = 0.5 at y = (j + 1/2) dy; v faces of row ny/2 on y = 0.5.
+  const auto interpolate = [](double position, double spacing, auto value, std::int32_t count) {
+    const double f = position / spacing - 0.5;
+    const auto k = std::clamp(static_cast<std::int32_t>(std::floor(f)), 0, count - 2);
+    const double w = f - k;
+    return (1.0 - w) * value(k) + w * value(k + 1);
+  };
+  double worst_u = 0.0;
+  double worst_v = 0.0;
+  for (std::size_t k = 0; k < std::size(kGhiaY); ++k) {
+    const double u = interpolate(
+        kGhiaY[k], g.dy(), [&](std::int32_t j) { return gas.state().u[g.u_face(g.nx() / 2, j)]; },
+        g.ny());
+    const double v = interpolate(
+        kGhiaX[k], g.dx(), [&](std::int32_t i) { return gas.state().v[g.v_face(i, g.ny() / 2)]; },
+        g.nx());
+    worst_u = std::max(worst_u, std::fabs(u - kGhiaU[k]));
+    worst_v = std::max(worst_v, std::fabs(v - kGhiaV[k]));
+  }
+  RecordProperty("ghia_worst_u", std::to_string(worst_u));
+  RecordProperty("ghia_worst_v", std::to_string(worst_v));
+  // Measured 0.022 U for u; first-order upwind on 32 x 32 is allowed 0.04 U on both lines.
+  EXPECT_LT(worst_u, 0.04);
+  EXPECT_LT(worst_v, 0.04);
 }
 
 TEST(GasSolver, UniformPorosityLeavesTheChannelFlowUnchanged) {

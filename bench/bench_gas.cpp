@@ -1,0 +1,42 @@
+// Cost of one gas step (SIMPLE to the case's tolerance) for the empty riser of the paper
+// (7 cm x 37.8 cm, 6.5 m/s of the gas of Table 1, dt = 5e-5 s) on 22 x 44 cells and refined
+// by 2, 4 and 8, after 5 steps from rest. Counters: SIMPLE iterations per step and cells.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "sim/case/case_json.hpp"
+#include "sim/case/presets.hpp"
+#include "sim/gas/gas_solver.hpp"
+
+namespace {
+
+void BM_EmptyRiserGasStep(benchmark::State& state) {
+  const std::int64_t refine = state.range(0);
+  const std::string patch = R"({"gas": {"grid": {"nx": )" + std::to_string(22 * refine) +
+                            R"(, "ny": )" + std::to_string(44 * refine) +
+                            R"(}, "solver": {"max_simple_iterations": 1000}}})";
+  const riser::CaseParseResult parsed =
+      riser::parse_case(riser::merge_patch(riser::find_preset("empty_riser")->json, patch));
+  riser::GasPhase gas(*parsed.value);
+  const double dt = parsed.value->time.dt_s;
+  for (int k = 0; k < 5; ++k)
+    gas.step(dt);  // past the impulsive start
+  double iterations = 0.0;
+  for (auto _ : state)
+    iterations += gas.step(dt).simple_iterations;
+  state.counters["simple_iterations_per_step"] =
+      iterations / static_cast<double>(state.iterations());
+  state.counters["cells"] = static_cast<double>(gas.grid().cell_count());
+  state.SetComplexityN(gas.grid().cell_count());
+}
+BENCHMARK(BM_EmptyRiserGasStep)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EmptyRiserGasStep)->Arg(8)->Iterations(2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
