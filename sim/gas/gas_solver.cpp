@@ -465,7 +465,10 @@ double GasPhase::correct(double dt, const UFaceField& d_u, const VFaceField& d_v
       row.s = eps_s * d_v[vn(i, j)] * dx;
       row.p = row.e + row.w + row.n + row.s;
       row.b = -imbalance(i, j, dt);
-      worst = std::max(worst, std::fabs(row.b));
+      if (!(std::fabs(row.b) <= worst)) {
+        worst = std::fabs(row.b);
+        worst_cell_ = {i, j};
+      }
       if (row.p == 0.0) row.p = 1.0;
     }
   }
@@ -533,7 +536,8 @@ GasStepReport GasPhase::step(double dt) {
     std::ostringstream message;
     message << "gas solver: SIMPLE did not converge at step " << steps_ + 1
             << " (t = " << static_cast<double>(steps_ + 1) * dt << " s): mass residual "
-            << report.mass_residual << " and velocity change " << change << " after "
+            << report.mass_residual << " (largest in cell " << worst_cell_[0] << ", "
+            << worst_cell_[1] << ") and velocity change " << change << " after "
             << report.simple_iterations << " iterations, above gas.solver.simple_tolerance ("
             << tolerance
             << "); lower time.dt_s or the relaxation factors, or raise "

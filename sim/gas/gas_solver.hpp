@@ -7,6 +7,7 @@
 // continuity includes d(eps)/dt. Momentum sources
 // from particles come split into an explicit part and an implicit coefficient on the diagonal.
 
+#include <array>
 #include <cstdint>
 
 #include "sim/case/case.hpp"
@@ -84,6 +85,7 @@ class GasPhase {
   MomentumSources sources_;
   double u_ref_ = 1.0;
   std::int64_t steps_ = 0;
+  std::array<std::int32_t, 2> worst_cell_{};  // where continuity was worst, for messages
 };
 
 }  // namespace riser

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iterator>
 #include <string>
+#include <utility>
 
 #include "sim/core/simulation_error.hpp"
 #include "tests/support/scene.hpp"
@@ -100,6 +101,33 @@ TEST(GasSolver, LidDrivenCavityAtRe100MatchesGhia) {
   EXPECT_LT(worst_v, 0.04);
 }
 
+// The start-up of the channel flow from rest over 0.2 s, as the centreline velocity, with time
+// step dt and scheme `scheme`.
+double channel_start_up(double dt, const char* scheme) {
+  const Case c = test::preset_case("poiseuille_channel",
+                                   std::string(R"({"gas": {"solver": {"time_scheme": ")") + scheme +
+                                       R"(", "simple_tolerance": 1e-10,
+                                       "max_simple_iterations": 500}}})");
+  GasPhase gas(c);
+  const int steps = static_cast<int>(std::lround(0.2 / dt));
+  for (int k = 0; k < steps; ++k)
+    gas.step(dt);
+  return gas.state().u[gas.grid().u_face(0, gas.grid().ny() / 2)];
+}
+
+TEST(GasSolver, CrankNicolsonIsSecondOrderInTimeImplicitEulerFirst) {
+  // Against a run with a 16 times smaller step, halving dt divides the error by about 4 with
+  // Crank-Nicolson and by about 2 with implicit Euler (the paper uses Crank-Nicolson).
+  for (const auto& [scheme, ratio] :
+       {std::pair{"crank_nicolson", 3.0}, std::pair{"implicit_euler", 1.7}}) {
+    const double reference = channel_start_up(0.05 / 16.0, scheme);
+    const double coarse = std::fabs(channel_start_up(0.05, scheme) - reference);
+    const double fine = std::fabs(channel_start_up(0.025, scheme) - reference);
+    EXPECT_GT(coarse / fine, ratio) << scheme << ": " << coarse << " " << fine;
+    RecordProperty(std::string("start_up_error_ratio_") + scheme, std::to_string(coarse / fine));
+  }
+}
+
 TEST(GasSolver, UniformPorosityLeavesTheChannelFlowUnchanged) {
   // Every term of eqs 17-18 carries eps, so a uniform eps cancels.
   const Case c = test::preset_case("poiseuille_channel");
@@ -179,6 +207,7 @@ TEST(GasSolver, SimpleThatCannotConvergeIsAnErrorNamingTheStep) {
   } catch (const SimulationError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("SIMPLE did not converge at step 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("(largest in cell "), std::string::npos) << message;
     EXPECT_NE(message.find("gas.solver.max_simple_iterations"), std::string::npos) << message;
   }
 }
