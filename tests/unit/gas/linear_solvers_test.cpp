@@ -64,15 +64,19 @@ double max_error(const std::vector<double>& x, const std::vector<double>& exact)
   return worst;
 }
 
-struct Case {
+struct GridShape {
   std::int32_t nx, ny;
   bool px, py;
 };
 
-class Stencil5Solvers : public testing::TestWithParam<Case> {};
+void PrintTo(const GridShape& g, std::ostream* out) {
+  *out << g.nx << " x " << g.ny << (g.px ? " periodic x" : "") << (g.py ? " periodic y" : "");
+}
+
+class Stencil5Solvers : public testing::TestWithParam<GridShape> {};
 
 TEST_P(Stencil5Solvers, DirectAndLineSolversRecoverTheKnownSolution) {
-  const Case c = GetParam();
+  const GridShape c = GetParam();
   const Problem problem = make_problem(c.nx, c.ny, c.px, c.py, 0.1);
   std::vector<double> direct(problem.exact.size(), 0.0);
   const LinearSolveReport lu = solve_stencil5(problem.system, direct, LinearSolver::sparse_lu);
@@ -86,10 +90,11 @@ TEST_P(Stencil5Solvers, DirectAndLineSolversRecoverTheKnownSolution) {
   EXPECT_LT(stencil5_residual(problem.system, lines), 1e-13);
 }
 
-INSTANTIATE_TEST_SUITE_P(Grids, Stencil5Solvers,
-                         testing::Values(Case{22, 44, false, false}, Case{16, 8, true, false},
-                                         Case{8, 16, false, true}, Case{12, 12, true, true},
-                                         Case{1, 30, false, false}, Case{30, 1, false, false}));
+INSTANTIATE_TEST_SUITE_P(
+    Grids, Stencil5Solvers,
+    testing::Values(GridShape{22, 44, false, false}, GridShape{16, 8, true, false},
+                    GridShape{8, 16, false, true}, GridShape{12, 12, true, true},
+                    GridShape{1, 30, false, false}, GridShape{30, 1, false, false}));
 
 TEST(Stencil5Solvers, LineSolverReportsWhenItStopsShort) {
   const Problem problem = make_problem(40, 40, false, false, 0.0);
