@@ -77,18 +77,21 @@ double GasPhase::theta() const {
   return gas_.solver.time_scheme == TimeScheme::crank_nicolson ? 0.5 : 1.0;
 }
 
-double GasPhase::eps_at(Index i, Index j) const {
+CellIdx GasPhase::neighbourhood_cell(Index i, Index j) const {
+  // Outside the grid: the partner cell across a periodic side, else the nearest cell (zero
+  // normal gradient of porosity at the other sides).
   const Boundaries& b = case_.boundaries;
   i = periodic(b.left) ? wrap(i, grid_.nx()) : std::clamp(i, 0, grid_.nx() - 1);
   j = periodic(b.bottom) ? wrap(j, grid_.ny()) : std::clamp(j, 0, grid_.ny() - 1);
-  return state_.eps[grid_.cell(i, j)];
+  return grid_.cell(i, j);
+}
+
+double GasPhase::eps_at(Index i, Index j) const {
+  return state_.eps[neighbourhood_cell(i, j)];
 }
 
 double GasPhase::eps_old_at(Index i, Index j) const {
-  const Boundaries& b = case_.boundaries;
-  i = periodic(b.left) ? wrap(i, grid_.nx()) : std::clamp(i, 0, grid_.nx() - 1);
-  j = periodic(b.bottom) ? wrap(j, grid_.ny()) : std::clamp(j, 0, grid_.ny() - 1);
-  return state_.eps_old[grid_.cell(i, j)];
+  return state_.eps_old[neighbourhood_cell(i, j)];
 }
 
 double GasPhase::net_inflow() const {

@@ -66,6 +66,7 @@ class GasPhase {
   double continuity_residual(double dt) const;
 
  private:
+  CellIdx neighbourhood_cell(std::int32_t i, std::int32_t j) const;
   double eps_at(std::int32_t i, std::int32_t j) const;
   double eps_old_at(std::int32_t i, std::int32_t j) const;
   void apply_boundary_velocities();
