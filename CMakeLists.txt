@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(riser VERSION 0.1.0 LANGUAGES CXX)
+# C only for the configure-time probes of FindHDF5; all of riser is C++.
+project(riser VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

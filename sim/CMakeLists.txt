@@ -42,12 +42,18 @@ add_library(riser_sim STATIC
   case/json_reader.cpp
   case/json_writer.cpp
   case/presets.cpp
+  diagnostics/cluster_measure.cpp
+  diagnostics/diagnostics.cpp
+  diagnostics/series.cpp
   events/event_queue.cpp
   gas/gas_solver.cpp
   gas/linear_solvers.cpp
   models/boundary/inflow_profile.cpp
   models/collision/collision_operator.cpp
+  models/coupling/disk_cell_overlap.cpp
+  models/coupling/face_weights.cpp
   particle_scene.cpp
+  simulation.cpp
   particles/contact_table.cpp
   particles/initial_particles.cpp
   particles/neighbour_grid.cpp
@@ -56,7 +62,10 @@ add_library(riser_sim STATIC
   particles/particle_store.cpp
   particles/solids_feed.cpp
   step/collision_sequence.cpp
+  step/momentum_exchange.cpp
+  step/particle_drag.cpp
   step/particle_forces.cpp
+  step/porosity_field.cpp
   ${presets_source}
 )
 target_include_directories(riser_sim PUBLIC ${PROJECT_SOURCE_DIR})
@@ -64,5 +73,8 @@ target_link_libraries(riser_sim
   PUBLIC riser_compiler_options
   PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
-add_executable(riser cli/riser.cpp)
-target_link_libraries(riser PRIVATE riser_sim)
+add_subdirectory(output)
+add_subdirectory(run)
+
+add_executable(riser cli/riser.cpp cli/progress_bar.cpp)
+target_link_libraries(riser PRIVATE riser_run)

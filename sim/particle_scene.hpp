@@ -1,15 +1,16 @@
 #pragma once
 
-// A scene of particles without gas: the particle half of the simulator, driven step by step the
-// same way by the tests, the benchmarks and (with the gas stages added) the coupled riser.
-// Each step inserts the fed particles, then runs stage 1 (forces: gravity) and stage 2 (the
-// collision sequence with outflow), each timed.
+// The particle half of the simulator. Alone (a case without gas) each step inserts the fed
+// particles, then runs stage 1 (forces: gravity) and stage 2 (the collision sequence with
+// outflow), each timed. The coupled Simulation drives the same phases with the drag of the gas
+// as stage 1: begin_step, then its forces, then run_sequence and end_step.
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "sim/case/case.hpp"
+#include "sim/core/binary_archive.hpp"
 #include "sim/particles/particle_model.hpp"
 #include "sim/particles/particle_store.hpp"
 #include "sim/particles/solids_feed.hpp"
@@ -48,6 +49,17 @@ class ParticleScene {
   ParticleScene& operator=(const ParticleScene&) = delete;
 
   ParticleStepReport step();
+
+  // The phases of step(), for a driver that brings its own forces.
+  FeedReport begin_step();
+  SequenceReport run_sequence();
+  void end_step(const FeedReport& feed, const SequenceReport& sequence);
+
+  ParticleStore& mutable_particles() { return store_; }
+
+  // The complete state between steps (particles, feed, tally, clock), for checkpoints.
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
 
   const ParticleStore& particles() const { return store_; }
   const ParticleModel& model() const { return model_; }

@@ -36,6 +36,13 @@ riser_unit_test(collision_sequence_fuzz_test unit/step/collision_sequence_fuzz_t
 riser_unit_test(staggered_grid_test unit/gas/staggered_grid_test.cpp)
 riser_unit_test(linear_solvers_test unit/gas/linear_solvers_test.cpp)
 riser_unit_test(gas_solver_test unit/gas/gas_solver_test.cpp)
+riser_unit_test(disk_cell_overlap_test unit/models/coupling/disk_cell_overlap_test.cpp)
+riser_unit_test(drag_model_test unit/models/coupling/drag_model_test.cpp)
+riser_unit_test(face_weights_test unit/models/coupling/face_weights_test.cpp)
+riser_unit_test(porosity_field_test unit/step/porosity_field_test.cpp)
+riser_unit_test(momentum_exchange_test unit/step/momentum_exchange_test.cpp)
+riser_unit_test(cluster_measure_test unit/diagnostics/cluster_measure_test.cpp)
+riser_unit_test(simulation_test unit/simulation_test.cpp)
 
 # Verification scenes against analytic results and published references.
 function(riser_verification_test name)
@@ -45,6 +52,8 @@ riser_verification_test(oblique_impact_test verification/oblique_impact_test.cpp
 riser_verification_test(granular_cooling_test verification/granular_cooling_test.cpp)
 riser_verification_test(resting_contact_test verification/resting_contact_test.cpp)
 riser_verification_test(determinism_test verification/determinism_test.cpp)
+
+add_subdirectory(unit/output)
 
 # Long validation runs, on request (scripts/test --long).
 riser_gtest(empty_riser_long_test long verification/empty_riser_long_test.cpp)

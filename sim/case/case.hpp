@@ -231,6 +231,17 @@ struct Output {
   double checkpoint_interval_s = 0.1;
 };
 
+// Time series recorded over the run (sim/diagnostics), and the settings of their measures.
+struct Diagnostics {
+  double interval_s = 1e-3;
+  // A gas cell belongs to a cluster when this fraction of its area is covered by particles.
+  double cluster_solids_fraction = 0.1;
+  std::int64_t height_bins = 44;
+  std::int64_t histogram_bins = 40;
+  // Vertical velocity histograms span [-range, range]; kinetic energy per mass [0, range^2 / 2].
+  double velocity_range_m_s = 10.0;
+};
+
 struct Case {
   std::int64_t schema_version = kCaseSchemaVersion;
   std::string name;
@@ -247,6 +258,7 @@ struct Case {
   std::optional<Feed> feed;
   Time time{};
   Output output{};
+  Diagnostics diagnostics{};
 };
 
 }  // namespace riser

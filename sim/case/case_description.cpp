@@ -485,6 +485,40 @@ void describe_output(FieldVisitor& v, Output& output) {
            Need::optional);
 }
 
+void describe_diagnostics(FieldVisitor& v, Diagnostics& d) {
+  v.number("interval_s", d.interval_s,
+           duration_rule("simulated time between records of the diagnostic series (at least "
+                         "time.dt_s)"),
+           Need::optional);
+  v.number("cluster_solids_fraction", d.cluster_solids_fraction,
+           NumberRule{.min = 0.0,
+                      .max = 0.9069,
+                      .min_exclusive = true,
+                      .description = "a gas cell belongs to a cluster when at least this fraction "
+                                     "of its area is covered by particles (1 - eps_2d; 0.9069 is "
+                                     "a hexagonal packing)"},
+           Need::optional);
+  v.integer("height_bins", d.height_bins,
+            IntegerRule{.min = 1,
+                        .max = 10000,
+                        .description = "bins of the vertical distribution of each species"},
+            Need::optional);
+  v.integer("histogram_bins", d.histogram_bins,
+            IntegerRule{.min = 1,
+                        .max = 10000,
+                        .description = "bins of the velocity and kinetic-energy histograms"},
+            Need::optional);
+  v.number("velocity_range_m_s", d.velocity_range_m_s,
+           NumberRule{.min = 0.0,
+                      .max = 1000.0,
+                      .min_exclusive = true,
+                      .unit = "m/s",
+                      .description = "vertical velocity histograms span [-range, range], "
+                                     "kinetic energy per mass [0, range^2 / 2]; particles "
+                                     "outside are counted apart"},
+           Need::optional);
+}
+
 }  // namespace
 
 void describe_case(spec::FieldVisitor& v, Case& c) {
@@ -550,6 +584,9 @@ void describe_case(spec::FieldVisitor& v, Case& c) {
   v.object(
       "output", "snapshots and checkpoints",
       [&c](FieldVisitor& w) { describe_output(w, c.output); }, Need::optional);
+  v.object(
+      "diagnostics", "time series recorded over the run",
+      [&c](FieldVisitor& w) { describe_diagnostics(w, c.diagnostics); }, Need::optional);
 }
 
 }  // namespace riser

@@ -13,6 +13,9 @@
 namespace riser {
 namespace {
 
+// Records of the diagnostic series one run may keep in memory and write.
+constexpr double kMaxSeriesRecords = 1e6;
+
 using spec::format_number;
 using spec::in_quotes;
 
@@ -498,6 +501,15 @@ class Checker {
     }
     check_interval(c_.output.snapshot_interval_s, "/output/snapshot_interval_s");
     check_interval(c_.output.checkpoint_interval_s, "/output/checkpoint_interval_s");
+    if (c_.diagnostics.interval_s < time.dt_s) {
+      error("/diagnostics/interval_s", "is shorter than the time step; allowed: >= time.dt_s (" +
+                                           format_number(time.dt_s) + " s)");
+    } else if (time.end_s / c_.diagnostics.interval_s > kMaxSeriesRecords) {
+      error("/diagnostics/interval_s",
+            "would record " + format_number(std::floor(time.end_s / c_.diagnostics.interval_s)) +
+                " times; allowed: at most " + format_number(kMaxSeriesRecords) +
+                " (interval >= " + format_number(time.end_s / kMaxSeriesRecords) + " s)");
+    }
   }
 
   void check_particle_limit() {

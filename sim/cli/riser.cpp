@@ -1,8 +1,11 @@
-// riser: the command-line tool. Validates and resolves case files, prints the case schema and
-// lists the presets; a CASE argument is a file path or preset:NAME.
+// riser: the command-line tool. Runs cases, validates and resolves case files, prints the case
+// schema and lists the presets; a CASE argument is a file path or preset:NAME.
 
+#include <atomic>
 #include <charconv>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -13,16 +16,28 @@
 
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/cli/progress_bar.hpp"
+#include "sim/core/simulation_error.hpp"
+#include "sim/run/case_run.hpp"
 
 namespace {
 
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 1;
 constexpr int kExitInvalid = 2;
+constexpr int kExitRunFailed = 3;
+constexpr int kExitStopped = 4;
 
 constexpr std::string_view kUsage = R"(usage: riser COMMAND [OPTIONS]
 
 commands:
+  run [LIMITS] CASE [--set JSON] [--dir DIR] [--out FILE] [--resume] [--quiet]
+                              run the case: snapshots, XDMF indexes, series.csv and checkpoints
+                              in DIR (default runs/NAME), the consolidated results in FILE
+                              (default DIR/results.h5); --resume continues from DIR's checkpoint.
+                              Ctrl-C stops at the next step with a checkpoint. Exit 0 when the
+                              run succeeds, 3 when it fails (the reason is printed and kept in
+                              the results), 4 when stopped
   validate [LIMITS] CASE...   check cases; exit 0 if all are valid, 2 otherwise, printing every
                               error with its JSON pointer
   resolve [LIMITS] CASE [--set JSON]
@@ -138,14 +153,52 @@ int validate(std::vector<std::string_view> args) {
   return status;
 }
 
+// Reads one case, applies the optional merge patch and validates it; prints the errors and
+// returns nothing when it is not a valid case.
+std::optional<riser::Case> resolved_case(std::string_view argument,
+                                         std::optional<std::string_view> patch,
+                                         const riser::CaseLimits& limits) {
+  const CaseSource source = load_case(argument);
+  if (!source.text) {
+    std::cerr << source.label << ": " << source.read_error << "\n";
+    return std::nullopt;
+  }
+  std::string text = *source.text;
+  if (patch) {
+    try {
+      text = riser::merge_patch(text, *patch);
+    } catch (const std::invalid_argument& error) {
+      std::cerr << source.label << ": " << error.what() << "\n";
+      return std::nullopt;
+    }
+  }
+  riser::CaseParseResult result = riser::parse_case(text, limits);
+  if (!result.ok()) {
+    print_errors(source.label, result.errors);
+    return std::nullopt;
+  }
+  return std::move(result.value);
+}
+
+// Takes "OPTION VALUE" from args; false (after a message) when the value is missing.
+bool take_value(std::vector<std::string_view>& args, std::size_t& i,
+                std::optional<std::string_view>& value) {
+  if (i + 1 == args.size()) {
+    std::cerr << "riser: " << args[i] << " needs a value\n";
+    return false;
+  }
+  value = args[++i];
+  return true;
+}
+
 int resolve(std::vector<std::string_view> args) {
   riser::CaseLimits limits;
   if (!take_limits(args, limits)) return kExitUsage;
   std::optional<std::string_view> patch;
   std::vector<std::string_view> cases;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set" && i + 1 < args.size()) {
-      patch = args[++i];
+    if (args[i] == "--set") {
+      if (!take_value(args, i, patch)) return kExitUsage;
     } else {
       cases.push_back(args[i]);
     }
@@ -154,27 +207,124 @@ int resolve(std::vector<std::string_view> args) {
     std::cerr << "riser resolve: give exactly one CASE\n";
     return kExitUsage;
   }
-  const CaseSource source = load_case(cases.front());
-  if (!source.text) {
-    std::cerr << source.label << ": " << source.read_error << "\n";
-    return kExitInvalid;
-  }
-  std::string text = *source.text;
-  if (patch) {
-    try {
-      text = riser::merge_patch(text, *patch);
-    } catch (const std::invalid_argument& error) {
-      std::cerr << source.label << ": " << error.what() << "\n";
-      return kExitInvalid;
-    }
-  }
-  const riser::CaseParseResult result = riser::parse_case(text, limits);
-  if (!result.ok()) {
-    print_errors(source.label, result.errors);
-    return kExitInvalid;
-  }
-  std::cout << riser::write_case_json(*result.value);
+  const std::optional<riser::Case> c = resolved_case(cases.front(), patch, limits);
+  if (!c) return kExitInvalid;
+  std::cout << riser::write_case_json(*c);
   return kExitOk;
+}
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+void request_stop(int /*signal*/) {
+  g_stop_requested = 1;
+}
+
+void print_summary(const riser::RunOutcome& outcome, const riser::Case& c,
+                   const std::filesystem::path& dir) {
+  const riser::StageTimes& t = outcome.totals.stage_times;
+  const double wall = std::max(outcome.wall_s, 1e-12);
+  const auto share = [wall](double seconds) { return 100.0 * seconds / wall; };
+  char wall_text[16];
+  riser::cli::format_duration(outcome.wall_s, wall_text, sizeof wall_text);
+  std::fprintf(stderr, "\nriser run: %s  %s\n", c.name.c_str(),
+               std::string(riser::status_name(outcome.status)).c_str());
+  if (!outcome.reason.empty()) std::fprintf(stderr, "  reason: %s\n", outcome.reason.c_str());
+  std::fprintf(stderr, "  simulated %.6g s in %lld steps, wall %s (%.3g sim-s per wall-s)\n",
+               outcome.time_s, static_cast<long long>(outcome.steps), wall_text,
+               outcome.time_s / wall);
+  std::fprintf(stderr,
+               "  stages: forces %.1f%%  collisions %.1f%%  sources %.1f%%  gas %.1f%%  "
+               "observers %.1f%%\n",
+               share(t.forces_s), share(t.collisions_s), share(t.sources_s), share(t.gas_s),
+               share(outcome.observers_s));
+  for (std::size_t s = 0; s < c.species.size(); ++s) {
+    std::fprintf(stderr, "  %s: fed %lld, left %lld (of them initial %lld)\n",
+                 c.species[s].name.c_str(), static_cast<long long>(outcome.tally.fed[s]),
+                 static_cast<long long>(outcome.tally.left[s][0] + outcome.tally.left[s][1]),
+                 static_cast<long long>(outcome.tally.left[s][0]));
+  }
+  std::fprintf(stderr, "  particles in the riser at the end: %zu\n", outcome.particles);
+  std::fprintf(stderr, "  collisions: %lld pair, %lld wall\n",
+               static_cast<long long>(outcome.totals.pair_collisions),
+               static_cast<long long>(outcome.totals.wall_collisions));
+  if (c.gas) {
+    const double steps = static_cast<double>(std::max<std::int64_t>(outcome.totals.steps, 1));
+    std::fprintf(stderr,
+                 "  gas: %.1f SIMPLE iterations per step (most %d); worst continuity residual "
+                 "%.2g; worst drag momentum imbalance %.2g\n",
+                 outcome.totals.simple_iterations_sum / steps, outcome.totals.most_simple_iterations,
+                 outcome.totals.worst_continuity_residual, outcome.totals.worst_momentum_imbalance);
+  }
+  std::fprintf(stderr, "  files: %s (%zu snapshots, gas.xdmf, particles.xdmf, series.csv)\n",
+               dir.string().c_str(), outcome.snapshots);
+  if (!outcome.results_file.empty())
+    std::fprintf(stderr, "  results: %s\n", outcome.results_file.string().c_str());
+  if (outcome.status == riser::RunStatus::stopped)
+    std::fprintf(stderr, "  continue with: riser run ... --dir %s --resume\n", dir.string().c_str());
+}
+
+int run(std::vector<std::string_view> args) {
+  riser::CaseLimits limits;
+  if (!take_limits(args, limits)) return kExitUsage;
+  std::optional<std::string_view> patch;
+  std::optional<std::string_view> dir;
+  std::optional<std::string_view> out;
+  bool resume = false;
+  bool quiet = false;
+  std::vector<std::string_view> cases;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    bool good = true;
+    if (a == "--set") {
+      good = take_value(args, i, patch);
+    } else if (a == "--dir") {
+      good = take_value(args, i, dir);
+    } else if (a == "--out") {
+      good = take_value(args, i, out);
+    } else if (a == "--resume") {
+      resume = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a.starts_with("--")) {
+      std::cerr << "riser run: unknown option " << a << "\n";
+      return kExitUsage;
+    } else {
+      cases.push_back(a);
+    }
+    if (!good) return kExitUsage;
+  }
+  if (cases.size() != 1) {
+    std::cerr << "riser run: give exactly one CASE\n";
+    return kExitUsage;
+  }
+  const std::optional<riser::Case> c = resolved_case(cases.front(), patch, limits);
+  if (!c) return kExitInvalid;
+  riser::RunOptions options;
+  const std::string name = c->name.empty() ? "case" : c->name;
+  options.directory = dir ? std::filesystem::path(*dir) : std::filesystem::path("runs") / name;
+  if (out) options.results_file = std::filesystem::path(*out);
+  options.resume = resume;
+  riser::cli::ProgressBar bar(stderr);
+  if (!quiet) options.on_progress = [&bar](const riser::RunProgress& p) { bar.update(p); };
+  options.should_stop = [] { return g_stop_requested != 0; };
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    const riser::RunOutcome outcome = riser::run_case(*c, options);
+    bar.finish();
+    print_summary(outcome, *c, options.directory);
+    if (outcome.status == riser::RunStatus::failed) return kExitRunFailed;
+    if (outcome.status == riser::RunStatus::stopped) return kExitStopped;
+    return kExitOk;
+  } catch (const riser::SimulationError& error) {
+    bar.finish();
+    std::cerr << "riser run: the case cannot start: " << error.what() << "\n";
+    return kExitRunFailed;
+  } catch (const std::exception& error) {
+    bar.finish();
+    std::cerr << "riser run: " << error.what() << "\n";
+    return kExitRunFailed;
+  }
 }
 
 int list_presets() {
@@ -202,6 +352,7 @@ int main(int argc, char** argv) {
   }
   const std::string_view command = args.front();
   const std::vector<std::string_view> rest(args.begin() + 1, args.end());
+  if (command == "run") return run(rest);
   if (command == "validate") return validate(rest);
   if (command == "resolve") return resolve(rest);
   if (command == "schema" && rest.empty()) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "sim/case/case.hpp"
+#include "sim/core/binary_archive.hpp"
 #include "sim/gas/linear_solvers.hpp"
 #include "sim/gas/staggered_grid.hpp"
 
@@ -53,10 +54,15 @@ class GasPhase {
   GasState& state() { return state_; }
   const GasState& state() const { return state_; }
   MomentumSources& sources() { return sources_; }
+  const MomentumSources& sources() const { return sources_; }
 
   // One time step of dt; throws SimulationError when SIMPLE does not converge within the
   // case's iterations or a value is not finite.
   GasStepReport step(double dt);
+
+  // The state between steps (fields and step count), for checkpoints.
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
 
   // Net volume inflow through the sides, per metre of depth (m^2/s); negative for net outflow.
   double net_inflow() const;

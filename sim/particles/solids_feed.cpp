@@ -102,4 +102,16 @@ FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store,
   return report;
 }
 
+void SolidsFeed::save(BinaryWriter& out) const {
+  out.value(released_);
+  out.value(backlog_);
+  out.value(rng_.state());
+}
+
+void SolidsFeed::restore(BinaryReader& in) {
+  in.value(released_);
+  in.value(backlog_);
+  rng_.set_state(in.value<std::array<std::uint64_t, 4>>());
+}
+
 }  // namespace riser

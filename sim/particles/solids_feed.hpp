@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/case/case.hpp"
+#include "sim/core/binary_archive.hpp"
 #include "sim/core/rng.hpp"
 #include "sim/step/collision_sequence.hpp"
 
@@ -37,6 +38,10 @@ class SolidsFeed {
                     bool check_overlap);
 
   std::int64_t backlog() const { return backlog_; }
+
+  // What changes as the feed runs: the count released, the backlog and the random stream.
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
 
  private:
   std::optional<Feed> feed_;

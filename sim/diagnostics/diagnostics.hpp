@@ -1,0 +1,83 @@
+#pragma once
+
+// The diagnostic time series of a run (issue: what the paper shows, plus the balances that say
+// whether to trust it): particle counts in the riser, fed and left (by species, and for the
+// initial particles apart); the vertical distribution of each species; vertical-velocity and
+// kinetic-energy histograms (paper Fig. 7); the cluster measure (cluster_measure.hpp) with the
+// mean vertical particle velocity inside and outside clusters (Fig. 13); the gas pressure drop
+// along the riser; and the mass and momentum balance errors. Recorded every
+// diagnostics.interval_s (rounded to whole steps) and at t = 0; per-step extremes (solver
+// iterations, residuals, imbalance) are the largest since the previous record.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/core/binary_archive.hpp"
+#include "sim/diagnostics/series.hpp"
+#include "sim/simulation.hpp"
+
+namespace riser {
+
+// Totals over the run, for the summary.
+struct RunTotals {
+  StageTimes stage_times;
+  std::int64_t steps = 0;
+  std::int64_t pair_collisions = 0;
+  std::int64_t wall_collisions = 0;
+  int most_simple_iterations = 0;
+  double simple_iterations_sum = 0.0;
+  double worst_continuity_residual = 0.0;
+  double worst_momentum_imbalance = 0.0;
+};
+
+class DiagnosticsRecorder {
+ public:
+  // Sets up the columns for the case and records the initial state.
+  explicit DiagnosticsRecorder(const Simulation& sim);
+
+  void observe(const Simulation& sim, const StepReport& report);
+
+  const SeriesTable& series() const { return table_; }
+  const RunTotals& totals() const { return totals_; }
+
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
+
+ private:
+  struct Interval {
+    std::int64_t pair_collisions = 0;
+    std::int64_t wall_collisions = 0;
+    double mass_left_kg = 0.0;
+    int most_simple_iterations = 0;
+    double continuity_residual = 0.0;
+    double momentum_imbalance = 0.0;
+    std::int64_t floored_cells = 0;
+  };
+  struct SpeciesColumns {
+    std::size_t in_riser, fed, left, left_initial, mean_vertical_velocity, height_distribution;
+  };
+
+  void record(const Simulation& sim);
+  void record_gas(const Simulation& sim);
+
+  SeriesTable table_;
+  std::vector<SpeciesColumns> species_;
+  std::vector<double> species_mass_kg_;
+  // Column and matrix numbers in table_.
+  std::size_t in_riser_ = 0, initial_in_riser_ = 0, dropped_ = 0, solids_mass_ = 0;
+  std::size_t outflow_rate_ = 0, kinetic_energy_ = 0, pair_collisions_ = 0, wall_collisions_ = 0;
+  std::size_t count_error_ = 0, cluster_count_ = 0, cluster_fraction_ = 0, cluster_velocity_ = 0;
+  std::size_t dispersed_velocity_ = 0, velocity_histogram_ = 0, energy_histogram_ = 0;
+  std::size_t velocity_outside_ = 0, energy_outside_ = 0, pressure_drop_ = 0, slip_velocity_ = 0;
+  std::size_t simple_iterations_ = 0, continuity_residual_ = 0, momentum_imbalance_ = 0;
+  std::size_t floored_cells_ = 0;
+  std::int64_t record_every_ = 1;
+  std::int64_t initial_count_ = 0;
+  double height_m_ = 0.0;
+  double width_m_ = 0.0;
+  Diagnostics settings_{};
+  Interval interval_{};
+  RunTotals totals_{};
+};
+
+}  // namespace riser

@@ -1,0 +1,60 @@
+#pragma once
+
+// Gas drag on a particle (paper eqs 13-16, Wen and Yu 1966 with the Schiller-Naumann drag
+// coefficient as the paper's Rowe and Henwood form), and its integration over a time step.
+
+#include <cmath>
+#include <numbers>
+
+namespace riser {
+
+struct GasProperties {
+  double density_kg_m3 = 0.0;
+  double viscosity_pa_s = 0.0;
+};
+
+// Particle Reynolds number Re = eps rho_g |u - v| d / mu_g (eq 16).
+inline double particle_reynolds(double eps, double slip_speed_m_s, double diameter_m,
+                                const GasProperties& gas) {
+  return eps * gas.density_kg_m3 * slip_speed_m_s * diameter_m / gas.viscosity_pa_s;
+}
+
+// C_d |u - v| (m/s) for an isolated sphere (eq 15), finite as the slip goes to zero where C_d
+// alone is not: 24 mu / (eps rho d) (1 + 0.15 Re^0.687) below Re = 1000, 0.44 |u - v| above.
+inline double drag_coefficient_times_slip(double eps, double slip_speed_m_s, double diameter_m,
+                                          const GasProperties& gas) {
+  const double re = particle_reynolds(eps, slip_speed_m_s, diameter_m, gas);
+  if (re >= 1000.0) return 0.44 * slip_speed_m_s;
+  return 24.0 * gas.viscosity_pa_s / (eps * gas.density_kg_m3 * diameter_m) *
+         (1.0 + 0.15 * std::pow(re, 0.687));
+}
+
+// Drag per unit slip velocity, F_d / (u - v) (kg/s): pi/8 d^2 C_d eps^(2-n) rho_g |u - v|
+// (eqs 13-14).
+inline double drag_per_slip(double eps, double slip_speed_m_s, double diameter_m,
+                            double porosity_exponent, const GasProperties& gas) {
+  return std::numbers::pi / 8.0 * diameter_m * diameter_m *
+         drag_coefficient_times_slip(eps, slip_speed_m_s, diameter_m, gas) *
+         std::pow(eps, 2.0 - porosity_exponent) * gas.density_kg_m3;
+}
+
+// The velocity change over dt under drag and a uniform acceleration g, with the relaxation time
+// tau = m / drag_per_slip frozen over the step: dv/dt = (u - v) / tau + g, solved exactly, so
+// the update is stable for any dt / tau. The drag part of the change is linear in the gas
+// velocity u: dv_drag = gain (u - v0) + lag g, with gain = 1 - exp(-dt/tau) and
+// lag = tau gain - dt (<= 0: the slip that gravity adds within the step).
+struct DragUpdate {
+  double gain = 0.0;
+  double lag_s = 0.0;
+};
+
+inline DragUpdate exponential_drag_update(double relaxation_time_s, double dt_s) {
+  const double h = dt_s / relaxation_time_s;
+  const double gain = -std::expm1(-h);
+  // tau gain - dt = -tau (h - gain); for small h the difference loses digits, so use its series.
+  const double h_minus_gain =
+      h < 1e-3 ? h * h * (0.5 - h * (1.0 / 6.0 - h * (1.0 / 24.0 - h / 120.0))) : h - gain;
+  return {gain, -relaxation_time_s * h_minus_gain};
+}
+
+}  // namespace riser

@@ -1,0 +1,8 @@
+# The run of a case with its files (riser_run): drives sim's Simulation and writes through
+# riser_output. The CLI and the daemon both use it.
+add_library(riser_run STATIC
+  case_run.cpp
+  checkpoint_file.cpp
+  snapshot_of.cpp
+)
+target_link_libraries(riser_run PUBLIC riser_sim riser_output riser_compiler_options)

@@ -1,0 +1,228 @@
+#include "sim/run/case_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include "sim/case/case_json.hpp"
+#include "sim/core/simulation_error.hpp"
+#include "sim/core/stage_timer.hpp"
+#include "sim/output/atomic_file.hpp"
+#include "sim/output/results.hpp"
+#include "sim/output/xdmf_index.hpp"
+#include "sim/run/checkpoint_file.hpp"
+#include "sim/run/snapshot_of.hpp"
+
+namespace riser {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::int64_t steps_per(double interval_s, double dt) {
+  return std::max<std::int64_t>(1, std::llround(interval_s / dt));
+}
+
+std::string csv_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// series.csv: the scalar columns, one line per record, flushed as each record is made.
+class SeriesCsv {
+ public:
+  // Rewrites the file with every record of `table` so far (a fresh or a resumed run).
+  SeriesCsv(const fs::path& file, const SeriesTable& table) : file_(file) {
+    std::string text = "time_s";
+    for (const SeriesColumn& column : table.columns())
+      text += "," + column.name + "[" + column.unit + "]";
+    text += "\n";
+    for (std::size_t r = 0; r < table.records(); ++r)
+      text += line(table, r);
+    output::write_text_atomically(file_, text);
+    written_ = table.records();
+  }
+
+  void append_new(const SeriesTable& table) {
+    if (table.records() == written_) return;
+    std::ofstream out(file_, std::ios::app);
+    for (; written_ < table.records(); ++written_)
+      out << line(table, written_);
+    out.flush();
+    if (!out) throw output::OutputError(file_, "", "cannot append a record");
+  }
+
+ private:
+  static std::string line(const SeriesTable& table, std::size_t r) {
+    std::string text = csv_number(table.time()[r]);
+    for (const SeriesColumn& column : table.columns())
+      text += "," + csv_number(column.values[r]);
+    return text + "\n";
+  }
+
+  fs::path file_;
+  std::size_t written_ = 0;
+};
+
+output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& diagnostics,
+                           const std::vector<output::SnapshotEntry>& snapshots,
+                           const std::string& case_json, const RunOutcome& outcome) {
+  output::Results results;
+  results.resolved_case_json = case_json;
+  results.text_attributes = {{"status", std::string(status_name(outcome.status))},
+                             {"reason", outcome.reason},
+                             {"case_name", sim.spec().name},
+                             {"riser_version", "0.1.0"}};
+  const RunTotals& totals = diagnostics.totals();
+  const double steps = static_cast<double>(std::max<std::int64_t>(totals.steps, 1));
+  results.number_attributes = {
+      {"wall_time_s", outcome.wall_s},
+      {"steps", static_cast<double>(sim.steps())},
+      {"simulated_time_s", sim.time()},
+      {"stage_forces_s", totals.stage_times.forces_s},
+      {"stage_collisions_s", totals.stage_times.collisions_s},
+      {"stage_sources_s", totals.stage_times.sources_s},
+      {"stage_gas_s", totals.stage_times.gas_s},
+      {"stage_observers_s", outcome.observers_s},
+      {"pair_collisions", static_cast<double>(totals.pair_collisions)},
+      {"wall_collisions", static_cast<double>(totals.wall_collisions)},
+      {"mean_simple_iterations", totals.simple_iterations_sum / steps},
+      {"most_simple_iterations", totals.most_simple_iterations},
+      {"worst_gas_continuity_residual", totals.worst_continuity_residual},
+      {"worst_drag_momentum_imbalance", totals.worst_momentum_imbalance},
+      {"particles_in_riser", static_cast<double>(sim.particles().particles().size())}};
+  const SeriesTable& table = diagnostics.series();
+  results.series_time_s = table.time();
+  for (const SeriesColumn& c : table.columns())
+    results.series.push_back({c.name, c.unit, c.description, c.values});
+  for (const SeriesMatrix& m : table.matrices())
+    results.matrices.push_back({m.name, m.unit, m.description, m.axis_name, m.axis_unit, m.axis,
+                                m.values});
+  results.snapshots = snapshots;
+  return results;
+}
+
+class RunDriver {
+ public:
+  RunDriver(const Case& c, const RunOptions& options)
+      : options_(options),
+        case_json_(write_case_json(c)),
+        sim_(c),
+        diagnostics_(sim_),
+        snapshot_every_(steps_per(c.output.snapshot_interval_s, c.time.dt_s)),
+        checkpoint_every_(steps_per(c.output.checkpoint_interval_s, c.time.dt_s)) {
+    fs::create_directories(options_.directory / "snapshots");
+    if (options_.resume && fs::exists(checkpoint_path())) {
+      read_checkpoint(checkpoint_path(), case_json_, contents());
+      if (!snapshots_.empty()) output::write_xdmf_indexes(options_.directory, snapshots_, snapshot_of(sim_));
+    }
+    series_.emplace(options_.directory / "series.csv", diagnostics_.series());
+    if (snapshots_.empty()) write_snapshot();
+  }
+
+  RunOutcome run() {
+    const auto start = std::chrono::steady_clock::now();
+    const double wall_before = wall_s_;
+    const auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    RunOutcome outcome;
+    while (!sim_.finished()) {
+      StepReport report;
+      try {
+        report = sim_.step();
+      } catch (const SimulationError& error) {
+        outcome.status = RunStatus::failed;
+        outcome.reason = error.what();
+        break;
+      }
+      {
+        const StageTimer timer(outcome.observers_s);
+        diagnostics_.observe(sim_, report);
+        series_->append_new(diagnostics_.series());
+        if (sim_.steps() % snapshot_every_ == 0) write_snapshot();
+        wall_s_ = wall_before + elapsed();
+        if (sim_.steps() % checkpoint_every_ == 0) {
+          write_checkpoint(checkpoint_path(), case_json_, contents());
+        }
+      }
+      if (options_.on_progress) {
+        options_.on_progress({sim_.time(), sim_.spec().time.end_s, sim_.steps(), sim_.total_steps(),
+                              elapsed()});
+      }
+      if (options_.should_stop && options_.should_stop() && !sim_.finished()) {
+        outcome.status = RunStatus::stopped;
+        break;
+      }
+    }
+    wall_s_ = wall_before + elapsed();
+    if (outcome.status == RunStatus::stopped) {
+      write_checkpoint(checkpoint_path(), case_json_, contents());
+    } else {
+      // A failed step may have left values that are not finite: its state is not a snapshot.
+      if (outcome.status == RunStatus::succeeded && snapshots_.back().step != sim_.steps()) {
+        write_snapshot();
+      }
+      outcome.results_file = options_.results_file.empty() ? options_.directory / "results.h5"
+                                                           : options_.results_file;
+    }
+    outcome.wall_s = wall_s_;
+    outcome.steps = sim_.steps();
+    outcome.time_s = sim_.time();
+    outcome.snapshots = snapshots_.size();
+    outcome.particles = sim_.particles().particles().size();
+    outcome.totals = diagnostics_.totals();
+    outcome.tally = sim_.particles().tally();
+    if (outcome.status != RunStatus::stopped) {
+      output::write_results(outcome.results_file,
+                            results_of(sim_, diagnostics_, snapshots_, case_json_, outcome));
+    }
+    return outcome;
+  }
+
+ private:
+  fs::path checkpoint_path() const { return options_.directory / "checkpoint.bin"; }
+  CheckpointContents contents() { return {sim_, diagnostics_, snapshots_, wall_s_}; }
+
+  void write_snapshot() {
+    char name[32];
+    std::snprintf(name, sizeof name, "snap_%06zu.h5", snapshots_.size());
+    const fs::path relative = fs::path("snapshots") / name;
+    const output::Snapshot snapshot = snapshot_of(sim_);
+    output::write_snapshot(options_.directory / relative, snapshot);
+    snapshots_.push_back({relative, snapshot.time_s, snapshot.step, snapshot.particles.id.size()});
+    output::write_xdmf_indexes(options_.directory, snapshots_, snapshot);
+  }
+
+  RunOptions options_;
+  std::string case_json_;
+  Simulation sim_;
+  DiagnosticsRecorder diagnostics_;
+  std::optional<SeriesCsv> series_;
+  std::vector<output::SnapshotEntry> snapshots_;
+  std::int64_t snapshot_every_;
+  std::int64_t checkpoint_every_;
+  double wall_s_ = 0.0;
+};
+
+}  // namespace
+
+std::string_view status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::succeeded:
+      return "succeeded";
+    case RunStatus::failed:
+      return "failed";
+    case RunStatus::stopped:
+      return "stopped";
+  }
+  return "unknown";
+}
+
+RunOutcome run_case(const Case& c, const RunOptions& options) {
+  RunDriver driver(c, options);
+  return driver.run();
+}
+
+}  // namespace riser

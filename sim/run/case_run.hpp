@@ -1,0 +1,61 @@
+#pragma once
+
+// One run of a case from start (or from its last checkpoint) to its end, with the files of
+// DESIGN.md section 4 in its directory:
+//   snapshots/snap_NNNNNN.h5   one closed, self-contained HDF5 file per snapshot
+//   gas.xdmf, particles.xdmf   XDMF2 indexes over the snapshots, rewritten after each one
+//   series.csv                 the scalar diagnostic series, a line per record
+//   checkpoint.bin             the complete state at the last checkpoint
+//   results.h5                 (or --out) series, snapshot list and the resolved case, at the end
+// The CLI and the daemon drive it the same way; control (stop requests) takes effect at step
+// boundaries, progress is reported through a callback.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "sim/case/case.hpp"
+#include "sim/diagnostics/diagnostics.hpp"
+
+namespace riser {
+
+struct RunProgress {
+  double time_s = 0.0;
+  double end_s = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t total_steps = 0;
+  double wall_s = 0.0;  // of this process's part of the run
+};
+
+struct RunOptions {
+  std::filesystem::path directory;
+  std::filesystem::path results_file;  // empty: <directory>/results.h5
+  bool resume = false;                 // continue from <directory>/checkpoint.bin
+  std::function<void(const RunProgress&)> on_progress;  // after every step
+  std::function<bool()> should_stop;                    // checked after every step
+};
+
+enum class RunStatus { succeeded, failed, stopped };
+
+struct RunOutcome {
+  RunStatus status = RunStatus::succeeded;
+  std::string reason;  // why a run failed
+  double wall_s = 0.0;
+  double observers_s = 0.0;  // wall time of diagnostics and output in this process
+  std::int64_t steps = 0;
+  double time_s = 0.0;
+  std::size_t snapshots = 0;
+  std::size_t particles = 0;
+  RunTotals totals;
+  ParticleTally tally;
+  std::filesystem::path results_file;
+};
+
+std::string_view status_name(RunStatus status);
+
+// Runs the case. A SimulationError ends the run as failed (results.h5 is still written, with the
+// reason); a stop request writes a checkpoint and returns stopped. Output errors throw.
+RunOutcome run_case(const Case& c, const RunOptions& options);
+
+}  // namespace riser

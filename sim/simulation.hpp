@@ -1,0 +1,101 @@
+#pragma once
+
+// The coupled riser of the paper, one time step at a time (DESIGN.md section 1):
+//   1. forces       gas -> particles: drag and gravity over dt (particle_drag)
+//   2. collisions   feed, free flight with the collision sequence, outflow (ParticleScene)
+//   3. sources      particles -> gas: porosity (porosity_field) and momentum sources
+//                   (momentum_exchange)
+//   4. gas          one SIMPLE step of the gas (GasPhase), then each particle's drag with the
+//                   new gas velocity (momentum_exchange), so that the exchange balances
+// Observers (diagnostics, output, frames) come after the step and are driven by the caller.
+// Each stage is timed. A case pays only for what it has: without gas, stages 3 and 4 vanish and
+// stage 1 is gravity; with coupling none the gas runs alone; one-way the particles feel the gas
+// but the gas does not see them.
+
+#include <optional>
+
+#include "sim/case/case.hpp"
+#include "sim/core/binary_archive.hpp"
+#include "sim/gas/gas_solver.hpp"
+#include "sim/models/coupling/face_weights.hpp"
+#include "sim/particle_scene.hpp"
+#include "sim/step/momentum_exchange.hpp"
+#include "sim/step/particle_drag.hpp"
+#include "sim/step/porosity_field.hpp"
+
+namespace riser {
+
+// Wall time of each stage of a step, in seconds.
+struct StageTimes {
+  double forces_s = 0.0;
+  double collisions_s = 0.0;
+  double sources_s = 0.0;
+  double gas_s = 0.0;
+
+  StageTimes& operator+=(const StageTimes& other);
+  double total_s() const { return forces_s + collisions_s + sources_s + gas_s; }
+};
+
+struct StepReport {
+  FeedReport feed;
+  SequenceReport sequence;
+  std::optional<GasStepReport> gas;
+  PorosityReport porosity;
+  ExchangeReport exchange;
+  StageTimes times;
+};
+
+class Simulation {
+ public:
+  // Places the initial particles and sets the gas up; throws SimulationError when the case
+  // cannot start (a bed that cannot be placed).
+  explicit Simulation(const Case& c);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // One time step; throws SimulationError when the run cannot go on (runaway collisions, gas
+  // solver divergence), naming the step and the place.
+  StepReport step();
+
+  // True once the simulated time has reached time.end_s (to within half a step).
+  bool finished() const;
+
+  const Case& spec() const { return case_; }
+  double time() const { return scene_.time(); }
+  std::int64_t steps() const { return scene_.steps(); }
+  double dt() const { return scene_.dt(); }
+  std::int64_t total_steps() const;
+
+  const ParticleScene& particles() const { return scene_; }
+  bool has_gas() const { return gas_.has_value(); }
+  const GasPhase& gas() const { return *gas_; }  // only when has_gas()
+  // Porosity seen by the drag (and, two-way, by the gas) and the solids area fraction, per cell.
+  const CellField& porosity() const { return porosity_; }
+  const CellField& solids_area_fraction() const { return solids_area_fraction_; }
+  // This step's drag ledger: the gas velocity each particle saw, for slip diagnostics.
+  const DragLedger& drag_ledger() const { return ledger_; }
+  // Force density on the gas at each cell centre (N/m^3 in the slab of eq 21), from the last
+  // step's sources; zero without two-way coupling.
+  std::vector<Vec2> momentum_source_at_cells() const;
+
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
+
+ private:
+  bool gas_sees_particles() const;
+  void update_porosity(StepReport& report);
+
+  Case case_;
+  ParticleScene scene_;
+  std::optional<GasPhase> gas_;
+  std::optional<FaceInterpolation> faces_;
+  DragSettings drag_;
+  PorositySettings porosity_settings_;
+  DragLedger ledger_;
+  CellField porosity_;
+  CellField solids_area_fraction_;
+  UFaceField u_depth_;
+  VFaceField v_depth_;
+};
+
+}  // namespace riser

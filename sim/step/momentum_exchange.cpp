@@ -1,0 +1,149 @@
+#include "sim/step/momentum_exchange.hpp"
+
+#include <cmath>
+
+namespace riser {
+namespace {
+
+Vec2 gas_velocity_at(const GasState& gas, const FaceWeights<UFaceIdx>& u_w,
+                     const FaceWeights<VFaceIdx>& v_w) {
+  return {interpolate(gas.u, u_w), interpolate(gas.v, v_w)};
+}
+
+// Spreads one component of a particle's force law onto its faces, in 3D units: explicit
+// force (N) and implicit coefficient (N s/m), plus the weighted diameter for the depth.
+template <typename Face>
+void spread(const FaceWeights<Face>& w, double explicit_n, double implicit_n_s_m, double diameter,
+            Field<Face>& explicit_sum, Field<Face>& implicit_sum, Field<Face>& weighted_diameter,
+            Field<Face>& weight_sum) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double share = w.weight[k];
+    if (share == 0.0) continue;
+    explicit_sum[w.face[k]] += share * explicit_n;
+    implicit_sum[w.face[k]] += share * implicit_n_s_m;
+    weighted_diameter[w.face[k]] += share * diameter;
+    weight_sum[w.face[k]] += share;
+  }
+}
+
+// Turns the 3D sums into per-depth sources, with depth = the faces' mean particle diameter.
+template <typename Face>
+void divide_by_depth(Field<Face>& explicit_sum, Field<Face>& implicit_sum, Field<Face>& depth,
+                     const Field<Face>& weight_sum) {
+  for (std::size_t f = 0; f < depth.size(); ++f) {
+    const double w = weight_sum.values()[f];
+    if (w == 0.0) {
+      depth.values()[f] = 0.0;
+      continue;
+    }
+    depth.values()[f] /= w;
+    explicit_sum.values()[f] /= depth.values()[f];
+    implicit_sum.values()[f] /= depth.values()[f];
+  }
+}
+
+template <typename Face>
+double gas_force(const Field<Face>& explicit_part, const Field<Face>& implicit_part,
+                 const Field<Face>& velocity, const Field<Face>& depth) {
+  double force = 0.0;
+  for (std::size_t f = 0; f < depth.size(); ++f) {
+    force += depth.values()[f] *
+             (explicit_part.values()[f] - implicit_part.values()[f] * velocity.values()[f]);
+  }
+  return force;
+}
+
+}  // namespace
+
+void DragLedger::clear() {
+  id.clear();
+  u_weights.clear();
+  v_weights.clear();
+  mass.clear();
+  diameter.clear();
+  gain.clear();
+  offset.clear();
+  gas_velocity.clear();
+  survivor.clear();
+}
+
+void DragLedger::push(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,
+                      const FaceWeights<VFaceIdx>& v_w, double particle_mass,
+                      double particle_diameter, double drag_gain, Vec2 drag_offset,
+                      Vec2 gas_velocity_at_particle) {
+  id.push_back(particle_id);
+  u_weights.push_back(u_w);
+  v_weights.push_back(v_w);
+  mass.push_back(particle_mass);
+  diameter.push_back(particle_diameter);
+  gain.push_back(drag_gain);
+  offset.push_back(drag_offset);
+  gas_velocity.push_back(gas_velocity_at_particle);
+  survivor.push_back(-1);
+}
+
+void match_survivors(DragLedger& ledger, const ParticleStore& store) {
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < ledger.size(); ++k) {
+    if (i < store.size() && store.id[i] == ledger.id[k]) {
+      ledger.survivor[k] = static_cast<std::int64_t>(i);
+      ++i;
+    } else {
+      ledger.survivor[k] = -1;
+    }
+  }
+}
+
+void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& grid, double dt,
+                               MomentumSources& sources, UFaceField& u_depth,
+                               VFaceField& v_depth) {
+  sources = {grid.u_field(), grid.u_field(), grid.v_field(), grid.v_field()};
+  u_depth = grid.u_field();
+  v_depth = grid.v_field();
+  UFaceField u_weight_sum = grid.u_field();
+  VFaceField v_weight_sum = grid.v_field();
+  for (std::size_t k = 0; k < ledger.size(); ++k) {
+    // Force on the gas = -m dv_drag / dt = -(m / dt) (gain u* + offset).
+    const double rate = ledger.mass[k] / dt;
+    const bool survived = ledger.survivor[k] >= 0;
+    const double implicit_part = survived ? rate * ledger.gain[k] : 0.0;
+    const Vec2 explicit_part = survived
+                                   ? -rate * ledger.offset[k]
+                                   : -rate * (ledger.gain[k] * ledger.gas_velocity[k] +
+                                              ledger.offset[k]);
+    spread(ledger.u_weights[k], explicit_part.x, implicit_part, ledger.diameter[k],
+           sources.u_explicit, sources.u_implicit, u_depth, u_weight_sum);
+    spread(ledger.v_weights[k], explicit_part.y, implicit_part, ledger.diameter[k],
+           sources.v_explicit, sources.v_implicit, v_depth, v_weight_sum);
+  }
+  divide_by_depth(sources.u_explicit, sources.u_implicit, u_depth, u_weight_sum);
+  divide_by_depth(sources.v_explicit, sources.v_implicit, v_depth, v_weight_sum);
+}
+
+ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store, const GasState& gas,
+                              const MomentumSources& sources, const UFaceField& u_depth,
+                              const VFaceField& v_depth, double dt) {
+  ExchangeReport report;
+  double magnitude = 0.0;
+  for (std::size_t k = 0; k < ledger.size(); ++k) {
+    const std::int64_t i = ledger.survivor[k];
+    Vec2 gas_velocity = ledger.gas_velocity[k];
+    if (i >= 0) {
+      gas_velocity = gas_velocity_at(gas, ledger.u_weights[k], ledger.v_weights[k]);
+      store.velocity[static_cast<std::size_t>(i)] +=
+          ledger.gain[k] * (gas_velocity - ledger.gas_velocity[k]);
+    }
+    const Vec2 impulse =
+        ledger.mass[k] * (ledger.gain[k] * gas_velocity + ledger.offset[k]);
+    report.particle_impulse += impulse;
+    magnitude += norm(impulse);
+  }
+  report.gas_impulse = {
+      dt * gas_force(sources.u_explicit, sources.u_implicit, gas.u, u_depth),
+      dt * gas_force(sources.v_explicit, sources.v_implicit, gas.v, v_depth)};
+  const double imbalance = norm(report.particle_impulse + report.gas_impulse);
+  report.relative_imbalance = magnitude > 0.0 ? imbalance / magnitude : 0.0;
+  return report;
+}
+
+}  // namespace riser

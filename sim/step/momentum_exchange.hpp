@@ -1,0 +1,63 @@
+#pragma once
+
+// The momentum that particles and gas exchange through drag in one step (paper eqs 13-16 and
+// 20-21), kept as a ledger from stage 1, where each particle takes its drag, to stage 4, where
+// the gas receives the opposite force. A particle's drag over the step is linear in the gas
+// velocity at it: dv_drag = gain u* + offset (DragUpdate). The gas receives the same linear law on
+// the same faces with the same weights, its u* part implicit (a diagonal coefficient on each
+// face, since sum_f w_f u_f = u*), so the two totals cancel for whatever velocity the gas solve
+// ends with; after the solve each particle's drag is re-evaluated with the new gas velocity.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/core/vec2.hpp"
+#include "sim/gas/gas_solver.hpp"
+#include "sim/models/coupling/face_weights.hpp"
+#include "sim/particles/particle_store.hpp"
+
+namespace riser {
+
+// One entry per particle present at stage 1, in store order.
+struct DragLedger {
+  std::vector<std::uint64_t> id;
+  std::vector<FaceWeights<UFaceIdx>> u_weights;
+  std::vector<FaceWeights<VFaceIdx>> v_weights;
+  std::vector<double> mass;
+  std::vector<double> diameter;
+  std::vector<double> gain;            // of the drag update, for both components
+  std::vector<Vec2> offset;            // m/s: drag velocity change = gain * u* + offset
+  std::vector<Vec2> gas_velocity;      // u* at the particle at stage 1
+  std::vector<std::int64_t> survivor;  // store index after stage 2, -1 for particles that left
+
+  std::size_t size() const { return id.size(); }
+  void clear();
+  void push(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,
+            const FaceWeights<VFaceIdx>& v_w, double particle_mass, double particle_diameter,
+            double drag_gain, Vec2 drag_offset, Vec2 gas_velocity_at_particle);
+};
+
+struct ExchangeReport {
+  Vec2 particle_impulse{};  // N s: drag impulse on all particles over the step
+  Vec2 gas_impulse{};       // N s: force on the gas over the step (slab of local mean depth)
+  // |particle + gas impulse| over the sum of the magnitudes of the particle impulses.
+  double relative_imbalance = 0.0;
+};
+
+// Matches the ledger to the particles left after stage 2 (the sequence keeps their order).
+void match_survivors(DragLedger& ledger, const ParticleStore& store);
+
+// Momentum sources of the gas (N per metre of depth on each face's control volume) for stage 4:
+// the force of eq 20 over the slab depth of eq 21, the mean diameter of the particles on each
+// face weighted by their share. Particles that left during the step keep their stage-1 drag,
+// explicitly.
+void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& grid, double dt,
+                               MomentumSources& sources, UFaceField& u_depth, VFaceField& v_depth);
+
+// After the gas solve: each surviving particle's drag with the new gas velocity, and the
+// balance of the exchanged momentum.
+ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store,
+                              const GasState& gas, const MomentumSources& sources,
+                              const UFaceField& u_depth, const VFaceField& v_depth, double dt);
+
+}  // namespace riser

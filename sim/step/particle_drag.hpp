@@ -1,0 +1,36 @@
+#pragma once
+
+// Stage 1 of a time step with gas: each particle's velocity change over dt from drag and
+// gravity (paper eqs 12-16), integrated exactly for a relaxation time frozen over the step
+// (exponential_drag_update), so that it stays stable when the relaxation time is far below dt.
+// The gas velocity at the particle is interpolated from the solved faces, the porosity taken in
+// its cell; with coupling.pressure_gradient_force the -V_p grad p / m_p force joins gravity.
+// Each particle's drag goes into the ledger for the gas (momentum_exchange.hpp).
+
+#include "sim/case/case.hpp"
+#include "sim/gas/gas_solver.hpp"
+#include "sim/models/coupling/drag_model.hpp"
+#include "sim/models/coupling/face_weights.hpp"
+#include "sim/particles/particle_store.hpp"
+#include "sim/step/momentum_exchange.hpp"
+
+namespace riser {
+
+struct DragSettings {
+  GasProperties gas{};
+  double porosity_exponent = 4.7;
+  bool pressure_gradient_force = false;
+  Vec2 gravity_m_s2{};
+};
+
+DragSettings drag_settings(const Case& c);
+
+// Cell of the grid that holds a point (clamped into the grid).
+CellIdx cell_of(const StaggeredGrid& grid, Vec2 position);
+
+// `porosity` is the cell porosity the drag sees (the gas's own, two-way).
+void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
+                            const FaceInterpolation& faces, const DragSettings& settings,
+                            double dt, DragLedger& ledger);
+
+}  // namespace riser

@@ -1,0 +1,78 @@
+#include "sim/step/porosity_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/models/coupling/disk_cell_overlap.hpp"
+#include "sim/models/coupling/porosity_model.hpp"
+
+namespace riser {
+namespace {
+
+// Adds the area of one disk to the cells it overlaps. Cells are at least a diameter wide (the
+// case validation checks it), so a disk touches at most 2 x 2 cells, or 3 x 3 with the images
+// of a periodic wrap.
+void add_disk(Vec2 centre, double r, const StaggeredGrid& grid, const PorositySettings& s,
+              CellField& area) {
+  const double dx = grid.dx();
+  const double dy = grid.dy();
+  const auto first_i = static_cast<std::int32_t>(std::floor((centre.x - r) / dx));
+  const auto last_i = static_cast<std::int32_t>(std::floor((centre.x + r) / dx));
+  const auto first_j = static_cast<std::int32_t>(std::floor((centre.y - r) / dy));
+  const auto last_j = static_cast<std::int32_t>(std::floor((centre.y + r) / dy));
+  for (std::int32_t j = first_j; j <= last_j; ++j) {
+    std::int32_t cj = j;
+    if (j < 0 || j >= grid.ny()) {
+      if (!s.periodic_y) continue;
+      cj = (j + grid.ny()) % grid.ny();
+    }
+    for (std::int32_t i = first_i; i <= last_i; ++i) {
+      std::int32_t ci = i;
+      if (i < 0 || i >= grid.nx()) {
+        if (!s.periodic_x) continue;
+        ci = (i + grid.nx()) % grid.nx();
+      }
+      area[grid.cell(ci, cj)] += disk_rectangle_overlap(centre.x, centre.y, r, i * dx,
+                                                        (i + 1) * dx, j * dy, (j + 1) * dy);
+    }
+  }
+}
+
+}  // namespace
+
+PorositySettings porosity_settings(const Case& c) {
+  return {c.coupling.porosity_conversion,
+          c.coupling.porosity_floor,
+          c.boundaries.left.kind == BoundaryKind::periodic,
+          c.boundaries.bottom.kind == BoundaryKind::periodic,
+          c.domain.width_m,
+          c.domain.height_m};
+}
+
+PorosityReport compute_porosity(const ParticleStore& store, const StaggeredGrid& grid,
+                                const PorositySettings& settings, CellField& solids_area_fraction,
+                                CellField& porosity) {
+  solids_area_fraction = grid.cell_field(0.0);
+  for (std::size_t p = 0; p < store.size(); ++p)
+    add_disk(store.position[p], store.radius[p], grid, settings, solids_area_fraction);
+  const double cell_area = grid.dx() * grid.dy();
+  porosity = grid.cell_field(1.0);
+  PorosityReport report;
+  for (std::size_t c = 0; c < porosity.size(); ++c) {
+    double& solids = solids_area_fraction.values()[c];
+    const double eps_2d = porosity_2d(solids, cell_area);
+    solids /= cell_area;
+    double eps = settings.conversion == PorosityConversion::ouyang_li_3d
+                     ? porosity_3d_from_2d(eps_2d)
+                     : eps_2d;
+    report.lowest_before_floor = std::min(report.lowest_before_floor, eps);
+    if (eps < settings.floor) {
+      eps = settings.floor;
+      ++report.floored_cells;
+    }
+    porosity.values()[c] = eps;
+  }
+  return report;
+}
+
+}  // namespace riser

@@ -1,0 +1,108 @@
+// The coupled time step (sim/simulation.cpp): Newton's third law between particles and gas at
+// every step (paper eq 20; DESIGN.md section 2), particle number balance, a checkpoint that
+// continues bit for bit, and scenes that pay only for the physics they have.
+
+#include "sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "tests/support/scene.hpp"
+
+namespace riser {
+namespace {
+
+// The reference case, shortened.
+Case short_reference_case() {
+  return test::preset_case("inelastic", R"({"time": {"end_s": 0.01}})");
+}
+
+TEST(Simulation, DragImpulsesCancelAtEveryStep) {
+  Simulation sim(short_reference_case());
+  double largest = 0.0;
+  for (int k = 0; k < 80; ++k) {
+    const StepReport report = sim.step();
+    ASSERT_TRUE(report.gas.has_value());
+    EXPECT_GT(norm(report.exchange.particle_impulse), 0.0);
+    largest = std::max(largest, report.exchange.relative_imbalance);
+  }
+  // Round-off of sums over about 800 particles.
+  EXPECT_LT(largest, 1e-12);
+  RecordProperty("largest_relative_imbalance", std::to_string(largest));
+}
+
+TEST(Simulation, ParticleNumberBalances) {
+  Simulation sim(test::preset_case("inelastic", R"({"time": {"end_s": 0.01},
+      "feed": {"particles_per_s": 40000}})"));
+  const auto initial = static_cast<std::int64_t>(sim.particles().particles().size());
+  while (!sim.finished())
+    sim.step();
+  const ParticleTally& tally = sim.particles().tally();
+  EXPECT_GT(tally.fed[0], 300);
+  EXPECT_EQ(static_cast<std::int64_t>(sim.particles().particles().size()),
+            initial + tally.fed[0] - tally.left[0][0] - tally.left[0][1]);
+  EXPECT_EQ(sim.steps(), 200);
+}
+
+template <typename T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Simulation, CheckpointContinuesBitForBit) {
+  const Case c = short_reference_case();
+  Simulation straight(c);
+  for (int k = 0; k < 30; ++k)
+    straight.step();
+  BinaryWriter image;
+  straight.save(image);
+  for (int k = 0; k < 30; ++k)
+    straight.step();
+
+  Simulation resumed(c);
+  BinaryReader reader(image.bytes());
+  resumed.restore(reader);
+  EXPECT_TRUE(reader.at_end());
+  EXPECT_EQ(resumed.steps(), 30);
+  for (int k = 0; k < 30; ++k)
+    resumed.step();
+  const ParticleStore& a = straight.particles().particles();
+  const ParticleStore& b = resumed.particles().particles();
+  EXPECT_TRUE(same_bits(a.position, b.position));
+  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+  EXPECT_TRUE(same_bits(a.spin, b.spin));
+  EXPECT_TRUE(same_bits(a.id, b.id));
+  EXPECT_TRUE(same_bits(a.last_collision_time, b.last_collision_time));
+  EXPECT_TRUE(same_bits(straight.gas().state().u.values(), resumed.gas().state().u.values()));
+  EXPECT_TRUE(same_bits(straight.gas().state().v.values(), resumed.gas().state().v.values()));
+  EXPECT_TRUE(same_bits(straight.gas().state().p.values(), resumed.gas().state().p.values()));
+  EXPECT_TRUE(same_bits(straight.porosity().values(), resumed.porosity().values()));
+  EXPECT_EQ(straight.particles().tally().fed, resumed.particles().tally().fed);
+}
+
+TEST(Simulation, SceneWithoutGasHasNoGasStages) {
+  Simulation sim(test::preset_case("granular_gas_cooling", R"({"time": {"end_s": 0.001}})"));
+  EXPECT_FALSE(sim.has_gas());
+  const StepReport report = sim.step();
+  EXPECT_FALSE(report.gas.has_value());
+  EXPECT_EQ(report.times.sources_s, 0.0);
+  EXPECT_EQ(report.times.gas_s, 0.0);
+}
+
+TEST(Simulation, OneWayGasDoesNotSeeTheParticles) {
+  Simulation sim(test::preset_case("settling_sand", R"({"time": {"end_s": 0.01}})"));
+  for (int k = 0; k < 20; ++k)
+    sim.step();
+  for (const double eps : sim.gas().state().eps.values())
+    EXPECT_EQ(eps, 1.0);
+  for (const double v : sim.gas().state().v.values())
+    EXPECT_NEAR(v, 0.0, 1e-12);
+  // The particle is falling, slowed by drag: below free fall after 20 steps of 5e-5 s.
+  const double vy = sim.particles().particles().velocity[0].y;
+  EXPECT_LT(vy, 0.0);
+  EXPECT_GT(vy, -9.81 * 20 * 5e-5);
+}
+
+}  // namespace
+}  // namespace riser
