@@ -15,7 +15,8 @@ StageTimes& StageTimes::operator+=(const StageTimes& other) {
   return *this;
 }
 
-Simulation::Simulation(const Case& c) : case_(c), scene_(c), porosity_settings_(porosity_settings(c)) {
+Simulation::Simulation(const Case& c)
+    : case_(c), scene_(c), porosity_settings_(porosity_settings(c)) {
   if (!c.gas) return;
   gas_.emplace(c);
   const StaggeredGrid& grid = gas_->grid();

@@ -43,6 +43,8 @@ riser_unit_test(porosity_field_test unit/step/porosity_field_test.cpp)
 riser_unit_test(momentum_exchange_test unit/step/momentum_exchange_test.cpp)
 riser_unit_test(cluster_measure_test unit/diagnostics/cluster_measure_test.cpp)
 riser_unit_test(simulation_test unit/simulation_test.cpp)
+riser_unit_test(case_run_test unit/run/case_run_test.cpp)
+target_link_libraries(case_run_test PRIVATE riser_run)
 
 # Verification scenes against analytic results and published references.
 function(riser_verification_test name)
@@ -52,6 +54,8 @@ riser_verification_test(oblique_impact_test verification/oblique_impact_test.cpp
 riser_verification_test(granular_cooling_test verification/granular_cooling_test.cpp)
 riser_verification_test(resting_contact_test verification/resting_contact_test.cpp)
 riser_verification_test(determinism_test verification/determinism_test.cpp)
+riser_verification_test(terminal_velocity_test verification/terminal_velocity_test.cpp)
+riser_verification_test(fluidized_bed_test verification/fluidized_bed_test.cpp)
 
 add_subdirectory(unit/output)
 

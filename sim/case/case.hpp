@@ -233,7 +233,8 @@ struct Output {
 
 // Time series recorded over the run (sim/diagnostics), and the settings of their measures.
 struct Diagnostics {
-  double interval_s = 1e-3;
+  // Absent: every millisecond of simulated time, or every step when dt is longer.
+  std::optional<double> interval_s;
   // A gas cell belongs to a cluster when this fraction of its area is covered by particles.
   double cluster_solids_fraction = 0.1;
   std::int64_t height_bins = 44;

@@ -486,10 +486,10 @@ void describe_output(FieldVisitor& v, Output& output) {
 }
 
 void describe_diagnostics(FieldVisitor& v, Diagnostics& d) {
-  v.number("interval_s", d.interval_s,
-           duration_rule("simulated time between records of the diagnostic series (at least "
-                         "time.dt_s)"),
-           Need::optional);
+  v.optional_number("interval_s", d.interval_s,
+                    duration_rule("simulated time between records of the diagnostic series, at "
+                                  "least time.dt_s (default: 0.001 s, at least one step and "
+                                  "at most 1e5 records)"));
   v.number("cluster_solids_fraction", d.cluster_solids_fraction,
            NumberRule{.min = 0.0,
                       .max = 0.9069,

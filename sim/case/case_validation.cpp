@@ -501,12 +501,13 @@ class Checker {
     }
     check_interval(c_.output.snapshot_interval_s, "/output/snapshot_interval_s");
     check_interval(c_.output.checkpoint_interval_s, "/output/checkpoint_interval_s");
-    if (c_.diagnostics.interval_s < time.dt_s) {
+    const double series_interval = series_interval_s(c_);
+    if (series_interval < time.dt_s) {
       error("/diagnostics/interval_s", "is shorter than the time step; allowed: >= time.dt_s (" +
                                            format_number(time.dt_s) + " s)");
-    } else if (time.end_s / c_.diagnostics.interval_s > kMaxSeriesRecords) {
+    } else if (time.end_s / series_interval > kMaxSeriesRecords) {
       error("/diagnostics/interval_s",
-            "would record " + format_number(std::floor(time.end_s / c_.diagnostics.interval_s)) +
+            "would record " + format_number(std::floor(time.end_s / series_interval)) +
                 " times; allowed: at most " + format_number(kMaxSeriesRecords) +
                 " (interval >= " + format_number(time.end_s / kMaxSeriesRecords) + " s)");
     }
@@ -601,6 +602,13 @@ std::vector<std::int64_t> split_by_fractions(std::int64_t count, const SpeciesFr
     ++counts[remainders[k].second];
   }
   return counts;
+}
+
+double series_interval_s(const Case& c) {
+  if (c.diagnostics.interval_s) return *c.diagnostics.interval_s;
+  constexpr double kDefault_s = 1e-3;
+  constexpr double kDefaultMostRecords = 1e5;
+  return std::max({kDefault_s, c.time.dt_s, c.time.end_s / kDefaultMostRecords});
 }
 
 }  // namespace riser

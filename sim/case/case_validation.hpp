@@ -28,4 +28,8 @@ std::vector<std::int64_t> split_by_fractions(std::int64_t count, const SpeciesFr
 
 double side_length(const Domain& domain, Side side);
 
+// Simulated time between records of the diagnostic series: diagnostics.interval_s, or by
+// default 1 ms, at least one step, and coarse enough for at most 1e5 records.
+double series_interval_s(const Case& c);
+
 }  // namespace riser

@@ -36,7 +36,8 @@ void ProgressBar::update(const RunProgress& progress) {
                                                          static_cast<double>(progress.total_steps)
                                                    : 1.0;
   if (terminal_) {
-    if (progress.wall_s - last_draw_wall_s_ < kRedrawInterval_s && progress.steps < progress.total_steps)
+    if (progress.wall_s - last_draw_wall_s_ < kRedrawInterval_s &&
+        progress.steps < progress.total_steps)
       return;
   } else {
     const int tenth = static_cast<int>(fraction * 10.0);
@@ -62,7 +63,8 @@ void ProgressBar::draw(const RunProgress& progress) {
   bar.resize(kBarWidth, '.');
   char eta_text[16];
   format_duration(eta, eta_text, sizeof eta_text);
-  std::fprintf(stream_, "%s[%s] %5.1f%%  t = %.4f / %.4g s  %.1f steps/s  %.3g sim-s/wall-s  ETA %s%s",
+  std::fprintf(stream_,
+               "%s[%s] %5.1f%%  t = %.4f / %.4g s  %.1f steps/s  %.3g sim-s/wall-s  ETA %s%s",
                terminal_ ? "\r" : "", bar.c_str(), 100.0 * fraction, progress.time_s,
                progress.end_s, steps_per_s, sim_per_wall, eta_text, terminal_ ? "\033[K" : "\n");
   std::fflush(stream_);

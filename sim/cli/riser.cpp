@@ -252,15 +252,17 @@ void print_summary(const riser::RunOutcome& outcome, const riser::Case& c,
     std::fprintf(stderr,
                  "  gas: %.1f SIMPLE iterations per step (most %d); worst continuity residual "
                  "%.2g; worst drag momentum imbalance %.2g\n",
-                 outcome.totals.simple_iterations_sum / steps, outcome.totals.most_simple_iterations,
-                 outcome.totals.worst_continuity_residual, outcome.totals.worst_momentum_imbalance);
+                 outcome.totals.simple_iterations_sum / steps,
+                 outcome.totals.most_simple_iterations, outcome.totals.worst_continuity_residual,
+                 outcome.totals.worst_momentum_imbalance);
   }
   std::fprintf(stderr, "  files: %s (%zu snapshots, gas.xdmf, particles.xdmf, series.csv)\n",
                dir.string().c_str(), outcome.snapshots);
   if (!outcome.results_file.empty())
     std::fprintf(stderr, "  results: %s\n", outcome.results_file.string().c_str());
   if (outcome.status == riser::RunStatus::stopped)
-    std::fprintf(stderr, "  continue with: riser run ... --dir %s --resume\n", dir.string().c_str());
+    std::fprintf(stderr, "  continue with: riser run ... --dir %s --resume\n",
+                 dir.string().c_str());
 }
 
 int run(std::vector<std::string_view> args) {

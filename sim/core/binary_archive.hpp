@@ -18,13 +18,11 @@ namespace riser {
 class BinaryWriter {
  public:
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
-  void value(const T& v) {
-    append(&v, sizeof(T));
-  }
+  requires std::is_trivially_copyable_v<T>
+  void value(const T& v) { append(&v, sizeof(T)); }
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void values(const std::vector<T>& v) {
     value(static_cast<std::uint64_t>(v.size()));
     append(v.data(), v.size() * sizeof(T));
@@ -52,21 +50,18 @@ class BinaryReader {
   explicit BinaryReader(std::span<const std::byte> bytes) : bytes_(bytes) {}
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
-  void value(T& v) {
-    take(&v, sizeof(T));
-  }
+  requires std::is_trivially_copyable_v<T>
+  void value(T& v) { take(&v, sizeof(T)); }
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
-  T value() {
+  requires std::is_trivially_copyable_v<T> T value() {
     T v{};
     take(&v, sizeof(T));
     return v;
   }
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void values(std::vector<T>& v) {
     const auto count = value<std::uint64_t>();
     if (count > (bytes_.size() - offset_) / std::max<std::size_t>(sizeof(T), 1))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/case/case_validation.hpp"
 #include "sim/diagnostics/cluster_measure.hpp"
 #include "sim/models/feed/feed_rate.hpp"
 
@@ -20,8 +21,8 @@ std::vector<double> bin_centres(double low, double high, std::int64_t bins) {
 // Adds one to the bin of `value` in [low, high); returns false when it is outside.
 bool count_in(std::vector<double>& bins, double low, double high, double value) {
   if (!(value >= low && value < high)) return false;
-  const auto k = static_cast<std::size_t>((value - low) / (high - low) *
-                                          static_cast<double>(bins.size()));
+  const auto k =
+      static_cast<std::size_t>((value - low) / (high - low) * static_cast<double>(bins.size()));
   bins[std::min(k, bins.size() - 1)] += 1.0;
   return true;
 }
@@ -37,7 +38,7 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
   settings_ = c.diagnostics;
   height_m_ = c.domain.height_m;
   width_m_ = c.domain.width_m;
-  record_every_ = std::max<std::int64_t>(1, std::llround(settings_.interval_s / sim.dt()));
+  record_every_ = std::max<std::int64_t>(1, std::llround(series_interval_s(c) / sim.dt()));
   initial_count_ = static_cast<std::int64_t>(sim.particles().particles().size());
   SeriesTable& t = table_;
   in_riser_ = t.add_column("particles_in_riser", "1", "particles in the domain");
@@ -59,16 +60,16 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
                       "particles of " + s.name + " per height bin", "height", "m", heights)});
   }
   dropped_ = t.add_column("feed_dropped", "1", "fed particles dropped for want of room");
-  solids_mass_ = t.add_column("solids_mass", "kg",
-                              "mass of the particles in the domain (full spheres)");
+  solids_mass_ =
+      t.add_column("solids_mass", "kg", "mass of the particles in the domain (full spheres)");
   outflow_rate_ = t.add_column("solids_outflow_rate", "kg/s",
                                "mass leaving the domain per second over the last interval");
   kinetic_energy_ = t.add_column("particle_kinetic_energy", "J",
                                  "translational and rotational kinetic energy of the particles");
-  pair_collisions_ = t.add_column("pair_collisions", "1",
-                                  "particle-particle collisions in the last interval");
-  wall_collisions_ = t.add_column("wall_collisions", "1",
-                                  "particle-wall collisions in the last interval");
+  pair_collisions_ =
+      t.add_column("pair_collisions", "1", "particle-particle collisions in the last interval");
+  wall_collisions_ =
+      t.add_column("wall_collisions", "1", "particle-wall collisions in the last interval");
   count_error_ = t.add_column("particle_count_error", "1",
                               "particles in the domain minus (initial + fed - left); 0 when "
                               "particle number balances");
@@ -82,12 +83,13 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
   dispersed_velocity_ = t.add_column("dispersed_mean_vertical_velocity", "m/s",
                                      "mean vertical velocity of particles outside clusters");
   const double range = settings_.velocity_range_m_s;
-  velocity_histogram_ = t.add_matrix(
-      "vertical_velocity_histogram", "1", "particles per vertical-velocity bin",
-      "vertical_velocity", "m/s", bin_centres(-range, range, settings_.histogram_bins));
-  energy_histogram_ = t.add_matrix(
-      "kinetic_energy_histogram", "1", "particles per bin of translational kinetic energy per mass",
-      "kinetic_energy_per_mass", "J/kg", bin_centres(0.0, 0.5 * range * range, settings_.histogram_bins));
+  velocity_histogram_ = t.add_matrix("vertical_velocity_histogram", "1",
+                                     "particles per vertical-velocity bin", "vertical_velocity",
+                                     "m/s", bin_centres(-range, range, settings_.histogram_bins));
+  energy_histogram_ = t.add_matrix("kinetic_energy_histogram", "1",
+                                   "particles per bin of translational kinetic energy per mass",
+                                   "kinetic_energy_per_mass", "J/kg",
+                                   bin_centres(0.0, 0.5 * range * range, settings_.histogram_bins));
   velocity_outside_ = t.add_column("vertical_velocity_out_of_range", "1",
                                    "particles outside the vertical-velocity histogram");
   energy_outside_ = t.add_column("kinetic_energy_out_of_range", "1",
@@ -128,11 +130,13 @@ void DiagnosticsRecorder::observe(const Simulation& sim, const StepReport& repor
     const GasStepReport& gas = *report.gas;
     interval_.most_simple_iterations =
         std::max(interval_.most_simple_iterations, gas.simple_iterations);
-    interval_.continuity_residual = std::max(interval_.continuity_residual, gas.continuity_residual);
+    interval_.continuity_residual =
+        std::max(interval_.continuity_residual, gas.continuity_residual);
     interval_.momentum_imbalance =
         std::max(interval_.momentum_imbalance, report.exchange.relative_imbalance);
     interval_.floored_cells = std::max(interval_.floored_cells, report.porosity.floored_cells);
-    totals_.most_simple_iterations = std::max(totals_.most_simple_iterations, gas.simple_iterations);
+    totals_.most_simple_iterations =
+        std::max(totals_.most_simple_iterations, gas.simple_iterations);
     totals_.simple_iterations_sum += gas.simple_iterations;
     totals_.worst_continuity_residual =
         std::max(totals_.worst_continuity_residual, gas.continuity_residual);
@@ -198,8 +202,8 @@ void DiagnosticsRecorder::record(const Simulation& sim) {
   t.set(kinetic_energy_, energy);
   t.set(pair_collisions_, static_cast<double>(interval_.pair_collisions));
   t.set(wall_collisions_, static_cast<double>(interval_.wall_collisions));
-  t.set(count_error_,
-        static_cast<double>(static_cast<std::int64_t>(n) - (initial_count_ + fed_total - left_total)));
+  t.set(count_error_, static_cast<double>(static_cast<std::int64_t>(n) -
+                                          (initial_count_ + fed_total - left_total)));
   t.set_row(velocity_histogram_, velocity_bins);
   t.set_row(energy_histogram_, energy_bins);
   t.set(velocity_outside_, velocity_outside);

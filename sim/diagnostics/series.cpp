@@ -12,8 +12,13 @@ std::size_t SeriesTable::add_column(std::string name, std::string unit, std::str
 std::size_t SeriesTable::add_matrix(std::string name, std::string unit, std::string description,
                                     std::string axis_name, std::string axis_unit,
                                     std::vector<double> axis) {
-  matrices_.push_back({std::move(name), std::move(unit), std::move(description),
-                       std::move(axis_name), std::move(axis_unit), std::move(axis), {}});
+  matrices_.push_back({std::move(name),
+                       std::move(unit),
+                       std::move(description),
+                       std::move(axis_name),
+                       std::move(axis_unit),
+                       std::move(axis),
+                       {}});
   return matrices_.size() - 1;
 }
 

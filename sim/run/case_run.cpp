@@ -97,8 +97,8 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
   for (const SeriesColumn& c : table.columns())
     results.series.push_back({c.name, c.unit, c.description, c.values});
   for (const SeriesMatrix& m : table.matrices())
-    results.matrices.push_back({m.name, m.unit, m.description, m.axis_name, m.axis_unit, m.axis,
-                                m.values});
+    results.matrices.push_back(
+        {m.name, m.unit, m.description, m.axis_name, m.axis_unit, m.axis, m.values});
   results.snapshots = snapshots;
   return results;
 }
@@ -115,7 +115,8 @@ class RunDriver {
     fs::create_directories(options_.directory / "snapshots");
     if (options_.resume && fs::exists(checkpoint_path())) {
       read_checkpoint(checkpoint_path(), case_json_, contents());
-      if (!snapshots_.empty()) output::write_xdmf_indexes(options_.directory, snapshots_, snapshot_of(sim_));
+      if (!snapshots_.empty())
+        output::write_xdmf_indexes(options_.directory, snapshots_, snapshot_of(sim_));
     }
     series_.emplace(options_.directory / "series.csv", diagnostics_.series());
     if (snapshots_.empty()) write_snapshot();
@@ -148,8 +149,8 @@ class RunDriver {
         }
       }
       if (options_.on_progress) {
-        options_.on_progress({sim_.time(), sim_.spec().time.end_s, sim_.steps(), sim_.total_steps(),
-                              elapsed()});
+        options_.on_progress(
+            {sim_.time(), sim_.spec().time.end_s, sim_.steps(), sim_.total_steps(), elapsed()});
       }
       if (options_.should_stop && options_.should_stop() && !sim_.finished()) {
         outcome.status = RunStatus::stopped;
@@ -164,8 +165,8 @@ class RunDriver {
       if (outcome.status == RunStatus::succeeded && snapshots_.back().step != sim_.steps()) {
         write_snapshot();
       }
-      outcome.results_file = options_.results_file.empty() ? options_.directory / "results.h5"
-                                                           : options_.results_file;
+      outcome.results_file =
+          options_.results_file.empty() ? options_.directory / "results.h5" : options_.results_file;
     }
     outcome.wall_s = wall_s_;
     outcome.steps = sim_.steps();

@@ -14,8 +14,10 @@ output::CellFieldData velocity_field(const GasPhase& gas) {
   field.values.reserve(2 * static_cast<std::size_t>(grid.cell_count()));
   for (std::int32_t j = 0; j < grid.ny(); ++j) {
     for (std::int32_t i = 0; i < grid.nx(); ++i) {
-      field.values.push_back(0.5 * (gas.state().u[grid.west(i, j)] + gas.state().u[grid.east(i, j)]));
-      field.values.push_back(0.5 * (gas.state().v[grid.south(i, j)] + gas.state().v[grid.north(i, j)]));
+      field.values.push_back(0.5 *
+                             (gas.state().u[grid.west(i, j)] + gas.state().u[grid.east(i, j)]));
+      field.values.push_back(0.5 *
+                             (gas.state().v[grid.south(i, j)] + gas.state().v[grid.north(i, j)]));
     }
   }
   return field;
@@ -67,8 +69,8 @@ output::Snapshot snapshot_of(const Simulation& sim) {
   if (c.output.particles) snapshot.particles = particle_data(sim.particles().particles());
   if (!sim.has_gas()) return snapshot;
   const GasPhase& gas = sim.gas();
-  snapshot.grid = output::GridInfo{gas.grid().nx(), gas.grid().ny(), c.domain.width_m,
-                                   c.domain.height_m};
+  snapshot.grid =
+      output::GridInfo{gas.grid().nx(), gas.grid().ny(), c.domain.width_m, c.domain.height_m};
   for (const GasField field : c.output.gas_fields) {
     switch (field) {
       case GasField::porosity:

@@ -95,8 +95,7 @@ void match_survivors(DragLedger& ledger, const ParticleStore& store) {
 }
 
 void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& grid, double dt,
-                               MomentumSources& sources, UFaceField& u_depth,
-                               VFaceField& v_depth) {
+                               MomentumSources& sources, UFaceField& u_depth, VFaceField& v_depth) {
   sources = {grid.u_field(), grid.u_field(), grid.v_field(), grid.v_field()};
   u_depth = grid.u_field();
   v_depth = grid.v_field();
@@ -107,10 +106,9 @@ void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& gr
     const double rate = ledger.mass[k] / dt;
     const bool survived = ledger.survivor[k] >= 0;
     const double implicit_part = survived ? rate * ledger.gain[k] : 0.0;
-    const Vec2 explicit_part = survived
-                                   ? -rate * ledger.offset[k]
-                                   : -rate * (ledger.gain[k] * ledger.gas_velocity[k] +
-                                              ledger.offset[k]);
+    const Vec2 explicit_part =
+        survived ? -rate * ledger.offset[k]
+                 : -rate * (ledger.gain[k] * ledger.gas_velocity[k] + ledger.offset[k]);
     spread(ledger.u_weights[k], explicit_part.x, implicit_part, ledger.diameter[k],
            sources.u_explicit, sources.u_implicit, u_depth, u_weight_sum);
     spread(ledger.v_weights[k], explicit_part.y, implicit_part, ledger.diameter[k],
@@ -133,14 +131,12 @@ ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store, co
       store.velocity[static_cast<std::size_t>(i)] +=
           ledger.gain[k] * (gas_velocity - ledger.gas_velocity[k]);
     }
-    const Vec2 impulse =
-        ledger.mass[k] * (ledger.gain[k] * gas_velocity + ledger.offset[k]);
+    const Vec2 impulse = ledger.mass[k] * (ledger.gain[k] * gas_velocity + ledger.offset[k]);
     report.particle_impulse += impulse;
     magnitude += norm(impulse);
   }
-  report.gas_impulse = {
-      dt * gas_force(sources.u_explicit, sources.u_implicit, gas.u, u_depth),
-      dt * gas_force(sources.v_explicit, sources.v_implicit, gas.v, v_depth)};
+  report.gas_impulse = {dt * gas_force(sources.u_explicit, sources.u_implicit, gas.u, u_depth),
+                        dt * gas_force(sources.v_explicit, sources.v_implicit, gas.v, v_depth)};
   const double imbalance = norm(report.particle_impulse + report.gas_impulse);
   report.relative_imbalance = magnitude > 0.0 ? imbalance / magnitude : 0.0;
   return report;

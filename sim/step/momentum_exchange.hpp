@@ -56,8 +56,8 @@ void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& gr
 
 // After the gas solve: each surviving particle's drag with the new gas velocity, and the
 // balance of the exchanged momentum.
-ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store,
-                              const GasState& gas, const MomentumSources& sources,
-                              const UFaceField& u_depth, const VFaceField& v_depth, double dt);
+ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store, const GasState& gas,
+                              const MomentumSources& sources, const UFaceField& u_depth,
+                              const VFaceField& v_depth, double dt);
 
 }  // namespace riser

@@ -4,7 +4,10 @@
 // gravity (paper eqs 12-16), integrated exactly for a relaxation time frozen over the step
 // (exponential_drag_update), so that it stays stable when the relaxation time is far below dt.
 // The gas velocity at the particle is interpolated from the solved faces, the porosity taken in
-// its cell; with coupling.pressure_gradient_force the -V_p grad p / m_p force joins gravity.
+// its cell; with coupling.pressure_gradient_force the pressure-gradient force of eq 12 joins
+// gravity: on each face's control volume the particles take the share (1 - eps) of the gradient
+// that the gas (eq 18, -eps grad p) leaves, which is -V_p grad p per particle when the 2D and 3D
+// solids fractions agree (they do not under eq 23, hence the share).
 // Each particle's drag goes into the ledger for the gas (momentum_exchange.hpp).
 
 #include "sim/case/case.hpp"
@@ -30,7 +33,7 @@ CellIdx cell_of(const StaggeredGrid& grid, Vec2 position);
 
 // `porosity` is the cell porosity the drag sees (the gas's own, two-way).
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
-                            const FaceInterpolation& faces, const DragSettings& settings,
-                            double dt, DragLedger& ledger);
+                            const FaceInterpolation& faces, const DragSettings& settings, double dt,
+                            DragLedger& ledger);
 
 }  // namespace riser

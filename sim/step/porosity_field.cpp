@@ -32,8 +32,8 @@ void add_disk(Vec2 centre, double r, const StaggeredGrid& grid, const PorositySe
         if (!s.periodic_x) continue;
         ci = (i + grid.nx()) % grid.nx();
       }
-      area[grid.cell(ci, cj)] += disk_rectangle_overlap(centre.x, centre.y, r, i * dx,
-                                                        (i + 1) * dx, j * dy, (j + 1) * dy);
+      area[grid.cell(ci, cj)] +=
+          disk_rectangle_overlap(centre.x, centre.y, r, i * dx, (i + 1) * dx, j * dy, (j + 1) * dy);
     }
   }
 }

@@ -68,6 +68,24 @@ check "resolved output validates" 0 "$riser" validate "$work/resolved.json"
 check "a bad override exits 2" 2 "$riser" resolve preset:inelastic --set '{"time": {"end_s": -1}}'
 contains "override error" "$work/err" "/time/end_s"
 
+short_run='{"time": {"end_s": 0.002}, "output": {"snapshot_interval_s": 0.001, "checkpoint_interval_s": 0.001}}'
+check "a short run succeeds" 0 "$riser" run preset:inelastic --set "$short_run" --dir "$work/run" \
+  --out "$work/short.h5"
+contains "run summary" "$work/err" "riser run: inelastic  succeeded"
+contains "stage shares" "$work/err" "stages: forces"
+for file in gas.xdmf particles.xdmf series.csv checkpoint.bin snapshots/snap_000002.h5; do
+  [[ -f "$work/run/$file" ]] || { echo "FAIL: riser run wrote no $file"; failures=$((failures + 1)); }
+done
+cp "$work/short.h5" "$work/run/results.h5"
+if ! /usr/bin/python3 "$source_dir/tests/output/check_output.py" --run-dir "$work/run" >"$work/out" 2>&1; then
+  echo "FAIL: h5py check of the run:"; cat "$work/out"; failures=$((failures + 1))
+fi
+check "a bad run case exits 2 before running" 2 "$riser" run preset:inelastic --set '{"time": {"dt_s": 0}}' \
+  --dir "$work/bad"
+contains "run error names the field" "$work/err" "/time/dt_s"
+[[ ! -e "$work/bad" ]] || { echo "FAIL: an invalid case created its run directory"; failures=$((failures + 1)); }
+check "a run needs one case" 1 "$riser" run
+
 check "unknown command" 1 "$riser" frobnicate
 check "no arguments" 1 "$riser"
 

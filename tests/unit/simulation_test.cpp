@@ -33,16 +33,20 @@ TEST(Simulation, DragImpulsesCancelAtEveryStep) {
 }
 
 TEST(Simulation, ParticleNumberBalances) {
-  Simulation sim(test::preset_case("inelastic", R"({"time": {"end_s": 0.01},
-      "feed": {"particles_per_s": 40000}})"));
+  // Initial particles near the top rise fast and leave while the feed brings new ones in.
+  Simulation sim(test::preset_case("inelastic", R"({"time": {"end_s": 0.004},
+      "feed": {"particles_per_s": 40000},
+      "initial_particles": {"random_beds": [{"count": 100, "velocity_m_s": [0, 6],
+          "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0.33, "y_max_m": 0.37}}]}})"));
   const auto initial = static_cast<std::int64_t>(sim.particles().particles().size());
   while (!sim.finished())
     sim.step();
   const ParticleTally& tally = sim.particles().tally();
-  EXPECT_GT(tally.fed[0], 300);
+  EXPECT_GT(tally.fed[0], 100);
+  EXPECT_GT(tally.left[0][0] + tally.left[0][1], 0);
   EXPECT_EQ(static_cast<std::int64_t>(sim.particles().particles().size()),
             initial + tally.fed[0] - tally.left[0][0] - tally.left[0][1]);
-  EXPECT_EQ(sim.steps(), 200);
+  EXPECT_EQ(sim.steps(), 80);
 }
 
 template <typename T>

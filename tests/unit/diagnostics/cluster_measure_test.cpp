@@ -13,9 +13,9 @@ TEST(ClusterMeasure, FourConnectedGroupsAboveTheThreshold) {
   //   row 2: # . . # #
   //   row 1: # . # . .
   //   row 0: # . . # .
-  const std::vector<double> f = {0.3, 0.05, 0.05, 0.3, 0.05,   //
+  const std::vector<double> f = {0.3, 0.05, 0.05, 0.3,  0.05,  //
                                  0.3, 0.05, 0.3,  0.05, 0.05,  //
-                                 0.3, 0.05, 0.05, 0.3, 0.3};
+                                 0.3, 0.05, 0.05, 0.3,  0.3};
   const ClusterCells cells = label_clusters(f, 5, 3, 0.1);
   // Left column; (2,1) alone (diagonal to nothing); (3,0); (3,2)-(4,2).
   EXPECT_EQ(cells.count, 4);

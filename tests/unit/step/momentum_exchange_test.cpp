@@ -49,8 +49,7 @@ TEST(MomentumExchange, ImpulsesCancelForAnyFinalGasVelocity) {
     u = rng.uniform(-2.0, 2.0);
   for (double& v : gas.v.values())
     v = rng.uniform(0.0, 9.0);
-  const ExchangeReport report =
-      reconcile_drag(ledger, store, gas, sources, u_depth, v_depth, dt);
+  const ExchangeReport report = reconcile_drag(ledger, store, gas, sources, u_depth, v_depth, dt);
   EXPECT_GT(norm(report.particle_impulse), 0.0);
   EXPECT_LT(report.relative_imbalance, 1e-13);
 }

@@ -1,0 +1,46 @@
+#pragma once
+
+// results.h5: the consolidated results of one run, written when it ends (and rebuilt for an
+// interrupted run): the resolved case, a summary, the diagnostic time series and the list of
+// snapshot files (DESIGN.md section 4; layout in docs/output.md). Plain data in, file out.
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/output/output_error.hpp"
+#include "sim/output/snapshot.hpp"
+
+namespace riser::output {
+
+// One value per record time.
+struct SeriesColumn {
+  std::string name, unit, description;
+  std::vector<double> values;
+};
+
+// Row-major (record, axis), e.g. a vertical distribution per record or a histogram.
+struct SeriesMatrix {
+  std::string name, unit, description;
+  std::string axis_name, axis_unit;
+  std::vector<double> axis;
+  std::vector<double> values;
+};
+
+struct Results {
+  std::string resolved_case_json;  // the root attribute "case", and the dataset /case/json
+  std::vector<std::pair<std::string, std::string>> text_attributes;  // e.g. status, riser_version
+  std::vector<std::pair<std::string, double>> number_attributes;     // e.g. wall_time_s, steps
+  std::vector<double> series_time_s;
+  std::vector<SeriesColumn> series;
+  std::vector<SeriesMatrix> matrices;
+  std::vector<SnapshotEntry> snapshots;  // listed (file, time, step), their data not copied
+};
+
+// Writes `file` as `file.part`, fsyncs it and renames it into place. Throws OutputError, leaving
+// no file, if a name is not a plain name or is used twice, a size does not match the records,
+// a number is not finite, or the file cannot be written.
+void write_results(const std::filesystem::path& file, const Results& results);
+
+}  // namespace riser::output

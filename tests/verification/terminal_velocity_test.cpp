@@ -1,0 +1,56 @@
+// A single particle released at rest in still gas (one-way coupling) reaches the terminal
+// velocity of the Schiller-Naumann drag of paper eq 15 (results-summary.md: 6.09 m/s for 0.7 mm
+// sand and 6.80 m/s for 1.2 mm alumina in the gas of Table 1), within 1%. The reference is also
+// recomputed here by bisection on m g = F_d(v), independent of the time stepping.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/models/coupling/drag_model.hpp"
+#include "sim/models/feed/feed_rate.hpp"
+#include "sim/simulation.hpp"
+#include "tests/support/scene.hpp"
+
+namespace riser {
+namespace {
+
+double schiller_naumann_terminal_velocity(const Case& c) {
+  const Species& s = c.species.front();
+  const GasProperties gas{c.gas->density_kg_m3, c.gas->viscosity_pa_s};
+  const double weight = sphere_mass(s.diameter_m, s.density_kg_m3) * std::fabs(c.gravity_m_s2.y);
+  double low = 0.0;
+  double high = 100.0;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (low + high);
+    const double drag =
+        drag_per_slip(1.0, mid, s.diameter_m, c.coupling.porosity_exponent, gas) * mid;
+    (drag < weight ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+void expect_terminal_velocity(const char* preset, double published_m_s) {
+  const Case c = test::preset_case(preset);
+  const double reference = schiller_naumann_terminal_velocity(c);
+  EXPECT_NEAR(reference, published_m_s, 0.01 * published_m_s);
+  Simulation sim(c);
+  while (!sim.finished())
+    sim.step();
+  ASSERT_EQ(sim.particles().particles().size(), 1U);
+  const double speed = -sim.particles().particles().velocity[0].y;
+  EXPECT_NEAR(speed, reference, 0.01 * reference) << preset;
+  EXPECT_LT(speed, reference);  // approached from below, never overshot
+  testing::Test::RecordProperty("terminal_velocity_m_s", std::to_string(speed));
+}
+
+TEST(TerminalVelocity, SandInTheGasOfTable1) {
+  expect_terminal_velocity("settling_sand", 6.09);
+}
+
+TEST(TerminalVelocity, AluminaInTheGasOfTable1) {
+  expect_terminal_velocity("settling_alumina", 6.80);
+}
+
+}  // namespace
+}  // namespace riser
