@@ -61,6 +61,10 @@ add_subdirectory(unit/output)
 
 # Long validation runs, on request (scripts/test --long).
 riser_gtest(empty_riser_long_test long verification/empty_riser_long_test.cpp)
+add_test(NAME paper.cases_full_runs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/paper_cases_check.py
+                 $<TARGET_FILE:riser> ${CMAKE_BINARY_DIR}/paper_runs)
+set_tests_properties(paper.cases_full_runs PROPERTIES LABELS long TIMEOUT 14400)
 
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})
