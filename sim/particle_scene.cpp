@@ -55,52 +55,40 @@ void ParticleScene::end_step(const FeedReport& feed, const SequenceReport& seque
   time_ = static_cast<double>(steps_) * dt_;
 }
 
+// One list of what a checkpoint holds, for writing (const scene) and reading alike.
+template <typename Archive, typename Scene>
+void ParticleScene::transfer(Archive& archive, Scene& scene) {
+  auto& store = scene.store_;
+  archive.values(store.position);
+  archive.values(store.velocity);
+  archive.values(store.spin);
+  archive.values(store.radius);
+  archive.values(store.inverse_mass);
+  archive.values(store.species);
+  archive.values(store.id);
+  archive.values(store.origin);
+  archive.values(store.removed);
+  archive.values(store.local_time);
+  archive.values(store.last_collision_time);
+  archive.values(store.event_count);
+  archive.value(store.next_id);
+  archive.values(scene.tally_.fed);
+  archive.values(scene.tally_.left);
+  archive.value(scene.tally_.dropped);
+  archive.value(scene.tally_.pair_collisions);
+  archive.value(scene.tally_.wall_collisions);
+  archive.value(scene.time_);
+  archive.value(scene.steps_);
+}
+
 void ParticleScene::save(BinaryWriter& out) const {
-  out.values(store_.position);
-  out.values(store_.velocity);
-  out.values(store_.spin);
-  out.values(store_.radius);
-  out.values(store_.inverse_mass);
-  out.values(store_.species);
-  out.values(store_.id);
-  out.values(store_.origin);
-  out.values(store_.removed);
-  out.values(store_.local_time);
-  out.values(store_.last_collision_time);
-  out.values(store_.event_count);
-  out.value(store_.next_id);
+  transfer(out, *this);
   feed_.save(out);
-  out.values(tally_.fed);
-  out.values(tally_.left);
-  out.value(tally_.dropped);
-  out.value(tally_.pair_collisions);
-  out.value(tally_.wall_collisions);
-  out.value(time_);
-  out.value(steps_);
 }
 
 void ParticleScene::restore(BinaryReader& in) {
-  in.values(store_.position);
-  in.values(store_.velocity);
-  in.values(store_.spin);
-  in.values(store_.radius);
-  in.values(store_.inverse_mass);
-  in.values(store_.species);
-  in.values(store_.id);
-  in.values(store_.origin);
-  in.values(store_.removed);
-  in.values(store_.local_time);
-  in.values(store_.last_collision_time);
-  in.values(store_.event_count);
-  in.value(store_.next_id);
+  transfer(in, *this);
   feed_.restore(in);
-  in.values(tally_.fed);
-  in.values(tally_.left);
-  in.value(tally_.dropped);
-  in.value(tally_.pair_collisions);
-  in.value(tally_.wall_collisions);
-  in.value(time_);
-  in.value(steps_);
 }
 
 }  // namespace riser

@@ -69,6 +69,9 @@ class ParticleScene {
   double dt() const { return dt_; }
 
  private:
+  template <typename Archive, typename Scene>
+  static void transfer(Archive& archive, Scene& scene);
+
   ParticleModel model_;
   ParticleStore store_;
   CollisionSequence sequence_;

@@ -260,24 +260,24 @@ void DiagnosticsRecorder::record_gas(const Simulation& sim) {
   t.set(floored_cells_, static_cast<double>(interval_.floored_cells));
 }
 
+template <typename Archive, typename Recorder>
+void DiagnosticsRecorder::transfer(Archive& archive, Recorder& recorder) {
+  auto& table = recorder.table_;
+  archive.values(table.time_);
+  for (auto& column : table.columns_)
+    archive.values(column.values);
+  for (auto& matrix : table.matrices_)
+    archive.values(matrix.values);
+  archive.value(recorder.interval_);
+  archive.value(recorder.totals_);
+}
+
 void DiagnosticsRecorder::save(BinaryWriter& out) const {
-  out.values(table_.time());
-  for (const SeriesColumn& column : table_.columns())
-    out.values(column.values);
-  for (const SeriesMatrix& matrix : table_.matrices())
-    out.values(matrix.values);
-  out.value(interval_);
-  out.value(totals_);
+  transfer(out, *this);
 }
 
 void DiagnosticsRecorder::restore(BinaryReader& in) {
-  in.values(table_.mutable_time());
-  for (SeriesColumn& column : table_.mutable_columns())
-    in.values(column.values);
-  for (SeriesMatrix& matrix : table_.mutable_matrices())
-    in.values(matrix.values);
-  in.value(interval_);
-  in.value(totals_);
+  transfer(in, *this);
 }
 
 }  // namespace riser

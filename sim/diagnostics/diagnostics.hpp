@@ -57,6 +57,8 @@ class DiagnosticsRecorder {
     std::size_t in_riser, fed, left, left_initial, mean_vertical_velocity, height_distribution;
   };
 
+  template <typename Archive, typename Recorder>
+  static void transfer(Archive& archive, Recorder& recorder);
   void record(const Simulation& sim);
   void record_gas(const Simulation& sim);
 

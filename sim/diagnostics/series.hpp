@@ -42,11 +42,10 @@ class SeriesTable {
   const std::vector<double>& time() const { return time_; }
   const std::vector<SeriesColumn>& columns() const { return columns_; }
   const std::vector<SeriesMatrix>& matrices() const { return matrices_; }
-  std::vector<SeriesColumn>& mutable_columns() { return columns_; }
-  std::vector<SeriesMatrix>& mutable_matrices() { return matrices_; }
-  std::vector<double>& mutable_time() { return time_; }
 
  private:
+  friend class DiagnosticsRecorder;  // restores the records of a checkpoint
+
   std::vector<double> time_;
   std::vector<SeriesColumn> columns_;
   std::vector<SeriesMatrix> matrices_;

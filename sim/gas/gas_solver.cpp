@@ -570,22 +570,22 @@ GasStepReport GasPhase::step(double dt) {
   return report;
 }
 
+template <typename Archive, typename Phase>
+void GasPhase::transfer(Archive& archive, Phase& phase) {
+  archive.values(phase.state_.u.values());
+  archive.values(phase.state_.v.values());
+  archive.values(phase.state_.p.values());
+  archive.values(phase.state_.eps.values());
+  archive.values(phase.state_.eps_old.values());
+  archive.value(phase.steps_);
+}
+
 void GasPhase::save(BinaryWriter& out) const {
-  out.values(state_.u.values());
-  out.values(state_.v.values());
-  out.values(state_.p.values());
-  out.values(state_.eps.values());
-  out.values(state_.eps_old.values());
-  out.value(steps_);
+  transfer(out, *this);
 }
 
 void GasPhase::restore(BinaryReader& in) {
-  in.values(state_.u.values());
-  in.values(state_.v.values());
-  in.values(state_.p.values());
-  in.values(state_.eps.values());
-  in.values(state_.eps_old.values());
-  in.value(steps_);
+  transfer(in, *this);
 }
 
 }  // namespace riser

@@ -72,6 +72,8 @@ class GasPhase {
   double continuity_residual(double dt) const;
 
  private:
+  template <typename Archive, typename Phase>
+  static void transfer(Archive& archive, Phase& phase);
   CellIdx neighbourhood_cell(std::int32_t i, std::int32_t j) const;
   double eps_at(std::int32_t i, std::int32_t j) const;
   double eps_old_at(std::int32_t i, std::int32_t j) const;

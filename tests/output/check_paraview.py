@@ -5,6 +5,7 @@ directory. CTest fails the test on any error that VTK, XDMF or HDF5 print.
 
 Usage: xvfb-run -a pvbatch check_paraview.py SAMPLE_PROGRAM
        (SAMPLE_PROGRAM built from tests/unit/output/make_sample_output.cpp)
+       xvfb-run -a pvbatch check_paraview.py --run-dir DIR   (the directory of a `riser run`)
 """
 import pathlib
 import subprocess
@@ -146,23 +147,31 @@ def riser_is_drawn(file_name):
     return coloured > 0.05 and len(numpy.unique(left, axis=0)) > 8
 
 
+def check_run_dir(run_dir):
+    times = []
+    for file in snapshot_files(run_dir):
+        with h5py.File(file, "r") as f:
+            times.append(float(f.attrs["time_s"]))
+            domain = (f.attrs["domain_width_m"], f.attrs["domain_height_m"])
+            species_names = [name.decode() for name in f["species_names"][...]]
+    gas = check_gas(run_dir, times)
+    particles = check_particles(run_dir, times)
+    render(particles, times[-1], domain, "POINTS", "species", "particles_species.png",
+           point_size=4, categories=species_names)
+    render(gas, times[-1], domain, "CELLS", "porosity", "gas_porosity.png")
+    for picture in ("particles_species.png", "gas_porosity.png"):
+        check(riser_is_drawn(picture), f"{picture} does not show the riser")
+    return times
+
+
 def main():
-    with tempfile.TemporaryDirectory() as directory:
-        run_dir = pathlib.Path(directory) / "run"
-        subprocess.run([sys.argv[1], str(run_dir)], check=True)
-        times = []
-        for file in snapshot_files(run_dir):
-            with h5py.File(file, "r") as f:
-                times.append(float(f.attrs["time_s"]))
-                domain = (f.attrs["domain_width_m"], f.attrs["domain_height_m"])
-                species_names = [name.decode() for name in f["species_names"][...]]
-        gas = check_gas(run_dir, times)
-        particles = check_particles(run_dir, times)
-        render(particles, times[-1], domain, "POINTS", "species", "particles_species.png",
-               point_size=4, categories=species_names)
-        render(gas, times[-1], domain, "CELLS", "porosity", "gas_porosity.png")
-        for picture in ("particles_species.png", "gas_porosity.png"):
-            check(riser_is_drawn(picture), f"{picture} does not show the riser")
+    if sys.argv[1] == "--run-dir":
+        times = check_run_dir(pathlib.Path(sys.argv[2]))
+    else:
+        with tempfile.TemporaryDirectory() as directory:
+            run_dir = pathlib.Path(directory) / "run"
+            subprocess.run([sys.argv[1], str(run_dir)], check=True)
+            times = check_run_dir(run_dir)
     for failure in failures:
         print("FAILED:", failure)
     print(f"check_paraview: {len(times)} time steps, {len(failures)} failures; "
