@@ -9,7 +9,9 @@ RUN cmake --preset release -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_BENCHMARKS=OFF 
  && cmake --build --preset release --target riser
 
 FROM debian:12-slim
-RUN useradd --system --create-home riser
+# The HDF5 runtime that libhdf5-dev links against (snapshots and results are HDF5).
+RUN apt-get update && apt-get install -y --no-install-recommends libhdf5-103-1 \
+ && rm -rf /var/lib/apt/lists/* && useradd --system --create-home riser
 COPY --from=build /src/build/release/sim/riser /usr/local/bin/riser
 COPY --from=build /src/configs /opt/riser/configs
 USER riser

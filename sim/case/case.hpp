@@ -236,7 +236,7 @@ struct Diagnostics {
   // Absent: every millisecond of simulated time, or every step when dt is longer.
   std::optional<double> interval_s;
   // A gas cell belongs to a cluster when this fraction of its area is covered by particles.
-  double cluster_solids_fraction = 0.1;
+  double cluster_solids_fraction = 0.2;
   std::int64_t height_bins = 44;
   std::int64_t histogram_bins = 40;
   // Vertical velocity histograms span [-range, range]; kinetic energy per mass [0, range^2 / 2].

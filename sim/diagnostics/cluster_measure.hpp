@@ -6,8 +6,10 @@
 // higher particle concentration" (section 5); a threshold on the local solids fraction, as in
 // Sharma et al. (2000, Powder Technol. 111), makes that countable. The threshold is fixed (not
 // relative to the instantaneous mean) so that runs are measured on one scale, and taken on the
-// area basis, which is what the snapshots show; the default 0.1 is about seven times the mean
-// area fraction of the paper's riser with 1000 particles and far below a packed monolayer (0.91).
+// area basis, which is what the snapshots show. The default 0.2 is about three times the mean
+// area fraction of the reference run once its riser holds 5000-6000 particles (0.07), and far
+// below a packed monolayer (0.91); at 0.1, a third of the elastic run's particles sat in
+// "clusters" that its snapshots do not show (docs/coupling.md).
 
 #include <cstdint>
 #include <vector>

@@ -39,12 +39,17 @@ def resolved(riser, name):
     return json.loads(out)
 
 
+def physics(case):
+    """The case without its diagnostics settings, which do not change what is simulated."""
+    return {key: value for key, value in case.items() if key != "diagnostics"}
+
+
 def ensure_run(riser, runs, name):
     results = runs / name / "results.h5"
     if results.exists():
         with h5py.File(results, "r") as f:
             if (text(f.attrs["status"]) == "succeeded"
-                    and json.loads(text(f.attrs["case"])) == resolved(riser, name)):
+                    and physics(json.loads(text(f.attrs["case"]))) == physics(resolved(riser, name))):
                 return results
     subprocess.run([riser, "run", f"preset:{name}", "--dir", str(runs / name), "--quiet"],
                    check=False)
@@ -70,6 +75,25 @@ def overlaps(snapshot):
             distance = numpy.linalg.norm(position[others] - position[a], axis=1)
             count += int(numpy.sum(distance < (radius[others] + radius[a]) * (1 - 1e-9)))
     return count
+
+
+def clustered_fraction(runs, name, threshold, after=0.4):
+    """Fraction of particles in cluster cells (solids area fraction >= threshold), over the
+    snapshots after `after`, from each snapshot's porosity (eq 23 inverted)."""
+    coefficient = numpy.sqrt(2.0) / numpy.sqrt(numpy.pi * numpy.sqrt(3.0))
+    fractions = []
+    for path in sorted((runs / name / "snapshots").glob("snap_*.h5")):
+        with h5py.File(path, "r") as f:
+            if f.attrs["time_s"] < after:
+                continue
+            eps = f["gas/porosity"][...]
+            solids = ((1.0 - eps) / coefficient) ** (2.0 / 3.0)
+            position = f["particles/position"][...]
+            ny, nx = eps.shape
+            i = numpy.clip((position[:, 0] / f.attrs["domain_width_m"] * nx).astype(int), 0, nx - 1)
+            j = numpy.clip((position[:, 1] / f.attrs["domain_height_m"] * ny).astype(int), 0, ny - 1)
+            fractions.append(float(numpy.mean(solids[j, i] >= threshold)))
+    return float(numpy.mean(fractions))
 
 
 def late_mean(f, name, after=0.4):
@@ -103,12 +127,25 @@ def main():
             last = runs / name / text(f["snapshots/file"][-1])
         check(overlaps(last) == 0, f"{name}: no overlapping particles at the end")
 
+    threshold = resolved(riser, "inelastic")["diagnostics"]["cluster_solids_fraction"]
+    clustered = clustered_fraction(runs, "inelastic", threshold)
+    dispersed = clustered_fraction(runs, "elastic", threshold)
+    check(clustered > 0.1 and dispersed < 0.2 * clustered,
+          f"particles in clusters after 0.4 s: inelastic {clustered:.3f}, elastic {dispersed:.3f} "
+          "(paper Fig. 4, 5: clusters with e = 0.9, mu = 0.3, far fewer with e = 1, mu = 0)")
     with h5py.File(files["inelastic"], "r") as inelastic, h5py.File(files["elastic"], "r") as elastic:
-        clustered = late_mean(inelastic, "cluster_particle_fraction")
-        dispersed = late_mean(elastic, "cluster_particle_fraction")
-        check(clustered > 2.0 * dispersed,
-              f"particles in clusters after 0.4 s: inelastic {clustered:.3f}, elastic {dispersed:.3f} "
-              "(paper Fig. 4, 5: far fewer clusters with e = 1, mu = 0)")
+        def downward(f):
+            histogram = late_mean(f, "vertical_velocity_histogram")
+            axis = f["series/vertical_velocity_histogram_axis"][...]
+            return float(histogram[axis < 0].sum() / histogram.sum())
+        check(downward(inelastic) > 2.0 * downward(elastic),
+              f"particles moving down after 0.4 s: inelastic {downward(inelastic):.3f}, elastic "
+              f"{downward(elastic):.3f} (paper Fig. 7: with inelastic collisions many move down)")
+        left_inelastic = inelastic["series/left_sand"][-1]
+        left_elastic = elastic["series/left_sand"][-1]
+        check(left_elastic > left_inelastic,
+              f"particles left by 1.2 s: elastic {left_elastic:.0f}, inelastic {left_inelastic:.0f} "
+              "(paper Fig. 8: later more elastic particles leave)")
     with h5py.File(files["binary_size_density"], "r") as f:
         sand, alumina = mean_height(f, "sand"), mean_height(f, "alumina")
         check(alumina < sand, f"binary mixture: mean height alumina {alumina:.3f} m, sand {sand:.3f} m "
