@@ -306,6 +306,11 @@ int run(std::vector<std::string_view> args) {
   options.directory = dir ? std::filesystem::path(*dir) : std::filesystem::path("runs") / name;
   if (out) options.results_file = std::filesystem::path(*out);
   options.resume = resume;
+  if (resume && !std::filesystem::exists(options.directory / "checkpoint.bin")) {
+    std::cerr << "riser run: --resume: no checkpoint.bin in " << options.directory.string()
+              << " to continue from\n";
+    return kExitUsage;
+  }
   riser::cli::ProgressBar bar(stderr);
   if (!quiet) options.on_progress = [&bar](const riser::RunProgress& p) { bar.update(p); };
   options.should_stop = [] { return g_stop_requested != 0; };

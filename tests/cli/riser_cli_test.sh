@@ -85,6 +85,8 @@ check "a bad run case exits 2 before running" 2 "$riser" run preset:inelastic --
 contains "run error names the field" "$work/err" "/time/dt_s"
 [[ ! -e "$work/bad" ]] || { echo "FAIL: an invalid case created its run directory"; failures=$((failures + 1)); }
 check "a run needs one case" 1 "$riser" run
+check "resume needs a checkpoint" 1 "$riser" run preset:inelastic --dir "$work/none" --resume
+contains "resume message" "$work/err" "no checkpoint.bin"
 
 check "unknown command" 1 "$riser" frobnicate
 check "no arguments" 1 "$riser"

@@ -29,7 +29,7 @@ TEST(Simulation, DragImpulsesCancelAtEveryStep) {
   }
   // Round-off of sums over about 800 particles.
   EXPECT_LT(largest, 1e-12);
-  RecordProperty("largest_relative_imbalance", std::to_string(largest));
+  RecordProperty("largest_relative_imbalance", testing::PrintToString(largest));
 }
 
 TEST(Simulation, ParticleNumberBalances) {
