@@ -84,6 +84,36 @@ check "a bad run case exits 2 before running" 2 "$riser" run preset:inelastic --
   --dir "$work/bad"
 contains "run error names the field" "$work/err" "/time/dt_s"
 [[ ! -e "$work/bad" ]] || { echo "FAIL: an invalid case created its run directory"; failures=$((failures + 1)); }
+# A run killed with SIGKILL keeps every snapshot it finished, readable through its XDMF index,
+# and --resume finishes it from the last checkpoint.
+kill_run='{"time": {"end_s": 0.02}, "output": {"snapshot_interval_s": 0.001, "checkpoint_interval_s": 0.001}}'
+"$riser" run preset:inelastic --set "$kill_run" --dir "$work/killed" --quiet >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 300); do
+  [[ $(ls "$work/killed/snapshots" 2>/dev/null | grep -c '\.h5$') -ge 3 ]] && break
+  sleep 0.1
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+[[ ! -e "$work/killed/results.h5" ]] || { echo "FAIL: the run ended before it was killed"; failures=$((failures + 1)); }
+if ! /usr/bin/python3 - "$work/killed" <<'PY'
+import pathlib, sys, xml.etree.ElementTree as ET
+import h5py
+run = pathlib.Path(sys.argv[1])
+files = {item.text.strip().split(":")[0] for item in ET.parse(run / "particles.xdmf").iter("DataItem")
+         if item.get("Format") == "HDF"}
+assert len(files) >= 3, files
+for name in files:
+    with h5py.File(run / name, "r") as f:
+        assert f["particles/position"].shape[1] == 2
+PY
+then
+  echo "FAIL: the killed run's XDMF index names a snapshot that does not open"; failures=$((failures + 1))
+fi
+check "a killed run resumes" 0 "$riser" run preset:inelastic --set "$kill_run" --dir "$work/killed" --resume
+if ! /usr/bin/python3 "$source_dir/tests/output/check_output.py" --run-dir "$work/killed" >"$work/out" 2>&1; then
+  echo "FAIL: h5py check of the resumed run:"; cat "$work/out"; failures=$((failures + 1))
+fi
 check "a run needs one case" 1 "$riser" run
 check "resume needs a checkpoint" 1 "$riser" run preset:inelastic --dir "$work/none" --resume
 contains "resume message" "$work/err" "no checkpoint.bin"
