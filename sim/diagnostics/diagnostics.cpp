@@ -98,8 +98,8 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
     pressure_drop_ = t.add_column("pressure_drop", "Pa",
                                   "mean gas pressure of the bottom cell row minus the top row");
     slip_velocity_ = t.add_column("mean_slip_velocity", "m/s",
-                                  "mean vertical gas velocity at the particles minus their mean "
-                                  "vertical velocity, at the start of the last step");
+                                  "mean over the particles of the vertical gas velocity each "
+                                  "saw in the last step minus its vertical velocity now");
     simple_iterations_ = t.add_column("simple_iterations", "1",
                                       "most SIMPLE iterations of a step in the last interval");
     continuity_residual_ = t.add_column("gas_continuity_residual", "1",
