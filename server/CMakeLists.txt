@@ -1,5 +1,6 @@
 # The daemon's library: HTTP routes, WebSocket streaming, run manager, registry. It knows physics
-# only through the case schema and the frame layout. Empty until the daemon lands; it is declared
-# now so that the targets other code links against exist from the start.
-add_library(riser_server INTERFACE)
-target_link_libraries(riser_server INTERFACE riser_sim)
+# only through the case schema and the frame layout; today it holds the transport-free run
+# manager.
+find_package(Threads REQUIRED)
+add_library(riser_server STATIC run_manager.cpp)
+target_link_libraries(riser_server PUBLIC riser_run Threads::Threads riser_compiler_options)
