@@ -1,6 +1,8 @@
 # The daemon's library: HTTP routes, WebSocket streaming, run manager, registry. It knows physics
 # only through the case schema and the frame layout; today it holds the transport-free run
-# manager.
+# manager and the SQLite registry.
 find_package(Threads REQUIRED)
-add_library(riser_server STATIC run_manager.cpp)
-target_link_libraries(riser_server PUBLIC riser_run Threads::Threads riser_compiler_options)
+find_package(SQLite3 REQUIRED)
+add_library(riser_server STATIC registry.cpp run_manager.cpp)
+target_link_libraries(riser_server PUBLIC riser_run Threads::Threads riser_compiler_options
+                                   PRIVATE SQLite::SQLite3)

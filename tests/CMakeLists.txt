@@ -47,6 +47,8 @@ riser_unit_test(case_run_test unit/run/case_run_test.cpp)
 target_link_libraries(case_run_test PRIVATE riser_run)
 riser_unit_test(run_manager_test unit/server/run_manager_test.cpp)
 target_link_libraries(run_manager_test PRIVATE riser_server)
+riser_unit_test(registry_test unit/server/registry_test.cpp)
+target_link_libraries(registry_test PRIVATE riser_server)
 
 # Verification scenes against analytic results and published references.
 function(riser_verification_test name)

@@ -1,0 +1,114 @@
+#include "server/registry.hpp"
+
+#include <sqlite3.h>
+
+#include <memory>
+
+namespace riser::server {
+namespace {
+
+struct StatementDeleter {
+  void operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
+};
+using Statement = std::unique_ptr<sqlite3_stmt, StatementDeleter>;
+
+std::string column_text(sqlite3_stmt* statement, int column) {
+  const unsigned char* text = sqlite3_column_text(statement, column);
+  return text == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(text));
+}
+
+}  // namespace
+
+Registry::Registry(const std::filesystem::path& file) : file_(file) {
+  try {
+    if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) fail("cannot open");
+    execute("PRAGMA journal_mode=WAL");
+    execute("PRAGMA synchronous=FULL");
+    execute(
+        "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, state TEXT NOT NULL, case_json "
+        "TEXT NOT NULL, directory TEXT NOT NULL, reason TEXT NOT NULL DEFAULT '')");
+  } catch (const RegistryError&) {
+    sqlite3_close(db_);  // the destructor does not run for a constructor that throws
+    throw;
+  }
+}
+
+Registry::~Registry() {
+  sqlite3_close(db_);
+}
+
+void Registry::fail(const std::string& what) const {
+  throw RegistryError("registry " + file_.string() + ": " + what + ": " +
+                      (db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory"));
+}
+
+void Registry::execute(const std::string& sql) const {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string text = message != nullptr ? message : "";
+    sqlite3_free(message);
+    throw RegistryError("registry " + file_.string() + ": " + text);
+  }
+}
+
+void Registry::put(const RegistryRecord& r) {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "INSERT OR REPLACE INTO runs (id, state, case_json, directory, reason) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5)",
+                         -1, &raw, nullptr) != SQLITE_OK) {
+    fail("cannot prepare an insert");
+  }
+  const Statement statement(raw);
+  const std::string* values[] = {&r.id, &r.state, &r.case_json, &r.directory, &r.reason};
+  for (int k = 0; k < 5; ++k) {
+    sqlite3_bind_text(raw, k + 1, values[k]->c_str(), static_cast<int>(values[k]->size()),
+                      SQLITE_TRANSIENT);
+  }
+  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot store run " + r.id);
+}
+
+void Registry::set_state(const std::string& id, const std::string& state,
+                         const std::string& reason) {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, "UPDATE runs SET state = ?2, reason = ?3 WHERE id = ?1", -1, &raw,
+                         nullptr) != SQLITE_OK) {
+    fail("cannot prepare an update");
+  }
+  const Statement statement(raw);
+  sqlite3_bind_text(raw, 1, id.c_str(), static_cast<int>(id.size()), SQLITE_TRANSIENT);
+  sqlite3_bind_text(raw, 2, state.c_str(), static_cast<int>(state.size()), SQLITE_TRANSIENT);
+  sqlite3_bind_text(raw, 3, reason.c_str(), static_cast<int>(reason.size()), SQLITE_TRANSIENT);
+  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot update run " + id);
+  if (sqlite3_changes(db_) != 1)
+    throw RegistryError("registry " + file_.string() + ": no run " + id);
+}
+
+std::vector<RegistryRecord> Registry::all() const {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT id, state, case_json, directory, reason FROM runs ORDER BY id", -1,
+                         &raw, nullptr) != SQLITE_OK) {
+    fail("cannot prepare a query");
+  }
+  const Statement statement(raw);
+  std::vector<RegistryRecord> records;
+  int status = SQLITE_ROW;
+  while ((status = sqlite3_step(raw)) == SQLITE_ROW) {
+    records.push_back({column_text(raw, 0), column_text(raw, 1), column_text(raw, 2),
+                       column_text(raw, 3), column_text(raw, 4)});
+  }
+  if (status != SQLITE_DONE) fail("cannot read the runs");
+  return records;
+}
+
+std::string Registry::journal_mode() const {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, "PRAGMA journal_mode", -1, &raw, nullptr) != SQLITE_OK)
+    fail("cannot prepare a query");
+  const Statement statement(raw);
+  if (sqlite3_step(raw) != SQLITE_ROW) fail("cannot read the journal mode");
+  return column_text(raw, 0);
+}
+
+}  // namespace riser::server

@@ -1,0 +1,55 @@
+#pragma once
+
+// The daemon's registry of runs in SQLite (WAL journal, full sync on commit): a submission the
+// daemon has acknowledged is on disk and survives a crash (DESIGN.md section 3). One table,
+// runs(id, state, case_json, directory, reason). The sqlite3 API stays in registry.cpp.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace riser::server {
+
+class RegistryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RegistryRecord {
+  std::string id;
+  std::string state;
+  std::string case_json;
+  std::string directory;
+  std::string reason;
+
+  friend bool operator==(const RegistryRecord&, const RegistryRecord&) = default;
+};
+
+class Registry {
+ public:
+  // Opens or creates the database; throws RegistryError naming the file.
+  explicit Registry(const std::filesystem::path& file);
+  ~Registry();
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
+
+  // Inserts or replaces a run; on disk when it returns.
+  void put(const RegistryRecord& record);
+  void set_state(const std::string& id, const std::string& state, const std::string& reason);
+  // Every run, in id order.
+  std::vector<RegistryRecord> all() const;
+  // The journal mode SQLite reports ("wal").
+  std::string journal_mode() const;
+
+ private:
+  void execute(const std::string& sql) const;
+  [[noreturn]] void fail(const std::string& what) const;
+
+  std::filesystem::path file_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace riser::server

@@ -1,0 +1,48 @@
+// The registry (server/registry.cpp): runs stored in SQLite with a WAL journal read back after
+// the database is closed and opened again, state updates, and clear errors for a run that is not
+// there or a file that cannot be opened.
+
+#include "server/registry.hpp"
+
+#include <gtest/gtest.h>
+
+namespace riser::server {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Registry, RunsSurviveReopeningAndStateUpdates) {
+  const fs::path file = fs::temp_directory_path() / "riser_registry_test.sqlite";
+  fs::remove(file);
+  const RegistryRecord first{"run-000001", "queued", R"({"name": "a"})", "runs/run-000001", ""};
+  const RegistryRecord second{"run-000002", "running", R"({"name": "b"})", "runs/run-000002", ""};
+  {
+    Registry registry(file);
+    EXPECT_EQ(registry.journal_mode(), "wal");
+    registry.put(second);
+    registry.put(first);
+    registry.set_state("run-000002", "failed", "gas solver: SIMPLE did not converge");
+    EXPECT_THROW(registry.set_state("run-000009", "failed", ""), RegistryError);
+  }
+  Registry reopened(file);
+  const std::vector<RegistryRecord> runs = reopened.all();
+  ASSERT_EQ(runs.size(), 2U);
+  EXPECT_EQ(runs[0], first);
+  EXPECT_EQ(runs[1].state, "failed");
+  EXPECT_EQ(runs[1].reason, "gas solver: SIMPLE did not converge");
+  EXPECT_EQ(runs[1].case_json, second.case_json);
+}
+
+TEST(Registry, UnopenableFileIsAClearError) {
+  try {
+    Registry registry("/nonexistent-directory/registry.sqlite");
+    ADD_FAILURE() << "opened a database in a missing directory";
+  } catch (const RegistryError& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent-directory/registry.sqlite"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace riser::server
