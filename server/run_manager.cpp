@@ -42,6 +42,11 @@ RunManager::~RunManager() {
   workers_.clear();  // joins
 }
 
+RunManager::Run* RunManager::find(const std::string& id) const {
+  const auto found = runs_.find(id);
+  return found == runs_.end() ? nullptr : found->second.get();
+}
+
 SubmitResult RunManager::submit(const Case& c) {
   std::unique_lock lock(mutex_);
   if (queue_.size() >= config_.queue_limit) return {Submit::queue_full, ""};
@@ -61,9 +66,9 @@ SubmitResult RunManager::submit(const Case& c) {
 
 Control RunManager::pause(const std::string& id) {
   const std::lock_guard lock(mutex_);
-  const auto found = runs_.find(id);
-  if (found == runs_.end()) return Control::not_found;
-  Run& run = *found->second;
+  Run* found = find(id);
+  if (found == nullptr) return Control::not_found;
+  Run& run = *found;
   switch (run.status.state) {
     case RunState::queued:
       run.status.state = RunState::paused;
@@ -81,9 +86,9 @@ Control RunManager::pause(const std::string& id) {
 
 Control RunManager::resume(const std::string& id) {
   std::unique_lock lock(mutex_);
-  const auto found = runs_.find(id);
-  if (found == runs_.end()) return Control::not_found;
-  Run& run = *found->second;
+  Run* found = find(id);
+  if (found == nullptr) return Control::not_found;
+  Run& run = *found;
   if (run.status.state == RunState::queued || run.status.state == RunState::running) {
     run.pause_requested = false;
     return Control::ok;
@@ -98,9 +103,9 @@ Control RunManager::resume(const std::string& id) {
 
 Control RunManager::cancel(const std::string& id) {
   const std::lock_guard lock(mutex_);
-  const auto found = runs_.find(id);
-  if (found == runs_.end()) return Control::not_found;
-  Run& run = *found->second;
+  Run* found = find(id);
+  if (found == nullptr) return Control::not_found;
+  Run& run = *found;
   switch (run.status.state) {
     case RunState::queued:
     case RunState::paused:
@@ -119,9 +124,9 @@ Control RunManager::cancel(const std::string& id) {
 
 std::optional<RunStatus> RunManager::status(const std::string& id) const {
   const std::lock_guard lock(mutex_);
-  const auto found = runs_.find(id);
-  if (found == runs_.end()) return std::nullopt;
-  return found->second->status;
+  const Run* found = find(id);
+  if (found == nullptr) return std::nullopt;
+  return found->status;
 }
 
 std::vector<RunStatus> RunManager::list() const {

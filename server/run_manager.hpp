@@ -76,6 +76,8 @@ class RunManager {
     bool cancel_requested = false;
   };
 
+  // The run with this id, or null; the caller holds mutex_.
+  Run* find(const std::string& id) const;
   void work();
   void finish(Run& run, const RunOutcome& outcome);
 
