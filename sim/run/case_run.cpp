@@ -125,6 +125,7 @@ class RunDriver {
   RunOutcome run() {
     const auto start = std::chrono::steady_clock::now();
     const double wall_before = wall_s_;
+    const std::int64_t start_steps = sim_.steps();
     const auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
@@ -149,9 +150,10 @@ class RunDriver {
         }
       }
       if (options_.on_progress) {
-        options_.on_progress(
-            {sim_.time(), sim_.spec().time.end_s, sim_.steps(), sim_.total_steps(), elapsed()});
+        options_.on_progress({sim_.time(), sim_.spec().time.end_s, sim_.steps(), sim_.total_steps(),
+                              elapsed(), start_steps, &diagnostics_.series()});
       }
+      if (options_.on_frame && options_.frame_due && options_.frame_due()) publish_frame();
       if (options_.should_stop && options_.should_stop() && !sim_.finished()) {
         outcome.status = RunStatus::stopped;
         break;
@@ -175,6 +177,8 @@ class RunDriver {
     outcome.particles = sim_.particles().particles().size();
     outcome.totals = diagnostics_.totals();
     outcome.tally = sim_.particles().tally();
+    // A failed step may have left values that are not finite: viewers keep the last good frame.
+    if (options_.on_frame && outcome.status != RunStatus::failed) publish_frame();
     if (outcome.status != RunStatus::stopped) {
       output::write_results(outcome.results_file,
                             results_of(sim_, diagnostics_, snapshots_, case_json_, outcome));
@@ -185,6 +189,16 @@ class RunDriver {
  private:
   fs::path checkpoint_path() const { return options_.directory / "checkpoint.bin"; }
   CheckpointContents contents() { return {sim_, diagnostics_, snapshots_, wall_s_}; }
+
+  void publish_frame() {
+    std::vector<double> latest;
+    const SeriesTable& table = diagnostics_.series();
+    if (table.records() > 0) {
+      for (const SeriesColumn& column : table.columns())
+        latest.push_back(column.values.back());
+    }
+    options_.on_frame(frame_of(snapshot_of(sim_), latest));
+  }
 
   void write_snapshot() {
     char name[32];

@@ -17,6 +17,7 @@
 
 #include "sim/case/case.hpp"
 #include "sim/diagnostics/diagnostics.hpp"
+#include "sim/run/frame.hpp"
 
 namespace riser {
 
@@ -25,7 +26,9 @@ struct RunProgress {
   double end_s = 0.0;
   std::int64_t steps = 0;
   std::int64_t total_steps = 0;
-  double wall_s = 0.0;  // of this process's part of the run
+  double wall_s = 0.0;                  // of this process's part of the run
+  std::int64_t start_steps = 0;         // steps done before this process's part (a resumed run)
+  const SeriesTable* series = nullptr;  // the recorded series; valid during the callback only
 };
 
 struct RunOptions {
@@ -34,6 +37,10 @@ struct RunOptions {
   bool resume = false;                                  // continue from <directory>/checkpoint.bin
   std::function<void(const RunProgress&)> on_progress;  // after every step
   std::function<bool()> should_stop;                    // checked after every step
+  // Frames for viewers: frame_due is asked after every step, and on_frame then gets the frame
+  // of the state; on_frame also gets the last state when the run ends or stops.
+  std::function<bool()> frame_due;
+  std::function<void(Frame)> on_frame;
 };
 
 enum class RunStatus { succeeded, failed, stopped };
