@@ -17,16 +17,24 @@ std::string column_text(sqlite3_stmt* statement, int column) {
   return text == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(text));
 }
 
+void bind(sqlite3_stmt* statement, int index, const std::string& text) {
+  sqlite3_bind_text(statement, index, text.c_str(), static_cast<int>(text.size()),
+                    SQLITE_TRANSIENT);
+}
+
 }  // namespace
 
 Registry::Registry(const std::filesystem::path& file) : file_(file) {
   try {
     if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) fail("cannot open");
+    sqlite3_busy_timeout(db_, 5000);
     execute("PRAGMA journal_mode=WAL");
     execute("PRAGMA synchronous=FULL");
     execute(
         "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, state TEXT NOT NULL, case_json "
-        "TEXT NOT NULL, directory TEXT NOT NULL, reason TEXT NOT NULL DEFAULT '')");
+        "TEXT NOT NULL, directory TEXT NOT NULL, reason TEXT NOT NULL DEFAULT '', "
+        "idempotency_key TEXT NOT NULL DEFAULT '', request_digest TEXT NOT NULL DEFAULT '', "
+        "created_s REAL NOT NULL DEFAULT 0, progress_json TEXT NOT NULL DEFAULT '{}')");
   } catch (const RegistryError&) {
     sqlite3_close(db_);  // the destructor does not run for a constructor that throws
     throw;
@@ -54,41 +62,55 @@ void Registry::execute(const std::string& sql) const {
 void Registry::put(const RegistryRecord& r) {
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(db_,
-                         "INSERT OR REPLACE INTO runs (id, state, case_json, directory, reason) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5)",
+                         "INSERT OR REPLACE INTO runs (id, state, case_json, directory, reason, "
+                         "idempotency_key, request_digest, created_s, progress_json) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
                          -1, &raw, nullptr) != SQLITE_OK) {
     fail("cannot prepare an insert");
   }
   const Statement statement(raw);
-  const std::string* values[] = {&r.id, &r.state, &r.case_json, &r.directory, &r.reason};
-  for (int k = 0; k < 5; ++k) {
-    sqlite3_bind_text(raw, k + 1, values[k]->c_str(), static_cast<int>(values[k]->size()),
-                      SQLITE_TRANSIENT);
-  }
+  const std::string* values[] = {&r.id,     &r.state,           &r.case_json,     &r.directory,
+                                 &r.reason, &r.idempotency_key, &r.request_digest};
+  for (int k = 0; k < 7; ++k)
+    bind(raw, k + 1, *values[k]);
+  sqlite3_bind_double(raw, 8, r.created_s);
+  bind(raw, 9, r.progress_json);
   if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot store run " + r.id);
 }
 
-void Registry::set_state(const std::string& id, const std::string& state,
-                         const std::string& reason) {
+void Registry::set_state(const std::string& id, const std::string& state, const std::string& reason,
+                         const std::string& progress_json) {
   sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_, "UPDATE runs SET state = ?2, reason = ?3 WHERE id = ?1", -1, &raw,
-                         nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(
+          db_, "UPDATE runs SET state = ?2, reason = ?3, progress_json = ?4 WHERE id = ?1", -1,
+          &raw, nullptr) != SQLITE_OK) {
     fail("cannot prepare an update");
   }
   const Statement statement(raw);
-  sqlite3_bind_text(raw, 1, id.c_str(), static_cast<int>(id.size()), SQLITE_TRANSIENT);
-  sqlite3_bind_text(raw, 2, state.c_str(), static_cast<int>(state.size()), SQLITE_TRANSIENT);
-  sqlite3_bind_text(raw, 3, reason.c_str(), static_cast<int>(reason.size()), SQLITE_TRANSIENT);
+  bind(raw, 1, id);
+  bind(raw, 2, state);
+  bind(raw, 3, reason);
+  bind(raw, 4, progress_json);
   if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot update run " + id);
   if (sqlite3_changes(db_) != 1)
     throw RegistryError("registry " + file_.string() + ": no run " + id);
 }
 
+void Registry::remove(const std::string& id) {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, "DELETE FROM runs WHERE id = ?1", -1, &raw, nullptr) != SQLITE_OK)
+    fail("cannot prepare a delete");
+  const Statement statement(raw);
+  bind(raw, 1, id);
+  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot delete run " + id);
+}
+
 std::vector<RegistryRecord> Registry::all() const {
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(db_,
-                         "SELECT id, state, case_json, directory, reason FROM runs ORDER BY id", -1,
-                         &raw, nullptr) != SQLITE_OK) {
+                         "SELECT id, state, case_json, directory, reason, idempotency_key, "
+                         "request_digest, created_s, progress_json FROM runs ORDER BY id",
+                         -1, &raw, nullptr) != SQLITE_OK) {
     fail("cannot prepare a query");
   }
   const Statement statement(raw);
@@ -96,7 +118,8 @@ std::vector<RegistryRecord> Registry::all() const {
   int status = SQLITE_ROW;
   while ((status = sqlite3_step(raw)) == SQLITE_ROW) {
     records.push_back({column_text(raw, 0), column_text(raw, 1), column_text(raw, 2),
-                       column_text(raw, 3), column_text(raw, 4)});
+                       column_text(raw, 3), column_text(raw, 4), column_text(raw, 5),
+                       column_text(raw, 6), sqlite3_column_double(raw, 7), column_text(raw, 8)});
   }
   if (status != SQLITE_DONE) fail("cannot read the runs");
   return records;

@@ -2,7 +2,8 @@
 
 // The daemon's registry of runs in SQLite (WAL journal, full sync on commit): a submission the
 // daemon has acknowledged is on disk and survives a crash (DESIGN.md section 3). One table,
-// runs(id, state, case_json, directory, reason). The sqlite3 API stays in registry.cpp.
+// runs(id, state, case_json, directory, reason, idempotency_key, request_digest, created_s,
+// progress_json). The sqlite3 API stays in registry.cpp.
 
 #include <filesystem>
 #include <stdexcept>
@@ -21,9 +22,13 @@ class RegistryError : public std::runtime_error {
 struct RegistryRecord {
   std::string id;
   std::string state;
-  std::string case_json;
+  std::string case_json;  // the resolved case
   std::string directory;
   std::string reason;
+  std::string idempotency_key;  // empty when the submission had none
+  std::string request_digest;   // of the submitted body, to tell a retry from a reused key
+  double created_s = 0.0;       // Unix time of the submission
+  std::string progress_json;    // the progress at the last change of state
 
   friend bool operator==(const RegistryRecord&, const RegistryRecord&) = default;
 };
@@ -38,7 +43,9 @@ class Registry {
 
   // Inserts or replaces a run; on disk when it returns.
   void put(const RegistryRecord& record);
-  void set_state(const std::string& id, const std::string& state, const std::string& reason);
+  void set_state(const std::string& id, const std::string& state, const std::string& reason,
+                 const std::string& progress_json);
+  void remove(const std::string& id);
   // Every run, in id order.
   std::vector<RegistryRecord> all() const;
   // The journal mode SQLite reports ("wal").

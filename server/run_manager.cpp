@@ -1,10 +1,61 @@
 #include "server/run_manager.hpp"
 
+#include <chrono>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
-#include "sim/core/simulation_error.hpp"
+#include "sim/case/case_json.hpp"
+#include "sim/output/snapshot.hpp"
 
 namespace riser::server {
+namespace {
+
+namespace fs = std::filesystem;
+
+double unix_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string progress_json(const RunProgressView& p) {
+  return nlohmann::json{{"time_s", p.time_s},
+                        {"end_s", p.end_s},
+                        {"steps", p.steps},
+                        {"total_steps", p.total_steps},
+                        {"wall_s", p.wall_s}}
+      .dump();
+}
+
+RunProgressView progress_from_json(const std::string& text) {
+  RunProgressView p;
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  if (!json.is_object()) return p;
+  p.time_s = json.value("time_s", 0.0);
+  p.end_s = json.value("end_s", 0.0);
+  p.steps = json.value("steps", std::int64_t{0});
+  p.total_steps = json.value("total_steps", std::int64_t{0});
+  p.wall_s = json.value("wall_s", 0.0);
+  return p;
+}
+
+std::uint64_t id_number(const std::string& id) {
+  std::uint64_t number = 0;
+  std::sscanf(id.c_str(), "run-%llu", reinterpret_cast<unsigned long long*>(&number));
+  return number;
+}
+
+// The snapshot file with the highest number in a run directory, if any.
+std::optional<fs::path> last_snapshot(const fs::path& directory) {
+  std::optional<fs::path> last;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(directory / "snapshots", error)) {
+    const fs::path& file = entry.path();
+    if (file.extension() != ".h5" || !file.filename().string().starts_with("snap_")) continue;
+    if (!last || file.filename() > last->filename()) last = file;
+  }
+  return last;
+}
+
+}  // namespace
 
 std::string_view state_name(RunState state) {
   switch (state) {
@@ -24,11 +75,22 @@ std::string_view state_name(RunState state) {
   return "unknown";
 }
 
+std::optional<RunState> state_named(std::string_view name) {
+  for (const RunState state : {RunState::queued, RunState::running, RunState::paused,
+                               RunState::succeeded, RunState::failed, RunState::cancelled}) {
+    if (state_name(state) == name) return state;
+  }
+  return std::nullopt;
+}
+
 bool is_terminal(RunState state) {
   return state == RunState::succeeded || state == RunState::failed || state == RunState::cancelled;
 }
 
-RunManager::RunManager(Config config) : config_(std::move(config)) {
+RunManager::RunManager(Config config)
+    : config_(std::move(config)),
+      registry_((fs::create_directories(config_.data_dir), config_.data_dir / "registry.sqlite")) {
+  recover();
   for (int k = 0; k < config_.workers; ++k)
     workers_.emplace_back([this] { work(); });
 }
@@ -42,21 +104,90 @@ RunManager::~RunManager() {
   workers_.clear();  // joins
 }
 
+void RunManager::recover() {
+  for (const RegistryRecord& record : registry_.all()) {
+    auto run = std::make_unique<Run>();
+    run->status.id = record.id;
+    run->status.directory = record.directory;
+    run->status.reason = record.reason;
+    run->status.created_s = record.created_s;
+    run->status.case_json = record.case_json;
+    run->idempotency_key = record.idempotency_key;
+    run->request_digest = record.request_digest;
+    run->progress = progress_from_json(record.progress_json);
+    run->wall_before_s = run->progress.wall_s;
+    run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
+    RunState state = state_named(record.state).value_or(RunState::failed);
+    if (!is_terminal(state)) {
+      ++recovered_;
+      CaseParseResult parsed = parse_case(record.case_json, config_.limits);
+      if (parsed.ok()) {
+        run->spec = std::move(*parsed.value);
+        run->resume = fs::exists(run->status.directory / "checkpoint.bin");
+        if (state == RunState::running) state = RunState::queued;
+        if (state == RunState::queued) queue_.push_back(record.id);
+      } else {
+        ++unrecoverable_;
+        state = RunState::failed;
+        run->status.reason = "could not resume after a restart: the case no longer validates: " +
+                             parsed.errors.front().to_string();
+      }
+    }
+    run->status.state = state;
+    if (state_name(state) != record.state) record_state(*run);
+    if (!run->idempotency_key.empty()) by_key_[run->idempotency_key] = record.id;
+    next_id_ = std::max(next_id_, id_number(record.id) + 1);
+    runs_.emplace(record.id, std::move(run));
+  }
+}
+
+void RunManager::record_state(Run& run) {
+  RunProgressView progress;
+  {
+    const std::lock_guard guard(run.progress_mutex);
+    progress = run.progress;
+  }
+  try {
+    registry_.set_state(run.status.id, std::string(state_name(run.status.state)), run.status.reason,
+                        progress_json(progress));
+  } catch (const RegistryError& error) {
+    // The run goes on in memory; after a restart it resumes from the state last stored.
+    std::fprintf(stderr, "riserd: %s\n", error.what());
+  }
+}
+
 RunManager::Run* RunManager::find(const std::string& id) const {
   const auto found = runs_.find(id);
   return found == runs_.end() ? nullptr : found->second.get();
 }
 
-SubmitResult RunManager::submit(const Case& c) {
+SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
   std::unique_lock lock(mutex_);
+  if (!request.idempotency_key.empty()) {
+    if (const auto found = by_key_.find(request.idempotency_key); found != by_key_.end()) {
+      const Run& earlier = *runs_.at(found->second);
+      return {
+          earlier.request_digest == request.request_digest ? Submit::replayed : Submit::key_reused,
+          found->second};
+    }
+  }
   if (queue_.size() >= config_.queue_limit) return {Submit::queue_full, ""};
   char id[24];
   std::snprintf(id, sizeof id, "run-%06llu", static_cast<unsigned long long>(next_id_++));
   auto run = std::make_unique<Run>();
   run->status.id = id;
   run->status.directory = config_.data_dir / "runs" / id;
-  run->status.progress.end_s = c.time.end_s;
+  run->status.created_s = unix_now();
+  run->status.case_json = write_case_json(c);
+  run->progress.end_s = c.time.end_s;
   run->spec = c;
+  run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
+  run->idempotency_key = request.idempotency_key;
+  run->request_digest = request.request_digest;
+  registry_.put({id, "queued", run->status.case_json, run->status.directory.string(), "",
+                 request.idempotency_key, request.request_digest, run->status.created_s,
+                 progress_json(run->progress)});
+  if (!request.idempotency_key.empty()) by_key_[request.idempotency_key] = id;
   runs_.emplace(id, std::move(run));
   queue_.push_back(id);
   lock.unlock();
@@ -73,6 +204,7 @@ Control RunManager::pause(const std::string& id) {
     case RunState::queued:
       run.status.state = RunState::paused;
       std::erase(queue_, id);
+      record_state(run);
       return Control::ok;
     case RunState::running:
       run.pause_requested = true;
@@ -96,6 +228,7 @@ Control RunManager::resume(const std::string& id) {
   if (run.status.state != RunState::paused) return Control::conflict;
   run.status.state = RunState::queued;
   queue_.push_back(id);
+  record_state(run);
   lock.unlock();
   wake_.notify_one();
   return Control::ok;
@@ -111,6 +244,7 @@ Control RunManager::cancel(const std::string& id) {
     case RunState::paused:
       std::erase(queue_, id);
       run.status.state = RunState::cancelled;
+      record_state(run);
       return Control::ok;
     case RunState::running:
       run.cancel_requested = true;
@@ -122,24 +256,72 @@ Control RunManager::cancel(const std::string& id) {
   }
 }
 
+Control RunManager::remove(const std::string& id) {
+  std::unique_ptr<Run> removed;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto found = runs_.find(id);
+    if (found == runs_.end()) return Control::not_found;
+    if (!is_terminal(found->second->status.state)) return Control::conflict;
+    registry_.remove(id);
+    if (!found->second->idempotency_key.empty()) by_key_.erase(found->second->idempotency_key);
+    removed = std::move(found->second);
+    runs_.erase(found);
+  }
+  std::error_code ignored;
+  fs::remove_all(removed->status.directory, ignored);
+  return Control::ok;
+}
+
+RunStatus RunManager::status_of(const Run& run) const {
+  RunStatus status = run.status;
+  const std::lock_guard guard(run.progress_mutex);
+  status.progress = run.progress;
+  status.latest = run.latest;
+  if (status.state != RunState::running) status.progress.eta_s.reset();
+  return status;
+}
+
 std::optional<RunStatus> RunManager::status(const std::string& id) const {
   const std::lock_guard lock(mutex_);
   const Run* found = find(id);
   if (found == nullptr) return std::nullopt;
-  return found->status;
+  return status_of(*found);
 }
 
 std::vector<RunStatus> RunManager::list() const {
   const std::lock_guard lock(mutex_);
   std::vector<RunStatus> all;
+  all.reserve(runs_.size());
   for (const auto& [id, run] : runs_)
-    all.push_back(run->status);
+    all.push_back(status_of(*run));
   return all;
 }
 
 std::size_t RunManager::queue_depth() const {
   const std::lock_guard lock(mutex_);
   return queue_.size();
+}
+
+std::shared_ptr<FrameSlot> RunManager::frames(const std::string& id) {
+  std::shared_ptr<FrameSlot> slot;
+  fs::path directory;
+  {
+    const std::lock_guard lock(mutex_);
+    const Run* run = find(id);
+    if (run == nullptr) return nullptr;
+    slot = run->frames;
+    if (!is_terminal(run->status.state) || slot->latest_sequence() != 0) return slot;
+    directory = run->status.directory;
+  }
+  if (const std::optional<fs::path> file = last_snapshot(directory)) {
+    try {
+      slot->publish(frame_of(output::read_snapshot(*file), {}));
+    } catch (const std::exception&) {
+      // An unreadable last snapshot leaves the stream without a frame; it still says it ended.
+    }
+  }
+  return slot;
 }
 
 void RunManager::work() {
@@ -150,17 +332,37 @@ void RunManager::work() {
     Run& run = *runs_.at(queue_.front());
     queue_.pop_front();
     run.status.state = RunState::running;
+    record_state(run);
     RunOptions options;
     options.directory = run.status.directory;
     options.resume = run.resume;
-    options.on_progress = [this, &run](const RunProgress& progress) {
-      const std::lock_guard guard(mutex_);
-      run.status.progress = progress;
+    options.on_progress = [&run](const RunProgress& p) {
+      const std::lock_guard guard(run.progress_mutex);
+      RunProgressView& view = run.progress;
+      view.time_s = p.time_s;
+      view.end_s = p.end_s;
+      view.steps = p.steps;
+      view.total_steps = p.total_steps;
+      view.wall_s = run.wall_before_s + p.wall_s;
+      const std::int64_t done = p.steps - p.start_steps;
+      if (p.wall_s > 0.0 && done > 0) {
+        view.steps_per_s = static_cast<double>(done) / p.wall_s;
+        view.sim_s_per_wall_s = view.steps_per_s * (p.time_s / static_cast<double>(p.steps));
+        view.eta_s = static_cast<double>(p.total_steps - p.steps) / view.steps_per_s;
+      }
+      if (p.series != nullptr && p.series->records() != run.latest_records) {
+        run.latest_records = p.series->records();
+        run.latest.clear();
+        for (const SeriesColumn& column : p.series->columns())
+          run.latest.emplace_back(column.name, column.values.back());
+      }
     };
     options.should_stop = [this, &run] {
-      const std::lock_guard guard(mutex_);
-      return stopping_ || run.pause_requested || run.cancel_requested;
+      return run.pause_requested || run.cancel_requested || stopping_;
     };
+    const std::shared_ptr<FrameSlot> frames = run.frames;
+    options.frame_due = [frames] { return frames->due(FrameSlot::Clock::now()); };
+    options.on_frame = [frames](Frame frame) { frames->publish(std::move(frame)); };
     const Case spec = run.spec;
     lock.unlock();
     RunOutcome outcome;
@@ -177,17 +379,27 @@ void RunManager::work() {
 
 void RunManager::finish(Run& run, const RunOutcome& outcome) {
   run.status.reason = outcome.reason;
+  {
+    const std::lock_guard guard(run.progress_mutex);
+    run.progress.eta_s.reset();
+    run.wall_before_s = run.progress.wall_s;
+  }
   if (outcome.status == riser::RunStatus::succeeded) {
     run.status.state = RunState::succeeded;
   } else if (outcome.status == riser::RunStatus::failed) {
     run.status.state = RunState::failed;
   } else if (run.cancel_requested) {
     run.status.state = RunState::cancelled;
-  } else {
+  } else if (run.pause_requested) {
     run.status.state = RunState::paused;
+    run.resume = true;
+  } else {
+    // Stopped by the daemon's shutdown: queued again on the next start, from the checkpoint.
+    run.status.state = RunState::queued;
     run.resume = true;
   }
   run.pause_requested = false;
+  record_state(run);
 }
 
 }  // namespace riser::server

@@ -6,7 +6,13 @@
 // Control takes effect at a step boundary: pause stops the run with a checkpoint, resume queues
 // it again to continue from there, cancel ends it. A failing run (solver divergence, runaway
 // collisions) ends as failed with its reason; it never takes the workers or other runs down.
+//
+// Every run is in the registry (SQLite) before submit returns, and every change of state is
+// written there. On start the manager reads the registry back: runs that were queued or running
+// when the daemon stopped or crashed are queued again and continue from their last checkpoint;
+// a run whose case no longer validates is marked failed with the reason.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -17,9 +23,13 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
+#include "server/frame_slot.hpp"
+#include "server/registry.hpp"
 #include "sim/case/case.hpp"
+#include "sim/case/case_error.hpp"
 #include "sim/run/case_run.hpp"
 
 namespace riser::server {
@@ -27,18 +37,38 @@ namespace riser::server {
 enum class RunState { queued, running, paused, succeeded, failed, cancelled };
 
 std::string_view state_name(RunState state);
+std::optional<RunState> state_named(std::string_view name);
 bool is_terminal(RunState state);
+
+struct RunProgressView {
+  double time_s = 0.0;
+  double end_s = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t total_steps = 0;
+  double wall_s = 0.0;       // over every part of the run
+  double steps_per_s = 0.0;  // of the current (or last) part
+  double sim_s_per_wall_s = 0.0;
+  std::optional<double> eta_s;  // while running, from the current speed
+};
 
 struct RunStatus {
   std::string id;
   RunState state = RunState::queued;
   std::string reason;  // why a run failed
-  RunProgress progress;
+  RunProgressView progress;
+  std::vector<std::pair<std::string, double>> latest;  // the last record of the scalar series
   std::filesystem::path directory;
+  double created_s = 0.0;  // Unix time
+  std::string case_json;   // the resolved case
 };
 
 enum class Control { ok, not_found, conflict };
-enum class Submit { accepted, queue_full };
+enum class Submit { accepted, replayed, key_reused, queue_full };
+
+struct SubmitRequest {
+  std::string idempotency_key;  // optional
+  std::string request_digest;   // what the key was first used with
+};
 
 struct SubmitResult {
   Submit outcome = Submit::accepted;
@@ -48,46 +78,71 @@ struct SubmitResult {
 class RunManager {
  public:
   struct Config {
-    std::filesystem::path data_dir;
+    std::filesystem::path data_dir;  // registry.sqlite and runs/<id>/
     int workers = 1;
     std::size_t queue_limit = 16;  // runs waiting (queued), beyond which submissions are refused
+    int viewers_per_run = 16;
+    CaseLimits limits;  // applied again to the cases read back from the registry
   };
 
+  // Opens the registry and queues the runs it finds interrupted; throws RegistryError.
   explicit RunManager(Config config);
-  // Stops the workers; running runs stop at their next step with a checkpoint (state paused).
+  // Stops the workers; running runs stop at their next step with a checkpoint and are queued
+  // again on the next start.
   ~RunManager();
   RunManager(const RunManager&) = delete;
   RunManager& operator=(const RunManager&) = delete;
 
-  SubmitResult submit(const Case& c);
+  SubmitResult submit(const Case& c, const SubmitRequest& request = {});
   Control pause(const std::string& id);
   Control resume(const std::string& id);
   Control cancel(const std::string& id);
+  // Removes a run that has ended, with its directory.
+  Control remove(const std::string& id);
   std::optional<RunStatus> status(const std::string& id) const;
   std::vector<RunStatus> list() const;
   std::size_t queue_depth() const;
+  std::size_t queue_limit() const { return config_.queue_limit; }
+  // Runs recovered from the registry at start, and those of them marked failed.
+  std::pair<int, int> recovered() const { return {recovered_, unrecoverable_}; }
+  // The run's frames; for a run that has ended, filled from its last snapshot on first use.
+  std::shared_ptr<FrameSlot> frames(const std::string& id);
 
  private:
   struct Run {
     RunStatus status;
     Case spec;
+    std::shared_ptr<FrameSlot> frames;
     bool resume = false;  // continue from the checkpoint when next started
-    bool pause_requested = false;
-    bool cancel_requested = false;
+    std::atomic<bool> pause_requested = false;
+    std::atomic<bool> cancel_requested = false;
+    std::string idempotency_key, request_digest;
+    double wall_before_s = 0.0;  // of the parts before the current one
+    // The simulation thread writes progress every step under its own lock, not the manager's.
+    mutable std::mutex progress_mutex;
+    RunProgressView progress;
+    std::vector<std::pair<std::string, double>> latest;
+    std::size_t latest_records = 0;
   };
 
   // The run with this id, or null; the caller holds mutex_.
   Run* find(const std::string& id) const;
+  RunStatus status_of(const Run& run) const;
+  void recover();
+  void record_state(Run& run);
   void work();
   void finish(Run& run, const RunOutcome& outcome);
 
   Config config_;
+  Registry registry_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::map<std::string, std::unique_ptr<Run>> runs_;
+  std::map<std::string, std::string> by_key_;  // idempotency key -> run id
   std::deque<std::string> queue_;
   std::uint64_t next_id_ = 1;
-  bool stopping_ = false;
+  std::atomic<bool> stopping_ = false;
+  int recovered_ = 0, unrecoverable_ = 0;
   std::vector<std::jthread> workers_;
 };
 

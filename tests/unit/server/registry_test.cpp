@@ -1,6 +1,6 @@
 // The registry (server/registry.cpp): runs stored in SQLite with a WAL journal read back after
-// the database is closed and opened again, state updates, and clear errors for a run that is not
-// there or a file that cannot be opened.
+// the database is closed and opened again (every column), state updates, removal, and clear errors
+// for a run that is not there or a file that cannot be opened.
 
 #include "server/registry.hpp"
 
@@ -14,15 +14,25 @@ namespace fs = std::filesystem;
 TEST(Registry, RunsSurviveReopeningAndStateUpdates) {
   const fs::path file = fs::temp_directory_path() / "riser_registry_test.sqlite";
   fs::remove(file);
-  const RegistryRecord first{"run-000001", "queued", R"({"name": "a"})", "runs/run-000001", ""};
-  const RegistryRecord second{"run-000002", "running", R"({"name": "b"})", "runs/run-000002", ""};
+  const RegistryRecord first{"run-000001",      "queued", R"({"name": "a"})",
+                             "runs/run-000001", "",       "key-1",
+                             "digest-1",        1.8e9,    "{}"};
+  const RegistryRecord second{"run-000002",      "running", R"({"name": "b"})",
+                              "runs/run-000002", "",        "",
+                              "digest-2",        1.8e9 + 1, "{}"};
+  const RegistryRecord third{"run-000003",      "queued",  R"({"name": "c"})",
+                             "runs/run-000003", "",        "",
+                             "digest-3",        1.8e9 + 2, "{}"};
   {
     Registry registry(file);
     EXPECT_EQ(registry.journal_mode(), "wal");
     registry.put(second);
     registry.put(first);
-    registry.set_state("run-000002", "failed", "gas solver: SIMPLE did not converge");
-    EXPECT_THROW(registry.set_state("run-000009", "failed", ""), RegistryError);
+    registry.put(third);
+    registry.remove("run-000003");
+    registry.set_state("run-000002", "failed", "gas solver: SIMPLE did not converge",
+                       R"({"steps": 12})");
+    EXPECT_THROW(registry.set_state("run-000009", "failed", "", "{}"), RegistryError);
   }
   Registry reopened(file);
   const std::vector<RegistryRecord> runs = reopened.all();
@@ -31,6 +41,8 @@ TEST(Registry, RunsSurviveReopeningAndStateUpdates) {
   EXPECT_EQ(runs[1].state, "failed");
   EXPECT_EQ(runs[1].reason, "gas solver: SIMPLE did not converge");
   EXPECT_EQ(runs[1].case_json, second.case_json);
+  EXPECT_EQ(runs[1].progress_json, R"({"steps": 12})");
+  EXPECT_EQ(runs[1].created_s, second.created_s);
 }
 
 TEST(Registry, UnopenableFileIsAClearError) {

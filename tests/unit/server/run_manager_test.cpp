@@ -1,7 +1,10 @@
 // The run manager (server/run_manager.cpp): the state machine of DESIGN.md section 3 with real
 // runs on worker threads: a run succeeds; a paused run resumes and ends bit for bit where an
 // uninterrupted run ends; cancel ends a run; a failing run fails with its reason while another
-// run goes on; a full queue refuses submissions; impossible controls conflict.
+// run goes on; a full queue refuses submissions; impossible controls conflict. Durability: a
+// manager stopped mid-run and started again on the same data directory resumes the run from its
+// checkpoint to the same end; an idempotency key replays its submission. Frames reach a viewer's
+// slot while it is attached, and an ended run's slot holds its last snapshot.
 
 #include "server/run_manager.hpp"
 
@@ -94,6 +97,94 @@ TEST(RunManager, CancelFailureAndAFullQueue) {
   ASSERT_TRUE(reaches(manager, long_run, RunState::cancelled));
   ASSERT_TRUE(reaches(manager, also_waiting, RunState::succeeded));
   EXPECT_EQ(manager.resume(also_waiting), Control::conflict);
+}
+
+bool same_particles(const fs::path& a_file, const fs::path& b_file) {
+  const output::Snapshot a = output::read_snapshot(a_file);
+  const output::Snapshot b = output::read_snapshot(b_file);
+  return a.step == b.step && a.particles.x.size() == b.particles.x.size() &&
+         std::memcmp(a.particles.x.data(), b.particles.x.data(), a.particles.x.size() * 8) == 0 &&
+         std::memcmp(a.particles.vy.data(), b.particles.vy.data(), a.particles.vy.size() * 8) ==
+             0 &&
+         std::memcmp(a.particles.spin.data(), b.particles.spin.data(),
+                     a.particles.spin.size() * 8) == 0;
+}
+
+TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
+  const fs::path data = fresh("restart");
+  const Case c = riser_case(0.004);
+  std::string straight, interrupted, waiting;
+  {
+    RunManager manager({data, 1, 4});
+    straight = manager.submit(c).id;
+    ASSERT_TRUE(reaches(manager, straight, RunState::succeeded));
+    interrupted = manager.submit(c).id;
+    waiting = manager.submit(riser_case(0.002)).id;
+    while (manager.status(interrupted)->progress.steps < 30)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }  // the daemon stops: the running run checkpoints, the waiting one never started
+  RunManager restarted({data, 1, 4});
+  EXPECT_EQ(restarted.recovered(), std::make_pair(2, 0));
+  EXPECT_EQ(restarted.status(straight)->state, RunState::succeeded);
+  ASSERT_TRUE(reaches(restarted, interrupted, RunState::succeeded));
+  ASSERT_TRUE(reaches(restarted, waiting, RunState::succeeded));
+  const fs::path last = fs::path("snapshots") / "snap_000004.h5";
+  EXPECT_TRUE(same_particles(restarted.status(straight)->directory / last,
+                             restarted.status(interrupted)->directory / last));
+  const std::string next = restarted.submit(riser_case(0.001)).id;
+  EXPECT_GT(next, waiting);  // ids are not reused
+}
+
+TEST(RunManager, AnIdempotencyKeyReplaysItsSubmission) {
+  const fs::path data = fresh("idempotency");
+  std::string first;
+  {
+    RunManager manager({data, 1, 4});
+    first = manager.submit(riser_case(0.001), {"key-a", "digest-1"}).id;
+    const SubmitResult again = manager.submit(riser_case(0.001), {"key-a", "digest-1"});
+    EXPECT_EQ(again.outcome, Submit::replayed);
+    EXPECT_EQ(again.id, first);
+    EXPECT_EQ(manager.submit(riser_case(0.001), {"key-a", "digest-2"}).outcome, Submit::key_reused);
+    ASSERT_TRUE(reaches(manager, first, RunState::succeeded));
+  }
+  RunManager restarted({data, 1, 4});
+  const SubmitResult after_restart = restarted.submit(riser_case(0.001), {"key-a", "digest-1"});
+  EXPECT_EQ(after_restart.outcome, Submit::replayed);
+  EXPECT_EQ(after_restart.id, first);
+  EXPECT_EQ(restarted.list().size(), 1u);
+  EXPECT_EQ(restarted.remove(first), Control::ok);
+  EXPECT_FALSE(fs::exists(data / "runs" / first));
+  EXPECT_EQ(restarted.remove(first), Control::not_found);
+  EXPECT_EQ(restarted.submit(riser_case(0.001), {"key-a", "digest-2"}).outcome, Submit::accepted);
+}
+
+TEST(RunManager, FramesReachAnAttachedViewerAndAnEndedRunKeepsItsLast) {
+  const fs::path data = fresh("frames");
+  std::string id;
+  std::int64_t steps = 0;
+  {
+    RunManager manager({data, 1, 4});
+    id = manager.submit(riser_case(0.004)).id;
+    const std::shared_ptr<FrameSlot> slot = manager.frames(id);
+    ASSERT_NE(slot, nullptr);
+    const auto viewer = slot->attach(1000.0);
+    ASSERT_TRUE(viewer.has_value());
+    ASSERT_TRUE(reaches(manager, id, RunState::succeeded));
+    const RunStatus status = *manager.status(id);
+    steps = status.progress.steps;
+    EXPECT_GT(slot->latest_sequence(), 1u);
+    EXPECT_EQ(slot->latest()->step, steps);
+    EXPECT_FALSE(status.latest.empty());
+    EXPECT_EQ(steps, status.progress.total_steps);
+    EXPECT_GT(status.progress.steps_per_s, 0.0);
+    slot->detach(*viewer);
+    EXPECT_EQ(manager.frames("run-none"), nullptr);
+  }
+  RunManager restarted({data, 1, 4});
+  const std::shared_ptr<FrameSlot> slot = restarted.frames(id);
+  ASSERT_NE(slot->latest(), nullptr);
+  EXPECT_EQ(slot->latest()->step, steps);
+  EXPECT_EQ(restarted.status(id)->progress.steps, steps);
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+#include "server/frame_slot.hpp"
+
+#include <algorithm>
+
+namespace riser::server {
+
+bool FrameSlot::due(Clock::time_point now) {
+  const std::lock_guard lock(mutex_);
+  if (rates_.empty()) return false;
+  double fastest = 0.0;
+  for (const auto& [viewer, rate] : rates_)
+    fastest = std::max(fastest, rate);
+  return now - last_published_ >= std::chrono::duration<double>(1.0 / fastest);
+}
+
+void FrameSlot::publish(Frame frame) {
+  const std::lock_guard lock(mutex_);
+  frame.sequence = (latest_ ? latest_->sequence : 0) + 1;
+  latest_ = std::make_shared<const Frame>(std::move(frame));
+  encoded_.clear();
+  last_published_ = Clock::now();
+}
+
+std::optional<std::uint64_t> FrameSlot::attach(double rate_hz) {
+  const std::lock_guard lock(mutex_);
+  if (static_cast<int>(rates_.size()) >= max_viewers_) return std::nullopt;
+  const std::uint64_t viewer = next_viewer_++;
+  rates_[viewer] = rate_hz;
+  return viewer;
+}
+
+void FrameSlot::set_rate(std::uint64_t viewer, double rate_hz) {
+  const std::lock_guard lock(mutex_);
+  if (const auto found = rates_.find(viewer); found != rates_.end()) found->second = rate_hz;
+}
+
+void FrameSlot::detach(std::uint64_t viewer) {
+  const std::lock_guard lock(mutex_);
+  rates_.erase(viewer);
+}
+
+int FrameSlot::viewers() const {
+  const std::lock_guard lock(mutex_);
+  return static_cast<int>(rates_.size());
+}
+
+std::uint64_t FrameSlot::latest_sequence() const {
+  const std::lock_guard lock(mutex_);
+  return latest_ ? latest_->sequence : 0;
+}
+
+std::shared_ptr<const std::string> FrameSlot::encoded(const FrameRequest& request) {
+  std::shared_ptr<const Frame> frame;
+  const std::string key = request.key();
+  {
+    const std::lock_guard lock(mutex_);
+    if (!latest_) return nullptr;
+    if (const auto found = encoded_.find(key); found != encoded_.end()) return found->second;
+    frame = latest_;
+  }
+  // Encoded outside the lock, so that the simulation's publish never waits for it.
+  auto bytes = std::make_shared<const std::string>(encode_frame(*frame, request));
+  const std::lock_guard lock(mutex_);
+  ++encodings_;
+  if (latest_ == frame) encoded_.emplace(key, bytes);
+  return bytes;
+}
+
+std::shared_ptr<const Frame> FrameSlot::latest() const {
+  const std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+std::uint64_t FrameSlot::encodings() const {
+  const std::lock_guard lock(mutex_);
+  return encodings_;
+}
+
+}  // namespace riser::server

@@ -1,0 +1,57 @@
+#pragma once
+
+// The latest frame of one run, shared by its viewers (DESIGN.md section 3). The simulation thread
+// asks `due` after each step and publishes a frame only when some viewer wants one that soon; it
+// never waits for a viewer. Each viewer reads the latest frame at its own rate, and a frame is
+// encoded once per distinct request and shared by every viewer that asks for the same.
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "sim/run/frame.hpp"
+
+namespace riser::server {
+
+class FrameSlot {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  explicit FrameSlot(int max_viewers) : max_viewers_(max_viewers) {}
+
+  // Simulation side: true when a viewer is attached and its interval has passed.
+  bool due(Clock::time_point now);
+  // Numbers the frame and makes it the latest; replaces the previous one.
+  void publish(Frame frame);
+
+  // Viewer side. A viewer asks for frames at `rate_hz`; attach refuses beyond the viewer limit.
+  std::optional<std::uint64_t> attach(double rate_hz);
+  void set_rate(std::uint64_t viewer, double rate_hz);
+  void detach(std::uint64_t viewer);
+  int viewers() const;
+
+  // The latest frame's sequence number, 0 before the first.
+  std::uint64_t latest_sequence() const;
+  // The latest frame encoded for `request`: once per frame and request (two viewers asking at
+  // the same instant may both encode; one result is kept).
+  std::shared_ptr<const std::string> encoded(const FrameRequest& request);
+  std::shared_ptr<const Frame> latest() const;
+  // Encodings made, for tests and metrics.
+  std::uint64_t encodings() const;
+
+ private:
+  mutable std::mutex mutex_;
+  int max_viewers_;
+  std::map<std::uint64_t, double> rates_;  // viewer -> frames per second
+  std::uint64_t next_viewer_ = 1;
+  Clock::time_point last_published_{};
+  std::shared_ptr<const Frame> latest_;
+  std::map<std::string, std::shared_ptr<const std::string>> encoded_;  // for latest_
+  std::uint64_t encodings_ = 0;
+};
+
+}  // namespace riser::server
