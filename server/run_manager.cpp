@@ -1,6 +1,7 @@
 #include "server/run_manager.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -180,6 +181,7 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
   run->status.created_s = unix_now();
   run->status.case_json = write_case_json(c);
   run->progress.end_s = c.time.end_s;
+  run->progress.total_steps = std::llround(c.time.end_s / c.time.dt_s);
   run->spec = c;
   run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
   run->idempotency_key = request.idempotency_key;
@@ -354,7 +356,7 @@ void RunManager::work() {
         run.latest_records = p.series->records();
         run.latest.clear();
         for (const SeriesColumn& column : p.series->columns())
-          run.latest.emplace_back(column.name, column.values.back());
+          run.latest.push_back({column.name, column.unit, column.values.back()});
       }
     };
     options.should_stop = [this, &run] {

@@ -51,12 +51,17 @@ struct RunProgressView {
   std::optional<double> eta_s;  // while running, from the current speed
 };
 
+struct SeriesValue {
+  std::string name, unit;
+  double value = 0.0;
+};
+
 struct RunStatus {
   std::string id;
   RunState state = RunState::queued;
   std::string reason;  // why a run failed
   RunProgressView progress;
-  std::vector<std::pair<std::string, double>> latest;  // the last record of the scalar series
+  std::vector<SeriesValue> latest;  // the last record of the scalar series
   std::filesystem::path directory;
   double created_s = 0.0;  // Unix time
   std::string case_json;   // the resolved case
@@ -121,7 +126,7 @@ class RunManager {
     // The simulation thread writes progress every step under its own lock, not the manager's.
     mutable std::mutex progress_mutex;
     RunProgressView progress;
-    std::vector<std::pair<std::string, double>> latest;
+    std::vector<SeriesValue> latest;
     std::size_t latest_records = 0;
   };
 

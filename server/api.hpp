@@ -1,0 +1,70 @@
+#pragma once
+
+// The REST API of DESIGN.md section 3 as transport-free handlers: a Request in, a Response out,
+// calling the run manager. Routes, request and response bodies: docs/api.md and GET
+// /api/v1/openapi.json. Validation of a submitted case is the CLI's (sim/case parse_case).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "server/http_message.hpp"
+#include "server/metrics.hpp"
+#include "server/router.hpp"
+#include "server/run_manager.hpp"
+#include "sim/case/case_error.hpp"
+
+namespace riser::server {
+
+struct ApiConfig {
+  CaseLimits limits;
+  std::optional<std::string> token;  // when set, every mutating request must bear it
+  std::filesystem::path web_dir;     // static files served at /; empty: none
+  int retry_after_s = 30;            // the Retry-After of a full queue
+  int workers = 1;
+};
+
+class Api {
+ public:
+  Api(RunManager& runs, Metrics& metrics, ApiConfig config);
+
+  // Answers one request; counts the response in the metrics.
+  Response handle(const Request& request);
+  // Stops accepting submissions (503) while the daemon shuts down; readiness turns 503.
+  void drain() { draining_ = true; }
+  const Router& router() const { return router_; }
+  const ApiConfig& config() const { return config_; }
+
+ private:
+  Response submit(const Request& request);
+  Response list(const Request& request) const;
+  Response get(const PathParams& params) const;
+  Response control(const PathParams& params, const std::string& action);
+  Response remove(const PathParams& params);
+  Response series(const Request& request, const PathParams& params) const;
+  Response results(const PathParams& params) const;
+  Response snapshots(const PathParams& params) const;
+  Response snapshot(const PathParams& params) const;
+  Response presets() const;
+  Response preset(const PathParams& params) const;
+  Response health() const;
+  Response ready() const;
+  Response metrics() const;
+  Response static_file(const Request& request) const;
+  // The status of a run that exists, or a 404 problem.
+  std::optional<RunStatus> find(const std::string& id, Response& not_found) const;
+
+  RunManager& runs_;
+  Metrics& metrics_;
+  ApiConfig config_;
+  Router router_;
+  std::atomic<bool> draining_ = false;
+};
+
+// The OpenAPI 3.1 document of this API (server/openapi.json, embedded when riserd is built).
+std::string_view openapi_document();
+
+// The JSON of a run as GET /api/v1/runs/{id} answers it; `with_case` adds the resolved case.
+std::string run_json(const RunStatus& status, bool with_case);
+
+}  // namespace riser::server

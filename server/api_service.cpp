@@ -1,0 +1,137 @@
+// The service routes of the API: presets, health, readiness and the Prometheus metrics.
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "server/api.hpp"
+#include "server/problem.hpp"
+#include "sim/case/case_json.hpp"
+#include "sim/case/presets.hpp"
+
+namespace riser::server {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr RunState kStates[] = {RunState::queued,    RunState::running, RunState::paused,
+                                RunState::succeeded, RunState::failed,  RunState::cancelled};
+
+std::map<RunState, int> count_by_state(const std::vector<RunStatus>& runs) {
+  std::map<RunState, int> counts;
+  for (const RunState state : kStates)
+    counts[state] = 0;
+  for (const RunStatus& run : runs)
+    ++counts[run.state];
+  return counts;
+}
+
+}  // namespace
+
+Response Api::presets() const {
+  Json list = Json::array();
+  for (const Preset& preset : riser::presets()) {
+    const CaseParseResult parsed = parse_case(preset.json);
+    list.push_back({{"name", preset.name},
+                    {"group", preset.group},
+                    {"description", parsed.ok() ? parsed.value->description : ""},
+                    {"href", "/api/v1/presets/" + std::string(preset.name)}});
+  }
+  Response response;
+  response.body = Json{{"presets", list}}.dump(2) + "\n";
+  return response;
+}
+
+Response Api::preset(const PathParams& params) const {
+  const std::string& name = params.at("name");
+  const Preset* preset = find_preset(name);
+  if (preset == nullptr)
+    return problem(404, "preset-not-found", "No such preset",
+                   "there is no preset \"" + name + "\" (see /api/v1/presets)");
+  const CaseParseResult parsed = parse_case(preset->json);
+  if (!parsed.ok())
+    return problem(500, "internal", "Internal error", "preset " + name + " does not validate");
+  Response response;
+  response.body = write_case_json(*parsed.value);
+  return response;
+}
+
+Response Api::health() const {
+  const std::map<RunState, int> counts = count_by_state(runs_.list());
+  Json by_state = Json::object();
+  for (const auto& [state, count] : counts)
+    by_state[std::string(state_name(state))] = count;
+  const auto [recovered, unrecoverable] = runs_.recovered();
+  Json body{{"status", draining_ ? "draining" : "ok"},
+            {"workers", config_.workers},
+            {"queue_depth", runs_.queue_depth()},
+            {"queue_limit", runs_.queue_limit()},
+            {"runs", by_state},
+            {"recovered_at_start", recovered},
+            {"unrecoverable_at_start", unrecoverable}};
+  Response response;
+  response.body = body.dump(2) + "\n";
+  return response;
+}
+
+Response Api::ready() const {
+  Response response;
+  response.content_type = "text/plain";
+  if (draining_) {
+    response.status = 503;
+    response.body = "draining\n";
+  } else {
+    response.body = "ready\n";
+  }
+  return response;
+}
+
+Response Api::metrics() const {
+  const std::vector<RunStatus> runs = runs_.list();
+  std::string text;
+  text += "# HELP riser_runs Runs by state.\n# TYPE riser_runs gauge\n";
+  for (const auto& [state, count] : count_by_state(runs))
+    text += "riser_runs{state=\"" + std::string(state_name(state)) + "\"} " +
+            std::to_string(count) + "\n";
+  double steps_per_s = 0.0;
+  for (const RunStatus& run : runs)
+    if (run.state == RunState::running) steps_per_s += run.progress.steps_per_s;
+  text += "# HELP riser_steps_per_second Time steps per wall second, summed over running runs.\n";
+  text += "# TYPE riser_steps_per_second gauge\nriser_steps_per_second " +
+          std::to_string(steps_per_s) + "\n";
+  text += "# HELP riser_queue_depth Runs waiting for a worker.\n# TYPE riser_queue_depth gauge\n";
+  text += "riser_queue_depth " + std::to_string(runs_.queue_depth()) + "\n";
+  text += "# HELP riser_queue_limit Runs that may wait before submissions are refused.\n";
+  text += "# TYPE riser_queue_limit gauge\nriser_queue_limit " +
+          std::to_string(runs_.queue_limit()) + "\n";
+  text += "# HELP riser_workers Worker threads.\n# TYPE riser_workers gauge\nriser_workers " +
+          std::to_string(config_.workers) + "\n";
+  text += "# HELP riser_viewers WebSocket viewers attached.\n# TYPE riser_viewers gauge\n";
+  text += "riser_viewers " + std::to_string(metrics_.viewers.load()) + "\n";
+  text += "# HELP riser_viewers_refused_total Viewers refused at the limit per run.\n";
+  text += "# TYPE riser_viewers_refused_total counter\nriser_viewers_refused_total " +
+          std::to_string(metrics_.viewers_refused.load()) + "\n";
+  text += "# HELP riser_frames_sent_total Binary frames written to viewers.\n";
+  text += "# TYPE riser_frames_sent_total counter\nriser_frames_sent_total " +
+          std::to_string(metrics_.frames_sent.load()) + "\n";
+  text += "# HELP riser_frames_dropped_total Frames a viewer missed because its previous write "
+          "was still in flight.\n";
+  text += "# TYPE riser_frames_dropped_total counter\nriser_frames_dropped_total " +
+          std::to_string(metrics_.frames_dropped.load()) + "\n";
+  text += "# HELP riser_control_messages_total JSON control messages written to viewers.\n";
+  text += "# TYPE riser_control_messages_total counter\nriser_control_messages_total " +
+          std::to_string(metrics_.control_messages_sent.load()) + "\n";
+  text += "# HELP riser_http_responses_total HTTP responses by status code.\n";
+  text += "# TYPE riser_http_responses_total counter\n";
+  for (std::size_t code = 100; code < metrics_.responses_by_status.size(); ++code) {
+    const std::uint64_t count = metrics_.responses_by_status[code].load();
+    if (count > 0)
+      text += "riser_http_responses_total{code=\"" + std::to_string(code) + "\"} " +
+              std::to_string(count) + "\n";
+  }
+  Response response;
+  response.content_type = "text/plain; version=0.0.4; charset=utf-8";
+  response.body = std::move(text);
+  return response;
+}
+
+}  // namespace riser::server

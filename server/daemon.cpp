@@ -1,0 +1,126 @@
+#include "server/daemon.hpp"
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/address.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <condition_variable>
+#include <csignal>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "server/api.hpp"
+#include "server/listener.hpp"
+#include "server/metrics.hpp"
+#include "server/run_manager.hpp"
+#include "server/session_context.hpp"
+
+namespace riser::server {
+
+namespace net = boost::asio;
+
+std::optional<std::string> config_problem(const DaemonConfig& config) {
+  boost::system::error_code error;
+  const net::ip::address address = net::ip::make_address(config.address, error);
+  if (error) return "--listen: \"" + config.address + "\" is not an IP address";
+  if (!address.is_loopback() && !config.token)
+    return "--listen " + config.address +
+           " is beyond loopback: give a token (--token T or RISER_TOKEN) that every mutating "
+           "request must bear";
+  if (config.token && config.token->size() < 16)
+    return "--token: a token has at least 16 characters";
+  if (config.workers < 1 || config.workers > 256) return "--workers: expected 1 to 256";
+  if (config.io_threads < 1 || config.io_threads > 64) return "--io-threads: expected 1 to 64";
+  if (config.queue_limit < 1) return "--queue-limit: expected at least 1";
+  if (config.viewers_per_run < 1) return "--viewers-per-run: expected at least 1";
+  if (config.viewer_timeout_s < 1) return "--viewer-timeout: expected at least 1 s";
+  return std::nullopt;
+}
+
+struct Daemon::Parts {
+  explicit Parts(DaemonConfig c) : config(std::move(c)) {}
+
+  DaemonConfig config;
+  Metrics metrics;
+  std::unique_ptr<RunManager> runs;
+  std::unique_ptr<Api> api;
+  std::unique_ptr<SessionContext> context;
+  net::io_context io;
+  net::signal_set signals{io, SIGINT, SIGTERM};
+  std::shared_ptr<Listener> listener;
+  std::vector<std::thread> threads;
+  std::mutex mutex;
+  std::condition_variable stop_requested_changed;
+  bool stop_requested = false;
+  bool shut_down = false;
+
+  void request_stop() {
+    {
+      const std::lock_guard lock(mutex);
+      stop_requested = true;
+    }
+    stop_requested_changed.notify_all();
+  }
+
+  void shutdown() {
+    if (shut_down) return;
+    shut_down = true;
+    api->drain();
+    listener->stop();
+    boost::system::error_code ignored;
+    signals.cancel(ignored);
+    io.stop();
+    for (std::thread& thread : threads)
+      thread.join();
+    threads.clear();
+    runs.reset();  // running runs stop at their next step with a checkpoint
+  }
+};
+
+Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(config))) {
+  Parts& p = *parts_;
+  if (const std::optional<std::string> problem = config_problem(p.config))
+    throw std::invalid_argument(*problem);
+  RunManager::Config manager;
+  manager.data_dir = p.config.data_dir;
+  manager.workers = p.config.workers;
+  manager.queue_limit = p.config.queue_limit;
+  manager.viewers_per_run = p.config.viewers_per_run;
+  manager.limits = p.config.limits;
+  p.runs = std::make_unique<RunManager>(manager);
+  ApiConfig api;
+  api.limits = p.config.limits;
+  api.token = p.config.token;
+  api.web_dir = p.config.web_dir;
+  api.workers = p.config.workers;
+  p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
+  p.context = std::make_unique<SessionContext>(SessionContext{
+      *p.api, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
+      std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s)});
+  const net::ip::tcp::endpoint endpoint(net::ip::make_address(p.config.address), p.config.port);
+  p.listener = std::make_shared<Listener>(p.io, endpoint, *p.context);
+  p.listener->start();
+  p.signals.async_wait([&p](const boost::system::error_code& error, int) {
+    if (!error) p.request_stop();
+  });
+  for (int k = 0; k < p.config.io_threads; ++k)
+    p.threads.emplace_back([&p] { p.io.run(); });
+}
+
+Daemon::~Daemon() {
+  parts_->request_stop();
+  parts_->shutdown();
+}
+
+unsigned short Daemon::port() const { return parts_->listener->port(); }
+
+void Daemon::wait() {
+  std::unique_lock lock(parts_->mutex);
+  parts_->stop_requested_changed.wait(lock, [this] { return parts_->stop_requested; });
+  lock.unlock();
+  parts_->shutdown();
+}
+
+void Daemon::stop() { parts_->request_stop(); }
+
+}  // namespace riser::server

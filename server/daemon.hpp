@@ -1,0 +1,55 @@
+#pragma once
+
+// riserd as a library: the run manager, the API, the listener and the I/O threads, started by
+// the constructor and stopped, on SIGTERM or SIGINT or stop(), in the order that loses nothing:
+// stop accepting and drain submissions, close the connections, then stop the runs at their next
+// step with a checkpoint (they resume on the next start). Tests start it in-process or as the
+// riserd process.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sim/case/case_error.hpp"
+
+namespace riser::server {
+
+struct DaemonConfig {
+  std::string address = "127.0.0.1";
+  unsigned short port = 8080;  // 0: any free port (see Daemon::port)
+  std::filesystem::path data_dir = "riserd-data";
+  int workers = 1;
+  int io_threads = 2;
+  std::optional<std::string> token;
+  std::filesystem::path web_dir;
+  CaseLimits limits;
+  std::size_t queue_limit = 16;
+  int viewers_per_run = 16;
+  std::size_t body_limit = 1 << 20;
+  std::size_t header_limit = 16 << 10;
+  int viewer_timeout_s = 30;
+};
+
+// Why a configuration cannot start: listening beyond loopback without a token, and the like.
+std::optional<std::string> config_problem(const DaemonConfig& config);
+
+class Daemon {
+ public:
+  // Opens the registry (resuming interrupted runs), binds and starts serving; throws on failure.
+  explicit Daemon(DaemonConfig config);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  unsigned short port() const;
+  // Blocks until SIGTERM, SIGINT or stop(), then shuts down as described above.
+  void wait();
+  void stop();
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+};
+
+}  // namespace riser::server

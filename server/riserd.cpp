@@ -1,0 +1,132 @@
+// riserd: the simulation daemon. Runs cases in worker threads, takes them over REST, streams
+// frames over WebSocket and keeps its runs in a registry that survives a crash (docs/api.md).
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "server/daemon.hpp"
+
+namespace {
+
+constexpr int kExitUsage = 2;
+
+constexpr std::string_view kUsage = R"(usage: riserd [options]
+  --listen ADDR:PORT     where to listen (default 127.0.0.1:8080; port 0 picks a free one).
+                         Beyond loopback a token is required.
+  --data DIR             registry and run directories (default ./riserd-data)
+  --workers N            runs computed at once (default: the number of cores)
+  --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
+  --web DIR              static files served at / (default ./web when it exists)
+  --queue-limit N        runs that may wait for a worker (default 16); beyond, 503
+  --viewers-per-run N    WebSocket viewers of one run (default 16)
+  --viewer-timeout S     close a viewer that answers no ping for S seconds (default 30)
+  --io-threads N         threads serving connections (default 2)
+  --body-limit BYTES     largest request body (default 1048576)
+  --max-cells N, --max-particles N, --max-end-time S, --max-steps N, --max-snapshots N
+                         limits on a submitted case (defaults as `riser run`)
+)";
+
+template <typename Number>
+bool parse_number(std::string_view text, Number& value) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+bool parse_listen(std::string_view text, riser::server::DaemonConfig& config) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string_view::npos) return false;
+  std::string_view host = text.substr(0, colon);
+  if (host.starts_with('[') && host.ends_with(']')) host = host.substr(1, host.size() - 2);
+  config.address = std::string(host);
+  return parse_number(text.substr(colon + 1), config.port);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  riser::server::DaemonConfig config;
+  config.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (const char* token = std::getenv("RISER_TOKEN"); token != nullptr && *token != '\0')
+    config.token = token;
+  if (std::filesystem::is_directory("web")) config.web_dir = "web";
+  const std::vector<std::string_view> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view option = args[i];
+    if (option == "--help" || option == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (i + 1 == args.size()) {
+      std::cerr << "riserd: " << option << " needs a value\n" << kUsage;
+      return kExitUsage;
+    }
+    const std::string_view value = args[++i];
+    bool good = true;
+    if (option == "--listen") {
+      good = parse_listen(value, config);
+    } else if (option == "--data") {
+      config.data_dir = std::string(value);
+    } else if (option == "--workers") {
+      good = parse_number(value, config.workers);
+    } else if (option == "--token") {
+      config.token = std::string(value);
+    } else if (option == "--web") {
+      config.web_dir = std::string(value);
+      good = std::filesystem::is_directory(config.web_dir);
+    } else if (option == "--queue-limit") {
+      good = parse_number(value, config.queue_limit);
+    } else if (option == "--viewers-per-run") {
+      good = parse_number(value, config.viewers_per_run);
+    } else if (option == "--viewer-timeout") {
+      good = parse_number(value, config.viewer_timeout_s);
+    } else if (option == "--io-threads") {
+      good = parse_number(value, config.io_threads);
+    } else if (option == "--body-limit") {
+      good = parse_number(value, config.body_limit) && config.body_limit >= 1024;
+    } else if (option == "--max-cells") {
+      good = parse_number(value, config.limits.max_cells) && config.limits.max_cells > 0;
+    } else if (option == "--max-particles") {
+      good = parse_number(value, config.limits.max_particles) && config.limits.max_particles > 0;
+    } else if (option == "--max-end-time") {
+      good = parse_number(value, config.limits.max_end_time_s) && config.limits.max_end_time_s > 0;
+    } else if (option == "--max-steps") {
+      good = parse_number(value, config.limits.max_steps) && config.limits.max_steps > 0;
+    } else if (option == "--max-snapshots") {
+      good = parse_number(value, config.limits.max_snapshots) && config.limits.max_snapshots > 0;
+    } else {
+      std::cerr << "riserd: unknown option " << option << "\n" << kUsage;
+      return kExitUsage;
+    }
+    if (!good) {
+      std::cerr << "riserd: " << option << ": \"" << value << "\" is not valid (see --help)\n";
+      return kExitUsage;
+    }
+  }
+  if (const std::optional<std::string> problem = riser::server::config_problem(config)) {
+    std::cerr << "riserd: " << *problem << "\n";
+    return kExitUsage;
+  }
+  try {
+    riser::server::Daemon daemon(config);
+    std::printf("riserd: listening on http://%s:%u (data %s, %d workers%s)\n",
+                config.address.find(':') != std::string::npos
+                    ? ("[" + config.address + "]").c_str()
+                    : config.address.c_str(),
+                daemon.port(), config.data_dir.c_str(), config.workers,
+                config.token ? ", token required" : "");
+    std::fflush(stdout);
+    daemon.wait();
+    std::printf("riserd: stopped; running runs were checkpointed and resume on the next start\n");
+  } catch (const std::exception& error) {
+    std::cerr << "riserd: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

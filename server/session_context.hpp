@@ -1,0 +1,25 @@
+#pragma once
+
+// What every connection of the daemon shares: the handlers, the run manager, the counters and
+// the limits on requests and viewers.
+
+#include <chrono>
+#include <cstddef>
+
+#include "server/api.hpp"
+#include "server/metrics.hpp"
+#include "server/run_manager.hpp"
+
+namespace riser::server {
+
+struct SessionContext {
+  Api& api;
+  RunManager& runs;
+  Metrics& metrics;
+  std::size_t body_limit = 1 << 20;
+  std::size_t header_limit = 16 << 10;
+  std::chrono::seconds request_timeout{30};
+  std::chrono::seconds viewer_timeout{30};  // a viewer that answers no ping for this long is closed
+};
+
+}  // namespace riser::server

@@ -1,0 +1,323 @@
+#include "server/stream_session.hpp"
+
+#include <boost/asio/steady_timer.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+#include <cstring>
+#include <deque>
+#include <nlohmann/json.hpp>
+
+namespace riser::server {
+namespace {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+using Json = nlohmann::ordered_json;
+
+constexpr double kMinRateHz = 0.1;
+constexpr double kMaxRateHz = 60.0;
+constexpr double kDefaultRateHz = 10.0;
+constexpr double kStatusPollS = 0.25;
+
+Json sections_json() {
+  struct Described {
+    FrameSection section;
+    const char* element;
+    int components;
+    const char* unit;
+  };
+  const Described described[] = {
+      {FrameSection::position, "f32", 2, "m"},          {FrameSection::species, "u8", 1, "1"},
+      {FrameSection::speed, "f32", 1, "m/s"},           {FrameSection::porosity, "f32|u16", 1, "1"},
+      {FrameSection::gas_velocity, "f32|u16", 2, "m/s"}, {FrameSection::pressure, "f32|u16", 1, "Pa"},
+      {FrameSection::scalars, "f64", 1, "see scalars"}};
+  Json list = Json::array();
+  for (const Described& d : described) {
+    list.push_back({{"id", static_cast<std::uint32_t>(d.section)},
+                    {"name", section_name(d.section)},
+                    {"element", d.element},
+                    {"components", d.components},
+                    {"unit", d.unit}});
+  }
+  return list;
+}
+
+Json scalars_json(const std::vector<SeriesValue>& latest) {
+  Json list = Json::array();
+  for (const SeriesValue& value : latest)
+    list.push_back({{"name", value.name}, {"unit", value.unit}});
+  return list;
+}
+
+Json hello_json(const RunStatus& status) {
+  const Json spec = Json::parse(status.case_json, nullptr, false);
+  Json hello{{"type", "hello"}, {"run", status.id}, {"state", state_name(status.state)}};
+  if (spec.is_object()) {
+    hello["domain"] = spec.value("domain", Json::object());
+    const Json gas = spec.value("gas", Json());
+    hello["grid"] = gas.is_object() ? gas.value("grid", Json()) : Json();
+    hello["species"] = spec.value("species", Json::array());
+  }
+  hello["scalars"] = scalars_json(status.latest);
+  hello["sections"] = sections_json();
+  hello["frame_header_bytes"] = kFrameHeaderBytes;
+  hello["section_entry_bytes"] = kFrameSectionEntryBytes;
+  hello["rate_hz"] = kDefaultRateHz;
+  hello["limits"] = {{"rate_hz", {kMinRateHz, kMaxRateHz}}};
+  return hello;
+}
+
+std::uint64_t sequence_of(const std::string& bytes) {
+  std::uint64_t sequence = 0;
+  std::memcpy(&sequence, bytes.data() + 8, sizeof sequence);
+  return sequence;
+}
+
+class StreamSession : public std::enable_shared_from_this<StreamSession> {
+ public:
+  StreamSession(tcp::socket socket, http::request<http::string_body> upgrade,
+                SessionContext& context, std::string id, std::shared_ptr<FrameSlot> slot,
+                std::uint64_t viewer)
+      : ws_(std::move(socket)),
+        timer_(ws_.get_executor()),
+        upgrade_(std::move(upgrade)),
+        context_(context),
+        id_(std::move(id)),
+        slot_(std::move(slot)),
+        viewer_(viewer) {}
+
+  ~StreamSession() { detach(); }
+
+  void start() {
+    websocket::stream_base::timeout timeout{};
+    timeout.handshake_timeout = std::chrono::seconds(30);
+    timeout.idle_timeout = context_.viewer_timeout;
+    timeout.keep_alive_pings = true;
+    ws_.set_option(timeout);
+    ws_.set_option(websocket::stream_base::decorator(
+        [](websocket::response_type& response) { response.set(http::field::server, "riserd"); }));
+    ws_.async_accept(upgrade_,
+                     beast::bind_front_handler(&StreamSession::on_accept, shared_from_this()));
+  }
+
+ private:
+  void on_accept(beast::error_code error) {
+    if (error) return detach();
+    ++context_.metrics.viewers;
+    counted_ = true;
+    const std::optional<RunStatus> status = context_.runs.status(id_);
+    if (!status) {
+      queue_control(Json{{"type", "ended"}, {"state", "deleted"}, {"reason", "the run was deleted"}});
+      ended_ = true;
+    } else {
+      state_ = status->state;
+      scalars_sent_ = !status->latest.empty();
+      queue_control(hello_json(*status));
+    }
+    read();
+    poll();
+    tick();
+  }
+
+  void read() {
+    ws_.async_read(buffer_, beast::bind_front_handler(&StreamSession::on_read, shared_from_this()));
+  }
+
+  void on_read(beast::error_code error, std::size_t) {
+    if (error) return detach();
+    const std::string text = beast::buffers_to_string(buffer_.data());
+    buffer_.consume(buffer_.size());
+    subscribe(text);
+    read();
+  }
+
+  void subscribe(const std::string& text) {
+    const Json message = Json::parse(text, nullptr, false);
+    const auto error = [&](const std::string& pointer, const std::string& detail) {
+      queue_control(Json{{"type", "error"}, {"pointer", pointer}, {"detail", detail}});
+    };
+    if (!message.is_object() || message.value("type", "") != "subscribe") {
+      error("/type", "expected a JSON object {\"type\": \"subscribe\", ...}");
+      return pump();
+    }
+    double rate = rate_hz_;
+    if (message.contains("rate_hz")) {
+      const Json& value = message["rate_hz"];
+      if (!value.is_number() || value.get<double>() < kMinRateHz ||
+          value.get<double>() > kMaxRateHz) {
+        error("/rate_hz", "expected a number in [0.1, 60] frames per second");
+        return pump();
+      }
+      rate = value.get<double>();
+    }
+    FrameRequest request = request_;
+    if (message.contains("sections")) {
+      const Json& list = message["sections"];
+      if (!list.is_array()) {
+        error("/sections", "expected an array of section names");
+        return pump();
+      }
+      request.sections.clear();
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::optional<FrameSection> section =
+            list[k].is_string() ? section_named(list[k].get<std::string>()) : std::nullopt;
+        if (!section) {
+          error("/sections/" + std::to_string(k),
+                "expected one of position, species, speed, porosity, gas_velocity, pressure, "
+                "scalars");
+          return pump();
+        }
+        request.sections.push_back(*section);
+      }
+    }
+    if (message.contains("quantise")) {
+      if (!message["quantise"].is_boolean()) {
+        error("/quantise", "expected true or false");
+        return pump();
+      }
+      request.quantise_fields = message["quantise"].get<bool>();
+    }
+    rate_hz_ = rate;
+    request_ = std::move(request);
+    slot_->set_rate(viewer_, rate_hz_);
+    Json names = Json::array();
+    for (const FrameSection section : request_.sections)
+      names.push_back(section_name(section));
+    queue_control(Json{{"type", "subscribed"},
+                       {"rate_hz", rate_hz_},
+                       {"sections", names},
+                       {"quantise", request_.quantise_fields}});
+    sent_sequence_ = 0;  // the new request deserves the current frame at once
+    pump();
+  }
+
+  void tick() {
+    const double interval = std::min(1.0 / rate_hz_, kStatusPollS);
+    timer_.expires_after(std::chrono::microseconds(static_cast<std::int64_t>(interval * 1e6)));
+    timer_.async_wait([self = shared_from_this()](beast::error_code error) {
+      if (error || self->detached_) return;
+      self->poll();
+      self->tick();
+    });
+  }
+
+  bool frame_wanted() const {
+    if (slot_->latest_sequence() <= sent_sequence_) return false;
+    const auto interval = std::chrono::duration<double>(1.0 / rate_hz_);
+    return sent_sequence_ == 0 || FrameSlot::Clock::now() - last_frame_sent_ >= interval * 0.9;
+  }
+
+  void poll() {
+    if (ended_) return pump();
+    const std::optional<RunStatus> status = context_.runs.status(id_);
+    if (!status) {
+      queue_control(Json{{"type", "ended"}, {"state", "deleted"}, {"reason", "the run was deleted"}});
+      ended_ = true;
+      return pump();
+    }
+    if (status->state != state_) {
+      state_ = status->state;
+      queue_control(Json{{"type", "status"}, {"run", Json::parse(run_json(*status, false))}});
+    }
+    if (!scalars_sent_ && !status->latest.empty()) {
+      scalars_sent_ = true;
+      queue_control(Json{{"type", "scalars"}, {"scalars", scalars_json(status->latest)}});
+    }
+    const std::uint64_t latest = slot_->latest_sequence();
+    if (writing_ && latest > sent_sequence_ && latest != dropped_sequence_ &&
+        latest != in_flight_sequence_) {
+      dropped_sequence_ = latest;
+      ++context_.metrics.frames_dropped;
+    }
+    if (is_terminal(status->state) && !writing_ && latest <= sent_sequence_) {
+      queue_control(Json{{"type", "ended"},
+                         {"state", state_name(status->state)},
+                         {"reason", status->reason.empty() ? Json() : Json(status->reason)}});
+      ended_ = true;
+    }
+    pump();
+  }
+
+  void queue_control(const Json& message) { control_.push_back(message.dump()); }
+
+  void pump() {
+    if (writing_ || detached_) return;
+    if (!control_.empty()) {
+      writing_ = true;
+      ws_.text(true);
+      ws_.async_write(net::buffer(control_.front()),
+                      [self = shared_from_this()](beast::error_code error, std::size_t) {
+                        self->writing_ = false;
+                        if (error) return self->detach();
+                        self->control_.pop_front();
+                        ++self->context_.metrics.control_messages_sent;
+                        self->pump();
+                      });
+      return;
+    }
+    if (ended_) return close();
+    if (!frame_wanted()) return;
+    std::shared_ptr<const std::string> bytes = slot_->encoded(request_);
+    if (!bytes) return;
+    writing_ = true;
+    in_flight_sequence_ = sequence_of(*bytes);
+    ws_.binary(true);
+    ws_.async_write(net::buffer(*bytes),
+                    [self = shared_from_this(), bytes](beast::error_code error, std::size_t) {
+                      self->writing_ = false;
+                      if (error) return self->detach();
+                      self->sent_sequence_ = self->in_flight_sequence_;
+                      self->last_frame_sent_ = FrameSlot::Clock::now();
+                      ++self->context_.metrics.frames_sent;
+                      self->pump();
+                    });
+  }
+
+  void close() {
+    if (closing_) return;
+    closing_ = true;
+    ws_.async_close(websocket::close_code::normal,
+                    [self = shared_from_this()](beast::error_code) { self->detach(); });
+  }
+
+  void detach() {
+    if (detached_) return;
+    detached_ = true;
+    slot_->detach(viewer_);
+    if (counted_) --context_.metrics.viewers;
+    beast::error_code ignored;
+    timer_.cancel(ignored);
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  net::steady_timer timer_;
+  http::request<http::string_body> upgrade_;
+  SessionContext& context_;
+  std::string id_;
+  std::shared_ptr<FrameSlot> slot_;
+  std::uint64_t viewer_;
+  beast::flat_buffer buffer_;
+  std::deque<std::string> control_;
+  FrameRequest request_;
+  double rate_hz_ = kDefaultRateHz;
+  std::optional<RunState> state_;
+  std::uint64_t sent_sequence_ = 0, in_flight_sequence_ = 0, dropped_sequence_ = 0;
+  FrameSlot::Clock::time_point last_frame_sent_{};
+  bool writing_ = false, ended_ = false, closing_ = false, detached_ = false, counted_ = false;
+  bool scalars_sent_ = false;
+};
+
+}  // namespace
+
+void serve_stream(tcp::socket socket, http::request<http::string_body> upgrade,
+                  SessionContext& context, std::string id, std::shared_ptr<FrameSlot> slot,
+                  std::uint64_t viewer) {
+  std::make_shared<StreamSession>(std::move(socket), std::move(upgrade), context, std::move(id),
+                                  std::move(slot), viewer)
+      ->start();
+}
+
+}  // namespace riser::server
