@@ -101,9 +101,8 @@ std::optional<std::string> submitted_case_text(const Json& body, std::string& pr
     std::string names;
     for (const Preset& p : presets())
       names += (names.empty() ? "" : ", ") + std::string(p.name);
-    failure = invalid_body("no such preset",
-                           {{FieldProblem::Where::body, "/preset",
-                             "expected one of the preset names: " + names}});
+    failure = invalid_body("no such preset", {{FieldProblem::Where::body, "/preset",
+                                               "expected one of the preset names: " + names}});
     return std::nullopt;
   }
   prefix = "/overrides";
@@ -169,7 +168,8 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
   router_.add("POST", runs_path, [this](const Request& r, const PathParams&) { return submit(r); });
   router_.add("GET", runs_path, [this](const Request& r, const PathParams&) { return list(r); });
   router_.add("GET", run_path, [this](const Request&, const PathParams& p) { return get(p); });
-  router_.add("DELETE", run_path, [this](const Request&, const PathParams& p) { return remove(p); });
+  router_.add("DELETE", run_path,
+              [this](const Request&, const PathParams& p) { return remove(p); });
   for (const char* action : {"pause", "resume", "cancel"}) {
     router_.add("POST", run_path + "/" + action,
                 [this, action](const Request&, const PathParams& p) { return control(p, action); });
@@ -182,9 +182,8 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
               [this](const Request&, const PathParams& p) { return snapshots(p); });
   router_.add("GET", run_path + "/snapshots/{name}",
               [this](const Request&, const PathParams& p) { return snapshot(p); });
-  router_.add("GET", "/api/v1/presets", [this](const Request&, const PathParams&) {
-    return presets();
-  });
+  router_.add("GET", "/api/v1/presets",
+              [this](const Request&, const PathParams&) { return presets(); });
   router_.add("GET", "/api/v1/presets/{name}",
               [this](const Request&, const PathParams& p) { return preset(p); });
   router_.add("GET", "/api/v1/schema", [](const Request&, const PathParams&) {
@@ -206,14 +205,16 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
     return response;
   });
   router_.add("GET", "/readyz", [this](const Request&, const PathParams&) { return ready(); });
-  router_.add("GET", "/metrics", [this](const Request&, const PathParams&) { return this->metrics(); });
+  router_.add("GET", "/metrics",
+              [this](const Request&, const PathParams&) { return this->metrics(); });
   router_.fallback([this](const Request& r, const PathParams&) { return static_file(r); });
 }
 
 Response Api::handle(const Request& request) {
   Response response;
   if (config_.token && is_mutating(request.method) &&
-      !constant_time_equal(request.header("authorization").value_or(""), "Bearer " + *config_.token)) {
+      !constant_time_equal(request.header("authorization").value_or(""),
+                           "Bearer " + *config_.token)) {
     response = problem(401, "unauthorized", "Unauthorized",
                        "this daemon requires \"Authorization: Bearer <token>\" on " +
                            request.method + " requests")
@@ -242,10 +243,10 @@ Response Api::submit(const Request& request) {
         .with_header("Retry-After", std::to_string(config_.retry_after_s));
   const std::string type = request.header("content-type").value_or("application/json");
   if (!type.starts_with("application/json")) {
-    return problem(415, "unsupported-media-type", "Unsupported media type",
-                   "a submission is JSON: send \"Content-Type: application/json\" (got \"" + type +
-                       "\")",
-                   {{FieldProblem::Where::header, "content-type", "expected application/json"}});
+    return problem(
+        415, "unsupported-media-type", "Unsupported media type",
+        "a submission is JSON: send \"Content-Type: application/json\" (got \"" + type + "\")",
+        {{FieldProblem::Where::header, "content-type", "expected application/json"}});
   }
   const std::optional<std::string> key = request.header("idempotency-key");
   if (key && (key->empty() || key->size() > kMaxIdempotencyKey)) {
@@ -254,10 +255,13 @@ Response Api::submit(const Request& request) {
                    {{FieldProblem::Where::header, "idempotency-key",
                      "length " + std::to_string(key->size()) + " is outside [1, 255]"}});
   }
-  const Json body = Json::parse(request.body, nullptr, false);
-  if (body.is_discarded()) {
+  Json body;
+  try {
+    body = Json::parse(request.body);
+  } catch (const Json::parse_error& error) {
+    // nlohmann's message names the line and column; NaN and Infinity are not JSON either.
     return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
-                   {{FieldProblem::Where::body, "", "not valid JSON"}});
+                   {{FieldProblem::Where::body, "", error.what()}});
   }
   if (!body.is_object()) {
     return invalid_body("a submission is a JSON object",
@@ -288,15 +292,15 @@ Response Api::submit(const Request& request) {
   }
   switch (result.outcome) {
     case Submit::queue_full:
-      return problem(503, "queue-full", "The queue is full",
-                     std::to_string(runs_.queue_limit()) +
-                         " runs are waiting already; try again later")
+      return problem(
+                 503, "queue-full", "The queue is full",
+                 std::to_string(runs_.queue_limit()) + " runs are waiting already; try again later")
           .with_header("Retry-After", std::to_string(config_.retry_after_s));
     case Submit::key_reused:
-      return problem(422, "idempotency-key-reused", "Idempotency-Key reused",
-                     "this Idempotency-Key was used for another request body (run " + result.id +
-                         ")",
-                     {{FieldProblem::Where::header, "idempotency-key", "already used"}});
+      return problem(
+          422, "idempotency-key-reused", "Idempotency-Key reused",
+          "this Idempotency-Key was used for another request body (run " + result.id + ")",
+          {{FieldProblem::Where::header, "idempotency-key", "already used"}});
     case Submit::accepted:
     case Submit::replayed:
       break;
@@ -384,9 +388,9 @@ Response Api::control(const PathParams& params, const std::string& action) {
   const std::optional<RunStatus> status = find(id, not_found);
   if (!status) return not_found;
   if (outcome == Control::conflict) {
-    return problem(409, "state-conflict", "Not possible in this state",
-                   "cannot " + action + " run " + id + ": it is " +
-                       std::string(state_name(status->state)));
+    return problem(
+        409, "state-conflict", "Not possible in this state",
+        "cannot " + action + " run " + id + ": it is " + std::string(state_name(status->state)));
   }
   Response response;
   response.status = 202;

@@ -72,9 +72,8 @@ std::optional<fs::path> inside(const fs::path& root, std::string_view relative) 
   if (error) return std::nullopt;
   const fs::path canonical = fs::weakly_canonical(path, error);
   if (error) return std::nullopt;
-  const auto [root_end, unused] =
-      std::mismatch(canonical_root.begin(), canonical_root.end(), canonical.begin(),
-                    canonical.end());
+  const auto [root_end, unused] = std::mismatch(canonical_root.begin(), canonical_root.end(),
+                                                canonical.begin(), canonical.end());
   if (root_end != canonical_root.end()) return std::nullopt;
   return canonical;
 }
@@ -115,8 +114,8 @@ Response Api::series(const Request& request, const PathParams& params) const {
     if (bracket == std::string::npos) {
       columns.push_back({heading, "s"});
     } else {
-      columns.push_back({heading.substr(0, bracket),
-                         heading.substr(bracket + 1, heading.size() - bracket - 2)});
+      columns.push_back(
+          {heading.substr(0, bracket), heading.substr(bracket + 1, heading.size() - bracket - 2)});
     }
   }
   std::vector<bool> wanted(columns.size(), true);
@@ -198,8 +197,7 @@ Response Api::results(const PathParams& params) const {
                        "; results.h5 is written when it ends");
   }
   return file_response(file, "application/x-hdf5")
-      .with_header("Content-Disposition",
-                   "attachment; filename=\"" + status->id + "-results.h5\"");
+      .with_header("Content-Disposition", "attachment; filename=\"" + status->id + "-results.h5\"");
 }
 
 Response Api::snapshots(const PathParams& params) const {
@@ -216,8 +214,9 @@ Response Api::snapshots(const PathParams& params) const {
   std::sort(files.begin(), files.end());
   Json list = Json::array();
   for (const auto& [name, bytes] : files) {
-    list.push_back(
-        {{"name", name}, {"bytes", bytes}, {"href", "/api/v1/runs/" + status->id + "/snapshots/" + name}});
+    list.push_back({{"name", name},
+                    {"bytes", bytes},
+                    {"href", "/api/v1/runs/" + status->id + "/snapshots/" + name}});
   }
   Response response;
   response.body = Json{{"run", status->id}, {"snapshots", list}}.dump(2) + "\n";

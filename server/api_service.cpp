@@ -113,8 +113,9 @@ Response Api::metrics() const {
   text += "# HELP riser_frames_sent_total Binary frames written to viewers.\n";
   text += "# TYPE riser_frames_sent_total counter\nriser_frames_sent_total " +
           std::to_string(metrics_.frames_sent.load()) + "\n";
-  text += "# HELP riser_frames_dropped_total Frames a viewer missed because its previous write "
-          "was still in flight.\n";
+  text +=
+      "# HELP riser_frames_dropped_total Frames a viewer missed because its previous write "
+      "was still in flight.\n";
   text += "# TYPE riser_frames_dropped_total counter\nriser_frames_dropped_total " +
           std::to_string(metrics_.frames_dropped.load()) + "\n";
   text += "# HELP riser_control_messages_total JSON control messages written to viewers.\n";

@@ -94,9 +94,9 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   api.web_dir = p.config.web_dir;
   api.workers = p.config.workers;
   p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
-  p.context = std::make_unique<SessionContext>(SessionContext{
-      *p.api, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
-      std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s)});
+  p.context = std::make_unique<SessionContext>(
+      SessionContext{*p.api, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
+                     std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s)});
   const net::ip::tcp::endpoint endpoint(net::ip::make_address(p.config.address), p.config.port);
   p.listener = std::make_shared<Listener>(p.io, endpoint, *p.context);
   p.listener->start();
@@ -112,7 +112,9 @@ Daemon::~Daemon() {
   parts_->shutdown();
 }
 
-unsigned short Daemon::port() const { return parts_->listener->port(); }
+unsigned short Daemon::port() const {
+  return parts_->listener->port();
+}
 
 void Daemon::wait() {
   std::unique_lock lock(parts_->mutex);
@@ -121,6 +123,8 @@ void Daemon::wait() {
   parts_->shutdown();
 }
 
-void Daemon::stop() { parts_->request_stop(); }
+void Daemon::stop() {
+  parts_->request_stop();
+}
 
 }  // namespace riser::server

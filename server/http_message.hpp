@@ -13,8 +13,8 @@
 namespace riser::server {
 
 struct Request {
-  std::string method;  // "GET", "POST", ...
-  std::string path;    // percent-decoded, without the query
+  std::string method;                          // "GET", "POST", ...
+  std::string path;                            // percent-decoded, without the query
   std::map<std::string, std::string> query;    // percent-decoded; a repeated name keeps the last
   std::map<std::string, std::string> headers;  // names in lower case
   std::string body;

@@ -65,9 +65,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     if (error == http::error::body_limit) {
-      send(problem(413, "body-too-large", "Request body too large",
-                   "request bodies are limited to " + std::to_string(context_.body_limit) +
-                       " bytes"),
+      send(problem(
+               413, "body-too-large", "Request body too large",
+               "request bodies are limited to " + std::to_string(context_.body_limit) + " bytes"),
            false);
       return;
     }
@@ -79,8 +79,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     if (error) {
-      send(problem(400, "bad-request", "Bad request", "malformed HTTP: " + error.message()),
-           false);
+      send(problem(400, "bad-request", "Bad request", "malformed HTTP: " + error.message()), false);
       return;
     }
     http::request<http::string_body> message = parser_->release();
@@ -143,8 +142,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         return;
       }
       auto message = std::make_shared<http::response<http::file_body>>(
-          std::piecewise_construct, std::make_tuple(std::move(body)),
-          std::make_tuple(status, 11));
+          std::piecewise_construct, std::make_tuple(std::move(body)), std::make_tuple(status, 11));
       decorate(*message, response);
       write(message);
     } else {
@@ -158,7 +156,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   template <typename Message>
   void decorate(Message& message, const Response& response) {
     message.set(http::field::server, "riserd");
-    if (!response.content_type.empty()) message.set(http::field::content_type, response.content_type);
+    if (!response.content_type.empty())
+      message.set(http::field::content_type, response.content_type);
     message.set(http::field::cache_control, "no-store");
     for (const auto& [name, value] : response.headers)
       message.set(name, value);

@@ -19,7 +19,9 @@ Listener::Listener(net::io_context& io, const tcp::endpoint& endpoint, SessionCo
   acceptor_.listen(net::socket_base::max_listen_connections);
 }
 
-void Listener::start() { accept(); }
+void Listener::start() {
+  accept();
+}
 
 void Listener::stop() {
   net::post(acceptor_.get_executor(), [self = shared_from_this()] {
@@ -28,16 +30,18 @@ void Listener::stop() {
   });
 }
 
-unsigned short Listener::port() const { return acceptor_.local_endpoint().port(); }
+unsigned short Listener::port() const {
+  return acceptor_.local_endpoint().port();
+}
 
 void Listener::accept() {
-  acceptor_.async_accept(net::make_strand(io_), [self = shared_from_this()](
-                                                    boost::system::error_code error,
-                                                    tcp::socket socket) {
-    if (error == net::error::operation_aborted || !self->acceptor_.is_open()) return;
-    if (!error) serve_http(std::move(socket), self->context_);
-    self->accept();
-  });
+  acceptor_.async_accept(
+      net::make_strand(io_),
+      [self = shared_from_this()](boost::system::error_code error, tcp::socket socket) {
+        if (error == net::error::operation_aborted || !self->acceptor_.is_open()) return;
+        if (!error) serve_http(std::move(socket), self->context_);
+        self->accept();
+      });
 }
 
 }  // namespace riser::server

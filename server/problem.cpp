@@ -6,10 +6,8 @@ namespace riser::server {
 
 Response problem(int status, const std::string& kind, const std::string& title,
                  const std::string& detail, const std::vector<FieldProblem>& errors) {
-  nlohmann::ordered_json body{{"type", "/problems/" + kind},
-                              {"title", title},
-                              {"status", status},
-                              {"detail", detail}};
+  nlohmann::ordered_json body{
+      {"type", "/problems/" + kind}, {"title", title}, {"status", status}, {"detail", detail}};
   if (!errors.empty()) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const FieldProblem& error : errors) {

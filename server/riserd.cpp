@@ -116,9 +116,8 @@ int main(int argc, char** argv) {
   try {
     riser::server::Daemon daemon(config);
     std::printf("riserd: listening on http://%s:%u (data %s, %d workers%s)\n",
-                config.address.find(':') != std::string::npos
-                    ? ("[" + config.address + "]").c_str()
-                    : config.address.c_str(),
+                config.address.find(':') != std::string::npos ? ("[" + config.address + "]").c_str()
+                                                              : config.address.c_str(),
                 daemon.port(), config.data_dir.c_str(), config.workers,
                 config.token ? ", token required" : "");
     std::fflush(stdout);

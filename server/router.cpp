@@ -48,8 +48,7 @@ Response Router::route(const Request& request) const {
   }
   if (!allowed.empty()) {
     return problem(405, "method-not-allowed", "Method not allowed",
-                   request.method + " is not allowed on " + request.path + "; allowed: " +
-                       allowed)
+                   request.method + " is not allowed on " + request.path + "; allowed: " + allowed)
         .with_header("Allow", allowed);
   }
   if (fallback_) return fallback_(request, {});

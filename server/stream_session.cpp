@@ -29,11 +29,13 @@ Json sections_json() {
     int components;
     const char* unit;
   };
-  const Described described[] = {
-      {FrameSection::position, "f32", 2, "m"},          {FrameSection::species, "u8", 1, "1"},
-      {FrameSection::speed, "f32", 1, "m/s"},           {FrameSection::porosity, "f32|u16", 1, "1"},
-      {FrameSection::gas_velocity, "f32|u16", 2, "m/s"}, {FrameSection::pressure, "f32|u16", 1, "Pa"},
-      {FrameSection::scalars, "f64", 1, "see scalars"}};
+  const Described described[] = {{FrameSection::position, "f32", 2, "m"},
+                                 {FrameSection::species, "u8", 1, "1"},
+                                 {FrameSection::speed, "f32", 1, "m/s"},
+                                 {FrameSection::porosity, "f32|u16", 1, "1"},
+                                 {FrameSection::gas_velocity, "f32|u16", 2, "m/s"},
+                                 {FrameSection::pressure, "f32|u16", 1, "Pa"},
+                                 {FrameSection::scalars, "f64", 1, "see scalars"}};
   Json list = Json::array();
   for (const Described& d : described) {
     list.push_back({{"id", static_cast<std::uint32_t>(d.section)},
@@ -110,7 +112,8 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     counted_ = true;
     const std::optional<RunStatus> status = context_.runs.status(id_);
     if (!status) {
-      queue_control(Json{{"type", "ended"}, {"state", "deleted"}, {"reason", "the run was deleted"}});
+      queue_control(
+          Json{{"type", "ended"}, {"state", "deleted"}, {"reason", "the run was deleted"}});
       ended_ = true;
     } else {
       state_ = status->state;
@@ -214,7 +217,8 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     if (ended_) return pump();
     const std::optional<RunStatus> status = context_.runs.status(id_);
     if (!status) {
-      queue_control(Json{{"type", "ended"}, {"state", "deleted"}, {"reason", "the run was deleted"}});
+      queue_control(
+          Json{{"type", "ended"}, {"state", "deleted"}, {"reason", "the run was deleted"}});
       ended_ = true;
       return pump();
     }

@@ -51,6 +51,10 @@ riser_unit_test(run_manager_test unit/server/run_manager_test.cpp)
 target_link_libraries(run_manager_test PRIVATE riser_server)
 riser_unit_test(registry_test unit/server/registry_test.cpp)
 target_link_libraries(registry_test PRIVATE riser_server)
+foreach(name request_target router frame_slot api)
+  riser_unit_test(${name}_test unit/server/${name}_test.cpp)
+  target_link_libraries(${name}_test PRIVATE riser_server)
+endforeach()
 
 # Verification scenes against analytic results and published references.
 function(riser_verification_test name)
@@ -64,6 +68,21 @@ riser_verification_test(terminal_velocity_test verification/terminal_velocity_te
 riser_verification_test(fluidized_bed_test verification/fluidized_bed_test.cpp)
 
 add_subdirectory(unit/output)
+
+# The daemon end to end: a real riserd process on a free loopback port (label integration).
+find_package(Boost 1.81 REQUIRED)
+add_library(riser_daemon_client STATIC support/daemon_client.cpp)
+target_include_directories(riser_daemon_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(riser_daemon_client PUBLIC Boost::headers Threads::Threads
+                                                 riser_compiler_options)
+target_compile_definitions(riser_daemon_client PRIVATE RISERD_PATH="$<TARGET_FILE:riserd>")
+set_source_files_properties(support/daemon_client.cpp PROPERTIES COMPILE_OPTIONS
+                            -Wno-null-dereference)
+foreach(name riserd stream crash)
+  riser_gtest(${name}_test integration integration/${name}_test.cpp)
+  target_link_libraries(${name}_test PRIVATE riser_daemon_client riser_run riser_output_internals)
+  add_dependencies(${name}_test riserd)
+endforeach()
 
 # Long validation runs, on request (scripts/test --long).
 riser_gtest(empty_riser_long_test long verification/empty_riser_long_test.cpp)

@@ -19,7 +19,7 @@
 namespace riser::test {
 
 namespace beast = boost::beast;
-namespace http = beast::http;
+namespace bhttp = beast::http;
 namespace websocket = beast::websocket;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
@@ -71,7 +71,9 @@ std::string HttpReply::header(const std::string& name) const {
   return found == headers.end() ? "" : found->second;
 }
 
-std::filesystem::path riserd_path() { return RISERD_PATH; }
+std::filesystem::path riserd_path() {
+  return RISERD_PATH;
+}
 
 DaemonProcess::DaemonProcess(const std::filesystem::path& data,
                              const std::vector<std::string>& args) {
@@ -91,13 +93,15 @@ DaemonProcess::DaemonProcess(const std::filesystem::path& data,
     read_all(fd);
     close(fd);
   }).detach();
-  const std::string marker = "listening on http://127.0.0.1:";
+  const std::string marker = "listening on http://";
   const std::size_t at = line.find(marker);
-  if (at == std::string::npos) {
+  const std::size_t space = line.find(' ', at + marker.size());
+  const std::size_t colon = line.rfind(':', space);
+  if (at == std::string::npos || space == std::string::npos || colon == std::string::npos) {
     stop(SIGKILL);
     throw std::runtime_error("riserd did not start: \"" + line + "\"");
   }
-  port_ = static_cast<unsigned short>(std::stoi(line.substr(at + marker.size())));
+  port_ = static_cast<unsigned short>(std::stoi(line.substr(colon + 1)));
 }
 
 DaemonProcess::~DaemonProcess() {
@@ -132,17 +136,17 @@ HttpReply http(unsigned short port, const std::string& method, const std::string
   net::io_context io;
   beast::tcp_stream stream(io);
   stream.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-  http::request<http::string_body> request(http::string_to_verb(method), target, 11);
-  request.set(http::field::host, "127.0.0.1");
+  bhttp::request<bhttp::string_body> request(bhttp::string_to_verb(method), target, 11);
+  request.set(bhttp::field::host, "127.0.0.1");
   for (const auto& [name, value] : headers)
     request.set(name, value);
   request.body() = body;
   request.prepare_payload();
-  http::write(stream, request);
+  bhttp::write(stream, request);
   beast::flat_buffer buffer;
-  http::response_parser<http::string_body> parser;
+  bhttp::response_parser<bhttp::string_body> parser;
   parser.body_limit(1ull << 32);
-  http::read(stream, buffer, parser);
+  bhttp::read(stream, buffer, parser);
   HttpReply reply;
   reply.status = static_cast<int>(parser.get().result_int());
   for (const auto& field : parser.get())
@@ -193,8 +197,7 @@ struct StreamClient::Impl {
   bool open = false;
 };
 
-StreamClient::StreamClient(unsigned short port, const std::string& target,
-                           int receive_buffer_bytes)
+StreamClient::StreamClient(unsigned short port, const std::string& target, int receive_buffer_bytes)
     : impl_(std::make_unique<Impl>()) {
   tcp::socket& socket = impl_->ws.next_layer();
   socket.open(tcp::v4());
@@ -226,6 +229,8 @@ std::optional<StreamClient::Message> StreamClient::read() {
   return Message{impl_->ws.got_binary(), beast::buffers_to_string(buffer.data())};
 }
 
-bool StreamClient::open() const { return impl_->open; }
+bool StreamClient::open() const {
+  return impl_->open;
+}
 
 }  // namespace riser::test
