@@ -35,7 +35,7 @@ Json sections_json() {
                                  {FrameSection::porosity, "f32|u16", 1, "1"},
                                  {FrameSection::gas_velocity, "f32|u16", 2, "m/s"},
                                  {FrameSection::pressure, "f32|u16", 1, "Pa"},
-                                 {FrameSection::scalars, "f64", 1, "see scalars"}};
+                                 {FrameSection::scalars, "f64", 1, ""}};
   Json list = Json::array();
   for (const Described& d : described) {
     list.push_back({{"id", static_cast<std::uint32_t>(d.section)},

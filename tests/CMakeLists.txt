@@ -91,6 +91,11 @@ add_test(NAME paper.cases_full_runs
                  $<TARGET_FILE:riser> ${CMAKE_BINARY_DIR}/paper_runs)
 set_tests_properties(paper.cases_full_runs PROPERTIES LABELS long TIMEOUT 14400)
 
+add_test(NAME scripts.api_walkthrough
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/api_walkthrough.sh $<TARGET_FILE:riserd>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.api_walkthrough PROPERTIES LABELS scripts TIMEOUT 300)
+
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.riser PROPERTIES LABELS cli)
