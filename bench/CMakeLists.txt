@@ -12,3 +12,12 @@ target_link_libraries(riser_bench_linear_solvers PRIVATE riser_sim benchmark::be
 
 add_executable(riser_bench_gas bench_gas.cpp)
 target_link_libraries(riser_bench_gas PRIVATE riser_sim benchmark::benchmark benchmark::benchmark_main)
+
+# The daemon under load: a real riserd with viewers attached, and REST latency (needs the tests'
+# daemon client, so only when the tests are built).
+if(TARGET riser_daemon_client)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(riser_bench_riserd bench_riserd.cpp)
+  target_link_libraries(riser_bench_riserd PRIVATE riser_daemon_client nlohmann_json::nlohmann_json)
+  add_dependencies(riser_bench_riserd riserd)
+endif()

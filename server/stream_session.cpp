@@ -21,6 +21,10 @@ constexpr double kMinRateHz = 0.1;
 constexpr double kMaxRateHz = 60.0;
 constexpr double kDefaultRateHz = 10.0;
 constexpr double kStatusPollS = 0.25;
+// The kernel's send buffer of a viewer's socket, fixed rather than autotuned (which grows to
+// megabytes): it bounds the memory one viewer can hold, and a viewer that falls behind then
+// gets fresh frames instead of seconds of stale ones queued in the kernel.
+constexpr int kViewerSendBufferBytes = 512 * 1024;
 
 Json sections_json() {
   struct Described {
@@ -94,6 +98,9 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   ~StreamSession() { detach(); }
 
   void start() {
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().set_option(
+        net::socket_base::send_buffer_size(kViewerSendBufferBytes), ignored);
     websocket::stream_base::timeout timeout{};
     timeout.handshake_timeout = std::chrono::seconds(30);
     timeout.idle_timeout = context_.viewer_timeout;

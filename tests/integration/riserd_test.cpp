@@ -90,6 +90,20 @@ TEST(Riserd, ASubmissionRunsAndItsResultsDownloadAndOpen) {
   EXPECT_FALSE(fs::exists(data / "runs" / id));
 }
 
+TEST(Riserd, AFailingRunFailsWithItsReasonAndTheOthersGoOn) {
+  DaemonProcess daemon(fresh("failing"), {"--workers", "2"});
+  const std::string failing = submit(daemon.port(),
+                                     R"({"preset":"inelastic","overrides":{"time":{"end_s":0.002},
+          "gas":{"solver":{"max_simple_iterations":2}}}})");
+  const std::string good = submit(daemon.port(), short_run(0.002));
+  ASSERT_EQ(wait_for_state(daemon.port(), failing, "failed"), "failed");
+  const Json status = Json::parse(http(daemon.port(), "GET", "/api/v1/runs/" + failing).body);
+  EXPECT_NE(status["reason"].get<std::string>().find("SIMPLE"), std::string::npos)
+      << status["reason"];
+  EXPECT_EQ(wait_for_state(daemon.port(), good, "succeeded"), "succeeded");
+  EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);
+}
+
 TEST(Riserd, PauseResumeAndCancelOverHttp) {
   DaemonProcess daemon(fresh("control"), {"--workers", "1"});
   const std::string id = submit(daemon.port(), short_run(0.5));

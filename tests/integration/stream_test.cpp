@@ -3,8 +3,8 @@
 // rate decode and agree with the run (inside the domain, known species, porosity in (0, 1],
 // time = step * dt); the stream of a run that ends sends its last frame, equal to the final
 // snapshot, and says it ended; a viewer that reads nothing does not hold the run back (it
-// finishes, and the frames the viewer could not take are counted as dropped); the limit of
-// viewers per run holds.
+// finishes, the frames the viewer could not take are counted as dropped, and the viewer is
+// closed when it answers no ping within the idle timeout); the limit of viewers per run holds.
 
 #include <gtest/gtest.h>
 
@@ -129,12 +129,14 @@ TEST(Stream, HelloFramesAndTheEnd) {
 }
 
 TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
-  DaemonProcess daemon(fresh("slow"), {"--workers", "1"});
+  DaemonProcess daemon(fresh("slow"), {"--workers", "1", "--viewer-timeout", "3"});
   const std::string id = submit(daemon.port(), 0.02);
   StreamClient stalled(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
   stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
   EXPECT_EQ(wait_for_state(daemon.port(), id, "succeeded", std::chrono::seconds(120)), "succeeded");
   EXPECT_GT(metric(daemon.port(), "riser_frames_dropped_total"), 0.0);
+  // It answered no ping within the 3 s idle timeout, so the daemon has closed it.
+  EXPECT_EQ(metric(daemon.port(), "riser_viewers"), 0.0);
   EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);
 }
 

@@ -135,6 +135,23 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
   EXPECT_GT(next, waiting);  // ids are not reused
 }
 
+TEST(RunManager, ARunThatCannotBeResumedIsMarkedFailedWithTheReason) {
+  const fs::path data = fresh("unrecoverable");
+  { RunManager manager({data, 1, 4}); }  // creates the registry
+  {
+    Registry registry(data / "registry.sqlite");
+    registry.put({"run-000007", "running", R"({"schema_version": 1})",
+                  (data / "runs" / "run-000007").string(), "", "", "", 1.8e9, "{}"});
+  }
+  RunManager restarted({data, 1, 4});
+  EXPECT_EQ(restarted.recovered(), std::make_pair(1, 1));
+  const RunStatus status = *restarted.status("run-000007");
+  EXPECT_EQ(status.state, RunState::failed);
+  EXPECT_NE(status.reason.find("no longer validates"), std::string::npos) << status.reason;
+  EXPECT_EQ(Registry(data / "registry.sqlite").all().front().state, "failed");
+  EXPECT_EQ(restarted.submit(riser_case(0.001)).id, "run-000008");
+}
+
 TEST(RunManager, AnIdempotencyKeyReplaysItsSubmission) {
   const fs::path data = fresh("idempotency");
   std::string first;
