@@ -133,7 +133,7 @@ TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
   const std::string id = submit(daemon.port(), 0.02);
   StreamClient stalled(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
   stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
-  EXPECT_EQ(wait_for_state(daemon.port(), id, "succeeded", std::chrono::seconds(120)), "succeeded");
+  EXPECT_EQ(wait_for_state(daemon.port(), id, "succeeded"), "succeeded");
   EXPECT_GT(metric(daemon.port(), "riser_frames_dropped_total"), 0.0);
   // It answered no ping within the 3 s idle timeout, so the daemon has closed it.
   EXPECT_EQ(metric(daemon.port(), "riser_viewers"), 0.0);
