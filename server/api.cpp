@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/problem.hpp"
+#include "server/request_target.hpp"
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
 
@@ -140,7 +141,9 @@ std::optional<std::int64_t> parse_integer(const std::string& text) {
 
 }  // namespace
 
-std::string run_json(const RunStatus& status, bool with_case) {
+namespace {
+
+Json run_document(const RunStatus& status, bool with_case) {
   const std::string self = "/api/v1/runs/" + status.id;
   Json json{{"id", status.id},
             {"state", state_name(status.state)},
@@ -158,7 +161,13 @@ std::string run_json(const RunStatus& status, bool with_case) {
                    {"results", self + "/results.h5"},
                    {"snapshots", self + "/snapshots"}};
   if (with_case) json["case"] = Json::parse(status.case_json);
-  return json.dump(2) + "\n";
+  return json;
+}
+
+}  // namespace
+
+std::string run_json(const RunStatus& status, bool with_case) {
+  return run_document(status, with_case).dump(2) + "\n";
 }
 
 Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
@@ -327,20 +336,17 @@ Response Api::list(const Request& request) const {
     }
   }
   std::vector<RunState> states;
-  if (const auto found = request.query.find("state"); found != request.query.end()) {
-    std::string_view rest = found->second;
-    while (!rest.empty()) {
-      const std::size_t comma = rest.find(',');
-      const std::string_view word = rest.substr(0, comma);
+  if (const auto found = request.query.find("state");
+      found != request.query.end() && !found->second.empty()) {
+    for (const std::string& word : split_list(found->second, ',')) {
       if (const std::optional<RunState> state = state_named(word)) {
         states.push_back(*state);
       } else {
         errors.push_back({FieldProblem::Where::query, "state",
-                          "\"" + std::string(word) +
+                          "\"" + word +
                               "\" is not a state; expected a comma-separated list of queued, "
                               "running, paused, succeeded, failed, cancelled"});
       }
-      rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
     }
   }
   std::string after;
@@ -363,7 +369,7 @@ Response Api::list(const Request& request) const {
       next = page.back()["id"].get<std::string>();
       break;
     }
-    page.push_back(Json::parse(run_json(status, false)));
+    page.push_back(run_document(status, false));
   }
   Json body{{"runs", std::move(page)}};
   body["next_page_token"] = next.empty() ? Json(nullptr) : Json(next);

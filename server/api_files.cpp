@@ -4,11 +4,11 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 #include "server/api.hpp"
 #include "server/problem.hpp"
+#include "server/request_target.hpp"
 
 namespace riser::server {
 namespace {
@@ -31,17 +31,6 @@ Response file_response(const fs::path& file, std::string content_type) {
   return response;
 }
 
-std::vector<std::string> split(std::string_view text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = text.find(separator, start);
-    parts.emplace_back(text.substr(start, end - start));
-    if (end == std::string_view::npos) return parts;
-    start = end + 1;
-  }
-}
-
 std::string_view content_type_of(const fs::path& file) {
   const std::string extension = file.extension().string();
   if (extension == ".html") return "text/html; charset=utf-8";
@@ -58,7 +47,7 @@ std::string_view content_type_of(const fs::path& file) {
 // backslash or NUL; the resolved file must then also lie inside `root`.
 std::optional<fs::path> inside(const fs::path& root, std::string_view relative) {
   fs::path path = root;
-  const std::vector<std::string> parts = split(relative, '/');
+  const std::vector<std::string> parts = split_list(relative, '/');
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const std::string& part = parts[k];
     if (part.empty() && k + 1 == parts.size()) break;
@@ -101,7 +90,7 @@ Response Api::series(const Request& request, const PathParams& params) const {
   }
   // Only whole lines: the run may be appending one right now.
   const std::string whole = text->substr(0, text->rfind('\n') + 1);
-  std::vector<std::string> lines = split(whole, '\n');
+  std::vector<std::string> lines = split_list(whole, '\n');
   if (!lines.empty() && lines.back().empty()) lines.pop_back();
   if (lines.empty()) return problem(500, "internal", "Internal error", "series.csv has no header");
   struct Column {
@@ -109,7 +98,7 @@ Response Api::series(const Request& request, const PathParams& params) const {
     Json values = Json::array();
   };
   std::vector<Column> columns;
-  for (const std::string& heading : split(lines.front(), ',')) {
+  for (const std::string& heading : split_list(lines.front(), ',')) {
     const std::size_t bracket = heading.find('[');
     if (bracket == std::string::npos) {
       columns.push_back({heading, "s"});
@@ -123,7 +112,7 @@ Response Api::series(const Request& request, const PathParams& params) const {
     std::fill(wanted.begin(), wanted.end(), false);
     wanted[0] = true;
     std::vector<FieldProblem> errors;
-    for (const std::string& name : split(names->second, ',')) {
+    for (const std::string& name : split_list(names->second, ',')) {
       const auto column = std::find_if(columns.begin(), columns.end(),
                                        [&](const Column& c) { return c.name == name; });
       if (column == columns.end()) {
@@ -146,10 +135,10 @@ Response Api::series(const Request& request, const PathParams& params) const {
                        "expected a number of seconds, got \"" + found->second + "\""}});
   }
   if (csv) {
-    const std::vector<std::string> headings = split(lines.front(), ',');
+    const std::vector<std::string> headings = split_list(lines.front(), ',');
     std::string out;
     for (std::size_t r = 0; r < lines.size(); ++r) {
-      const std::vector<std::string>& cells = r == 0 ? headings : split(lines[r], ',');
+      const std::vector<std::string>& cells = r == 0 ? headings : split_list(lines[r], ',');
       if (cells.size() != columns.size()) continue;
       if (r > 0 && std::strtod(cells[0].c_str(), nullptr) <= since) continue;
       std::string line;
@@ -163,7 +152,7 @@ Response Api::series(const Request& request, const PathParams& params) const {
     return response;
   }
   for (std::size_t r = 1; r < lines.size(); ++r) {
-    const std::vector<std::string> cells = split(lines[r], ',');
+    const std::vector<std::string> cells = split_list(lines[r], ',');
     if (cells.size() != columns.size()) continue;
     const double time = std::strtod(cells[0].c_str(), nullptr);
     if (time <= since) continue;
@@ -204,18 +193,12 @@ Response Api::snapshots(const PathParams& params) const {
   Response failure;
   const std::optional<RunStatus> status = find(params.at("id"), failure);
   if (!status) return failure;
-  std::vector<std::pair<std::string, std::uintmax_t>> files;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(status->directory / "snapshots", error)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".h5" && name.starts_with("snap_"))
-      files.emplace_back(name, entry.file_size(error));
-  }
-  std::sort(files.begin(), files.end());
   Json list = Json::array();
-  for (const auto& [name, bytes] : files) {
+  for (const fs::path& file : snapshot_files(status->directory)) {
+    const std::string name = file.filename().string();
+    std::error_code error;
     list.push_back({{"name", name},
-                    {"bytes", bytes},
+                    {"bytes", fs::file_size(file, error)},
                     {"href", "/api/v1/runs/" + status->id + "/snapshots/" + name}});
   }
   Response response;
@@ -227,10 +210,9 @@ Response Api::snapshot(const PathParams& params) const {
   Response failure;
   const std::optional<RunStatus> status = find(params.at("id"), failure);
   if (!status) return failure;
-  static const std::regex kName(R"(snap_[0-9]{6}\.h5)");
   const std::string& name = params.at("name");
   const fs::path file = status->directory / "snapshots" / name;
-  if (!std::regex_match(name, kName) || !fs::exists(file)) {
+  if (!is_snapshot_name(name) || !fs::exists(file)) {
     return problem(404, "snapshot-not-found", "No such snapshot",
                    "run " + status->id + " has no snapshot \"" + name +
                        "\" (names are snap_NNNNNN.h5; see the snapshots list)");

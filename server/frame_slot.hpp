@@ -40,7 +40,7 @@ class FrameSlot {
   // the same instant may both encode; one result is kept).
   std::shared_ptr<const std::string> encoded(const FrameRequest& request);
   std::shared_ptr<const Frame> latest() const;
-  // Encodings made, for tests and metrics.
+  // Encodings made, for tests.
   std::uint64_t encodings() const;
 
  private:

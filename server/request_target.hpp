@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace riser::server {
 
@@ -18,5 +19,8 @@ struct RequestTarget {
 // Nothing when the target is not in origin form ("/..."), or holds a malformed escape or an
 // escaped NUL.
 std::optional<RequestTarget> parse_target(std::string_view target);
+
+// The parts of a separated list ("a,b" -> a, b; "" -> one empty part), e.g. of a query value.
+std::vector<std::string> split_list(std::string_view text, char separator);
 
 }  // namespace riser::server

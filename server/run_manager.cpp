@@ -44,18 +44,6 @@ std::uint64_t id_number(const std::string& id) {
   return number;
 }
 
-// The snapshot file with the highest number in a run directory, if any.
-std::optional<fs::path> last_snapshot(const fs::path& directory) {
-  std::optional<fs::path> last;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(directory / "snapshots", error)) {
-    const fs::path& file = entry.path();
-    if (file.extension() != ".h5" || !file.filename().string().starts_with("snap_")) continue;
-    if (!last || file.filename() > last->filename()) last = file;
-  }
-  return last;
-}
-
 }  // namespace
 
 std::string_view state_name(RunState state) {
@@ -316,9 +304,9 @@ std::shared_ptr<FrameSlot> RunManager::frames(const std::string& id) {
     if (!is_terminal(run->status.state) || slot->latest_sequence() != 0) return slot;
     directory = run->status.directory;
   }
-  if (const std::optional<fs::path> file = last_snapshot(directory)) {
+  if (const std::vector<fs::path> files = snapshot_files(directory); !files.empty()) {
     try {
-      slot->publish(frame_of(output::read_snapshot(*file), {}));
+      slot->publish(frame_of(output::read_snapshot(files.back()), {}));
     } catch (const std::exception&) {
       // An unreadable last snapshot leaves the stream without a frame; it still says it ended.
     }

@@ -231,7 +231,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     }
     if (status->state != state_) {
       state_ = status->state;
-      queue_control(Json{{"type", "status"}, {"run", Json::parse(run_json(*status, false))}});
+      control_.push_back(R"({"type":"status","run":)" + run_json(*status, false) + "}");
     }
     if (!scalars_sent_ && !status->latest.empty()) {
       scalars_sent_ = true;

@@ -1,5 +1,6 @@
 #include "sim/run/case_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -201,9 +202,7 @@ class RunDriver {
   }
 
   void write_snapshot() {
-    char name[32];
-    std::snprintf(name, sizeof name, "snap_%06zu.h5", snapshots_.size());
-    const fs::path relative = fs::path("snapshots") / name;
+    const fs::path relative = fs::path("snapshots") / snapshot_name(snapshots_.size());
     const output::Snapshot snapshot = snapshot_of(sim_);
     output::write_snapshot(options_.directory / relative, snapshot);
     snapshots_.push_back({relative, snapshot.time_s, snapshot.step, snapshot.particles.id.size()});
@@ -222,6 +221,31 @@ class RunDriver {
 };
 
 }  // namespace
+
+std::string snapshot_name(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "snap_%06zu.h5", index);
+  return name;
+}
+
+bool is_snapshot_name(std::string_view name) {
+  constexpr std::string_view prefix = "snap_", suffix = ".h5";
+  if (name.size() != prefix.size() + 6 + suffix.size() || !name.starts_with(prefix) ||
+      !name.ends_with(suffix))
+    return false;
+  const std::string_view digits = name.substr(prefix.size(), 6);
+  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+std::vector<fs::path> snapshot_files(const fs::path& directory) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(directory / "snapshots", error)) {
+    if (is_snapshot_name(entry.path().filename().string())) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 std::string_view status_name(RunStatus status) {
   switch (status) {

@@ -12,6 +12,7 @@
 
 #include "sim/output/snapshot.hpp"
 #include "tests/support/daemon_client.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser::test {
 namespace {
@@ -25,8 +26,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 TEST(Crash, AKilledRunResumesAndEndsAsAnUninterruptedOne) {
-  const fs::path data = fs::temp_directory_path() / "riserd_crash_test";
-  fs::remove_all(data);
+  const fs::path data = fresh_directory("data");
   const std::string body =
       Json{{"preset", "inelastic"},
            {"overrides",

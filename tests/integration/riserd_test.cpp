@@ -14,18 +14,13 @@
 
 #include "sim/output/snapshot.hpp"
 #include "tests/support/daemon_client.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser::test {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("riserd_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
 
 std::string short_run(double end_s) {
   return Json{{"preset", "inelastic"},
@@ -42,7 +37,7 @@ std::string submit(unsigned short port, const std::string& body) {
 }
 
 TEST(Riserd, ASubmissionRunsAndItsResultsDownloadAndOpen) {
-  const fs::path data = fresh("submit");
+  const fs::path data = fresh_directory("submit");
   DaemonProcess daemon(data, {"--workers", "1"});
   const HttpReply created = http(daemon.port(), "POST", "/api/v1/runs", short_run(0.003));
   ASSERT_EQ(created.status, 201) << created.body;
@@ -91,7 +86,7 @@ TEST(Riserd, ASubmissionRunsAndItsResultsDownloadAndOpen) {
 }
 
 TEST(Riserd, AFailingRunFailsWithItsReasonAndTheOthersGoOn) {
-  DaemonProcess daemon(fresh("failing"), {"--workers", "2"});
+  DaemonProcess daemon(fresh_directory("failing"), {"--workers", "2"});
   const std::string failing = submit(daemon.port(),
                                      R"({"preset":"inelastic","overrides":{"time":{"end_s":0.002},
           "gas":{"solver":{"max_simple_iterations":2}}}})");
@@ -105,7 +100,7 @@ TEST(Riserd, AFailingRunFailsWithItsReasonAndTheOthersGoOn) {
 }
 
 TEST(Riserd, PauseResumeAndCancelOverHttp) {
-  DaemonProcess daemon(fresh("control"), {"--workers", "1"});
+  DaemonProcess daemon(fresh_directory("control"), {"--workers", "1"});
   const std::string id = submit(daemon.port(), short_run(0.5));
   ASSERT_EQ(wait_for_state(daemon.port(), id, "running"), "running");
   const std::string base = "/api/v1/runs/" + id;
@@ -139,7 +134,7 @@ struct BadRequest {
 };
 
 TEST(Riserd, BadRequestsAreAnsweredWithProblemDetails) {
-  const fs::path data = fresh("bad");
+  const fs::path data = fresh_directory("bad");
   DaemonProcess daemon(data,
                        {"--workers", "1", "--max-particles", "100000", "--body-limit", "65536"});
   const std::string done = submit(daemon.port(), short_run(0.001));
@@ -222,7 +217,7 @@ TEST(Riserd, BadRequestsAreAnsweredWithProblemDetails) {
 }
 
 TEST(Riserd, AFullQueueAnswers503WithRetryAfter) {
-  DaemonProcess daemon(fresh("queue"), {"--workers", "1", "--queue-limit", "1"});
+  DaemonProcess daemon(fresh_directory("queue"), {"--workers", "1", "--queue-limit", "1"});
   const std::string running = submit(daemon.port(), short_run(1.0));
   ASSERT_EQ(wait_for_state(daemon.port(), running, "running"), "running");
   const std::string waiting = submit(daemon.port(), short_run(1.0));
@@ -237,7 +232,7 @@ TEST(Riserd, AFullQueueAnswers503WithRetryAfter) {
 }
 
 TEST(Riserd, AnIdempotencyKeyMakesARetrySafe) {
-  DaemonProcess daemon(fresh("idempotent"), {"--workers", "1"});
+  DaemonProcess daemon(fresh_directory("idempotent"), {"--workers", "1"});
   const std::map<std::string, std::string> headers = {{"Content-Type", "application/json"},
                                                       {"Idempotency-Key", "retry-1"}};
   const HttpReply first = http(daemon.port(), "POST", "/api/v1/runs", short_run(0.001), headers);
@@ -252,11 +247,11 @@ TEST(Riserd, AnIdempotencyKeyMakesARetrySafe) {
 
 TEST(Riserd, BeyondLoopbackEveryMutatingRequestNeedsTheToken) {
   const auto [code, message] =
-      riserd_refusal({"--listen", "0.0.0.0:0", "--data", fresh("open").string()});
+      riserd_refusal({"--listen", "0.0.0.0:0", "--data", fresh_directory("open").string()});
   EXPECT_EQ(code, 2);
   EXPECT_NE(message.find("token"), std::string::npos) << message;
   const std::string token = "a-token-of-enough-length";
-  DaemonProcess daemon(fresh("token"), {"--listen", "0.0.0.0:0", "--token", token});
+  DaemonProcess daemon(fresh_directory("token"), {"--listen", "0.0.0.0:0", "--token", token});
   EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs", short_run(0.001)).status, 401);
   EXPECT_EQ(http(daemon.port(), "GET", "/api/v1/runs").status, 200);
   EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs", short_run(0.001),
@@ -266,7 +261,7 @@ TEST(Riserd, BeyondLoopbackEveryMutatingRequestNeedsTheToken) {
 }
 
 TEST(Riserd, SigtermCheckpointsAndTheNextStartResumes) {
-  const fs::path data = fresh("sigterm");
+  const fs::path data = fresh_directory("sigterm");
   std::string id;
   {
     DaemonProcess daemon(data, {"--workers", "1"});

@@ -14,18 +14,13 @@
 #include "sim/output/snapshot.hpp"
 #include "sim/run/frame.hpp"
 #include "tests/support/daemon_client.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser::test {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("riserd_stream_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
 
 std::string submit(unsigned short port, double end_s) {
   const Json body{{"preset", "inelastic"}, {"overrides", {{"time", {{"end_s", end_s}}}}}};
@@ -41,7 +36,7 @@ double metric(unsigned short port, const std::string& name) {
 }
 
 TEST(Stream, HelloFramesAndTheEnd) {
-  const fs::path data = fresh("frames");
+  const fs::path data = fresh_directory("frames");
   DaemonProcess daemon(data, {"--workers", "1"});
   const std::string id = submit(daemon.port(), 0.02);
   StreamClient client(daemon.port(), "/api/v1/runs/" + id + "/stream");
@@ -129,7 +124,7 @@ TEST(Stream, HelloFramesAndTheEnd) {
 }
 
 TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
-  DaemonProcess daemon(fresh("slow"), {"--workers", "1", "--viewer-timeout", "3"});
+  DaemonProcess daemon(fresh_directory("slow"), {"--workers", "1", "--viewer-timeout", "3"});
   const std::string id = submit(daemon.port(), 0.02);
   StreamClient stalled(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
   stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
@@ -141,7 +136,7 @@ TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
 }
 
 TEST(Stream, TheViewerLimitHolds) {
-  DaemonProcess daemon(fresh("limit"), {"--workers", "1", "--viewers-per-run", "2"});
+  DaemonProcess daemon(fresh_directory("limit"), {"--workers", "1", "--viewers-per-run", "2"});
   const std::string id = submit(daemon.port(), 1.0);
   ASSERT_EQ(wait_for_state(daemon.port(), id, "running"), "running");
   const std::string target = "/api/v1/runs/" + id + "/stream";

@@ -1,10 +1,9 @@
 #pragma once
 
-// Helpers for the tests of riser_output: a temporary directory per test and snapshots whose
-// values exercise exact round trips (negative zero, subnormals, values with long mantissas).
+// Helpers for the tests of riser_output: a temporary directory per test (TempDir) and snapshots
+// whose values exercise exact round trips (negative zero, subnormals, values with long mantissas).
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
@@ -17,43 +16,11 @@
 #include <vector>
 
 #include "sim/output/snapshot.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser::output::test {
 
-// A fresh directory named after the running test, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("riser_output_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-  // The names of the directory's entries, sorted.
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(path_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using riser::test::TempDir;
 
 inline std::string read_text(const std::filesystem::path& file) {
   std::ifstream stream(file);

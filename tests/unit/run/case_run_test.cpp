@@ -12,17 +12,13 @@
 
 #include "sim/output/snapshot.hpp"
 #include "tests/support/scene.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("riser_case_run_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using riser::test::fresh_directory;
 
 Case short_case() {
   return test::preset_case("inelastic", R"({"time": {"end_s": 0.003},

@@ -12,6 +12,7 @@
 
 #include "sim/run/case_run.hpp"
 #include "tests/support/scene.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser {
 namespace {
@@ -115,8 +116,7 @@ TEST(Frame, MalformedBytesAreRefused) {
 TEST(Frame, TheLastFrameOfARunIsItsFinalSnapshot) {
   const Case c = test::preset_case("inelastic", R"({"time": {"end_s": 0.002}})");
   RunOptions options;
-  options.directory = std::filesystem::temp_directory_path() / "riser_frame_test";
-  std::filesystem::remove_all(options.directory);
+  options.directory = test::fresh_directory("run");
   std::vector<Frame> frames;
   int steps = 0;
   options.frame_due = [&steps] { return ++steps % 10 == 0; };
@@ -128,10 +128,8 @@ TEST(Frame, TheLastFrameOfARunIsItsFinalSnapshot) {
     EXPECT_GE(frames[k].step, frames[k - 1].step);
   const Frame& last = frames.back();
   EXPECT_EQ(last.step, outcome.steps);
-  char name[32];
-  std::snprintf(name, sizeof name, "snap_%06zu.h5", outcome.snapshots - 1);
   const output::Snapshot final_snapshot =
-      output::read_snapshot(options.directory / "snapshots" / name);
+      output::read_snapshot(options.directory / "snapshots" / snapshot_name(outcome.snapshots - 1));
   ASSERT_EQ(final_snapshot.step, outcome.steps);
   ASSERT_EQ(last.particle_count(), final_snapshot.particles.x.size());
   for (std::size_t i = 0; i < last.particle_count(); ++i) {

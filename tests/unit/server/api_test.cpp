@@ -4,6 +4,7 @@
 // errors name each offending field by its JSON pointer (RFC 9457 problem details).
 
 #include "server/api.hpp"
+#include "tests/support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,14 +16,8 @@ namespace riser::server {
 namespace {
 
 namespace fs = std::filesystem;
+using riser::test::fresh_directory;
 using Json = nlohmann::json;
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("riser_api_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 Request request(std::string method, std::string path, std::string body = "") {
   Request r;
@@ -35,7 +30,7 @@ Request request(std::string method, std::string path, std::string body = "") {
 
 struct Fixture {
   explicit Fixture(const std::string& name, ApiConfig config = {})
-      : runs({fresh(name) / "data", 1, 2}), api(runs, metrics, std::move(config)) {}
+      : runs({fresh_directory(name) / "data", 1, 2}), api(runs, metrics, std::move(config)) {}
   RunManager runs;
   Metrics metrics;
   Api api;
@@ -63,7 +58,7 @@ TEST(Api, TheOpenApiDocumentDescribesExactlyTheRoutes) {
 }
 
 TEST(Api, StaticFilesStayInsideTheWebDirectory) {
-  const fs::path root = fresh("web");
+  const fs::path root = fresh_directory("web");
   fs::create_directories(root / "web" / "js");
   std::ofstream(root / "web" / "index.html") << "<html></html>";
   std::ofstream(root / "web" / "js" / "app.js") << "export {};";

@@ -16,17 +16,13 @@
 
 #include "sim/output/snapshot.hpp"
 #include "tests/support/scene.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riser::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("riser_run_manager_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using riser::test::fresh_directory;
 
 Case riser_case(double end_s) {
   Case c = test::preset_case("inelastic", R"({"output": {"snapshot_interval_s": 0.001,
@@ -46,7 +42,7 @@ bool reaches(const RunManager& manager, const std::string& id, RunState state) {
 }
 
 TEST(RunManager, RunSucceeds) {
-  RunManager manager({fresh("succeeds"), 1, 4});
+  RunManager manager({fresh_directory("succeeds"), 1, 4});
   const SubmitResult submitted = manager.submit(riser_case(0.002));
   ASSERT_EQ(submitted.outcome, Submit::accepted);
   ASSERT_TRUE(reaches(manager, submitted.id, RunState::succeeded));
@@ -57,7 +53,7 @@ TEST(RunManager, RunSucceeds) {
 
 TEST(RunManager, PausedRunResumesBitForBit) {
   const Case c = riser_case(0.004);
-  RunManager manager({fresh("pause"), 1, 4});
+  RunManager manager({fresh_directory("pause"), 1, 4});
   const std::string straight = manager.submit(c).id;
   ASSERT_TRUE(reaches(manager, straight, RunState::succeeded));
   const std::string paused = manager.submit(c).id;
@@ -80,7 +76,7 @@ TEST(RunManager, PausedRunResumesBitForBit) {
 }
 
 TEST(RunManager, CancelFailureAndAFullQueue) {
-  RunManager manager({fresh("cancel"), 1, 2});
+  RunManager manager({fresh_directory("cancel"), 1, 2});
   Case failing = riser_case(0.002);
   failing.gas->solver.max_simple_iterations = 2;
   const std::string failed = manager.submit(failing).id;
@@ -111,7 +107,7 @@ bool same_particles(const fs::path& a_file, const fs::path& b_file) {
 }
 
 TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
-  const fs::path data = fresh("restart");
+  const fs::path data = fresh_directory("restart");
   const Case c = riser_case(0.004);
   std::string straight, interrupted, waiting;
   {
@@ -136,7 +132,7 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
 }
 
 TEST(RunManager, ARunThatCannotBeResumedIsMarkedFailedWithTheReason) {
-  const fs::path data = fresh("unrecoverable");
+  const fs::path data = fresh_directory("unrecoverable");
   { RunManager manager({data, 1, 4}); }  // creates the registry
   {
     Registry registry(data / "registry.sqlite");
@@ -153,7 +149,7 @@ TEST(RunManager, ARunThatCannotBeResumedIsMarkedFailedWithTheReason) {
 }
 
 TEST(RunManager, AnIdempotencyKeyReplaysItsSubmission) {
-  const fs::path data = fresh("idempotency");
+  const fs::path data = fresh_directory("idempotency");
   std::string first;
   {
     RunManager manager({data, 1, 4});
@@ -176,7 +172,7 @@ TEST(RunManager, AnIdempotencyKeyReplaysItsSubmission) {
 }
 
 TEST(RunManager, FramesReachAnAttachedViewerAndAnEndedRunKeepsItsLast) {
-  const fs::path data = fresh("frames");
+  const fs::path data = fresh_directory("frames");
   std::string id;
   std::int64_t steps = 0;
   {
