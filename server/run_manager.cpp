@@ -268,6 +268,7 @@ RunStatus RunManager::status_of(const Run& run) const {
   const std::lock_guard guard(run.progress_mutex);
   status.progress = run.progress;
   status.latest = run.latest;
+  status.matrices = run.matrices;
   if (status.state != RunState::running) status.progress.eta_s.reset();
   return status;
 }
@@ -345,6 +346,10 @@ void RunManager::work() {
         run.latest.clear();
         for (const SeriesColumn& column : p.series->columns())
           run.latest.push_back({column.name, column.unit, column.values.back()});
+        if (run.matrices.empty()) {
+          for (const SeriesMatrix& m : p.series->matrices())
+            run.matrices.push_back({m.name, m.unit, m.axis_name, m.axis_unit, m.axis});
+        }
       }
     };
     options.should_stop = [this, &run] {

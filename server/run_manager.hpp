@@ -56,12 +56,20 @@ struct SeriesValue {
   double value = 0.0;
 };
 
+// A matrix series as a viewer needs it to read a frame's matrices section: its row length is
+// the axis length.
+struct SeriesMatrixInfo {
+  std::string name, unit, axis_name, axis_unit;
+  std::vector<double> axis;  // bin centres
+};
+
 struct RunStatus {
   std::string id;
   RunState state = RunState::queued;
   std::string reason;  // why a run failed
   RunProgressView progress;
   std::vector<SeriesValue> latest;  // the last record of the scalar series
+  std::vector<SeriesMatrixInfo> matrices;  // the matrix series, once the first record is made
   std::filesystem::path directory;
   double created_s = 0.0;  // Unix time
   std::string case_json;   // the resolved case
@@ -127,6 +135,7 @@ class RunManager {
     mutable std::mutex progress_mutex;
     RunProgressView progress;
     std::vector<SeriesValue> latest;
+    std::vector<SeriesMatrixInfo> matrices;
     std::size_t latest_records = 0;
   };
 

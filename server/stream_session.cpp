@@ -39,7 +39,8 @@ Json sections_json() {
                                  {FrameSection::porosity, "f32|u16", 1, "1"},
                                  {FrameSection::gas_velocity, "f32|u16", 2, "m/s"},
                                  {FrameSection::pressure, "f32|u16", 1, "Pa"},
-                                 {FrameSection::scalars, "f64", 1, ""}};
+                                 {FrameSection::scalars, "f64", 1, ""},
+                                 {FrameSection::matrices, "f64", 1, ""}};
   Json list = Json::array();
   for (const Described& d : described) {
     list.push_back({{"id", static_cast<std::uint32_t>(d.section)},
@@ -58,6 +59,18 @@ Json scalars_json(const std::vector<SeriesValue>& latest) {
   return list;
 }
 
+Json matrices_json(const std::vector<SeriesMatrixInfo>& matrices) {
+  Json list = Json::array();
+  for (const SeriesMatrixInfo& matrix : matrices) {
+    list.push_back({{"name", matrix.name},
+                    {"unit", matrix.unit},
+                    {"axis", {{"name", matrix.axis_name},
+                              {"unit", matrix.axis_unit},
+                              {"values", matrix.axis}}}});
+  }
+  return list;
+}
+
 Json hello_json(const RunStatus& status) {
   const Json spec = Json::parse(status.case_json, nullptr, false);
   Json hello{{"type", "hello"}, {"run", status.id}, {"state", state_name(status.state)}};
@@ -68,6 +81,7 @@ Json hello_json(const RunStatus& status) {
     hello["species"] = spec.value("species", Json::array());
   }
   hello["scalars"] = scalars_json(status.latest);
+  hello["matrices"] = matrices_json(status.matrices);
   hello["sections"] = sections_json();
   hello["frame_header_bytes"] = kFrameHeaderBytes;
   hello["section_entry_bytes"] = kFrameSectionEntryBytes;
@@ -235,7 +249,9 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     }
     if (!scalars_sent_ && !status->latest.empty()) {
       scalars_sent_ = true;
-      queue_control(Json{{"type", "scalars"}, {"scalars", scalars_json(status->latest)}});
+      queue_control(Json{{"type", "scalars"},
+                         {"scalars", scalars_json(status->latest)},
+                         {"matrices", matrices_json(status->matrices)}});
     }
     const std::uint64_t latest = slot_->latest_sequence();
     if (writing_ && latest > sent_sequence_ && latest != dropped_sequence_ &&

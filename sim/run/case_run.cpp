@@ -192,13 +192,16 @@ class RunDriver {
   CheckpointContents contents() { return {sim_, diagnostics_, snapshots_, wall_s_}; }
 
   void publish_frame() {
-    std::vector<double> latest;
+    std::vector<double> scalars, matrices;
     const SeriesTable& table = diagnostics_.series();
     if (table.records() > 0) {
       for (const SeriesColumn& column : table.columns())
-        latest.push_back(column.values.back());
+        scalars.push_back(column.values.back());
+      for (const SeriesMatrix& matrix : table.matrices())
+        matrices.insert(matrices.end(), matrix.values.end() - std::ssize(matrix.axis),
+                        matrix.values.end());
     }
-    options_.on_frame(frame_of(snapshot_of(sim_), latest));
+    options_.on_frame(frame_of(snapshot_of(sim_), scalars, matrices));
   }
 
   void write_snapshot() {

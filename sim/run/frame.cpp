@@ -85,6 +85,9 @@ std::optional<PlannedSection> plan(const Frame& frame, FrameSection section, boo
     case FrameSection::scalars:
       if (frame.scalars.empty()) return std::nullopt;
       return raw(section, FrameElement::f64, frame.scalars.data(), frame.scalars.size());
+    case FrameSection::matrices:
+      if (frame.matrices.empty()) return std::nullopt;
+      return raw(section, FrameElement::f64, frame.matrices.data(), frame.matrices.size());
     case FrameSection::porosity:
     case FrameSection::gas_velocity:
     case FrameSection::pressure: {
@@ -149,6 +152,8 @@ std::string_view section_name(FrameSection section) {
       return "pressure";
     case FrameSection::scalars:
       return "scalars";
+    case FrameSection::matrices:
+      return "matrices";
   }
   return "unknown";
 }
@@ -159,7 +164,8 @@ std::optional<FrameSection> section_named(std::string_view name) {
   return std::nullopt;
 }
 
-Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars) {
+Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars,
+               std::span<const double> matrices) {
   Frame frame;
   frame.step = snapshot.step;
   frame.time_s = snapshot.time_s;
@@ -185,6 +191,7 @@ Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars
     if (target != nullptr) target->assign(field.values.begin(), field.values.end());
   }
   frame.scalars.assign(scalars.begin(), scalars.end());
+  frame.matrices.assign(matrices.begin(), matrices.end());
   return frame;
 }
 
@@ -273,6 +280,9 @@ Frame decode_frame(std::string_view bytes) {
         break;
       case FrameSection::scalars:
         frame.scalars = array_at<double>(bytes, entry);
+        break;
+      case FrameSection::matrices:
+        frame.matrices = array_at<double>(bytes, entry);
         break;
       default:
         throw std::invalid_argument("frame: unknown section kind " + std::to_string(entry.kind));

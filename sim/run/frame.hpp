@@ -32,12 +32,13 @@ enum class FrameSection : std::uint32_t {
   porosity = 4,      // per cell, row-major from the lower left (1)
   gas_velocity = 5,  // per cell, x y interleaved, at cell centres (m/s)
   pressure = 6,      // per cell (Pa)
-  scalars = 7,       // f64, the latest record of the diagnostic series (names in the hello)
+  scalars = 7,       // f64, the latest record of the scalar series (names in the hello)
+  matrices = 8,      // f64, the latest row of each matrix series, one after another (hello)
 };
-inline constexpr std::array<FrameSection, 7> kFrameSections = {
+inline constexpr std::array<FrameSection, 8> kFrameSections = {
     FrameSection::position, FrameSection::species,      FrameSection::speed,
     FrameSection::porosity, FrameSection::gas_velocity, FrameSection::pressure,
-    FrameSection::scalars};
+    FrameSection::scalars,  FrameSection::matrices};
 
 enum class FrameElement : std::uint32_t { f32 = 1, u16 = 2, u8 = 3, f64 = 4 };
 
@@ -57,6 +58,7 @@ struct Frame {
   std::int32_t nx = 0, ny = 0;                          // 0 without gas
   std::vector<float> porosity, gas_velocity, pressure;  // empty when the case does not output them
   std::vector<double> scalars;
+  std::vector<double> matrices;  // the rows of the matrix series in their order, concatenated
 
   std::size_t particle_count() const { return species.size(); }
   std::size_t cell_count() const {
@@ -64,8 +66,10 @@ struct Frame {
   }
 };
 
-// The frame of a snapshot, with the latest values of the scalar series (may be empty).
-Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars);
+// The frame of a snapshot, with the latest values of the scalar series and the latest rows of the
+// matrix series (either may be empty).
+Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars,
+               std::span<const double> matrices = {});
 
 // What one viewer asked for: the sections, and whether per-cell fields are quantised to u16.
 struct FrameRequest {

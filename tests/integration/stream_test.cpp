@@ -58,12 +58,20 @@ TEST(Stream, HelloFramesAndTheEnd) {
   std::vector<Frame> frames;
   bool subscribed = false, refused = false, ended = false;
   std::string end_state;
+  // The matrices are described in the hello, or in the scalars message when the hello came before
+  // the first diagnostic record: a height distribution and two histograms, 44 + 40 + 40 values.
+  std::size_t matrix_values = 0;
+  const auto describe_matrices = [&matrix_values](const Json& matrices) {
+    for (const Json& matrix : matrices) matrix_values += matrix["axis"]["values"].size();
+  };
+  describe_matrices(hello["matrices"]);
   while (auto message = client.read()) {
     if (message->binary) {
       frames.push_back(decode_frame(message->data));
       continue;
     }
     const Json control = Json::parse(message->data);
+    if (control["type"] == "scalars") describe_matrices(control["matrices"]);
     if (control["type"] == "subscribed") subscribed = control["rate_hz"] == 30.0;
     if (control["type"] == "error") refused = control["pointer"] == "/rate_hz";
     if (control["type"] == "ended") {
@@ -75,6 +83,7 @@ TEST(Stream, HelloFramesAndTheEnd) {
   EXPECT_TRUE(refused);
   ASSERT_TRUE(ended);
   EXPECT_EQ(end_state, "succeeded");
+  EXPECT_EQ(matrix_values, 44u + 40u + 40u);
   ASSERT_GE(frames.size(), 5u);
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Frame& f = frames[k];
@@ -99,6 +108,7 @@ TEST(Stream, HelloFramesAndTheEnd) {
     }
     EXPECT_EQ(f.gas_velocity.size(), 2u * 22u * 44u);
     EXPECT_FALSE(f.scalars.empty());
+    EXPECT_EQ(f.matrices.size(), matrix_values);
   }
   const Frame& last = frames.back();
   EXPECT_EQ(last.step, 400);

@@ -31,6 +31,7 @@ Frame sample_frame() {
   frame.gas_velocity = {0, 5, 0.1f, 5.2f, -0.3f, 4.9f, 0, 5, 0.2f, 5.1f, 0, 4.8f};
   frame.pressure = {300, 250, 200, 150, 100, 50};
   frame.scalars = {12.0, 0.25};
+  frame.matrices = {0, 2, 1, 0, 3, 0, 0};
   return frame;
 }
 
@@ -69,6 +70,7 @@ TEST(Frame, Float32SectionsRoundTripExactly) {
   EXPECT_EQ(back.gas_velocity, frame.gas_velocity);
   EXPECT_EQ(back.pressure, frame.pressure);
   EXPECT_EQ(back.scalars, frame.scalars);
+  EXPECT_EQ(back.matrices, frame.matrices);
 }
 
 TEST(Frame, QuantisedFieldsAreWithinHalfAStep) {
@@ -139,6 +141,19 @@ TEST(Frame, TheLastFrameOfARunIsItsFinalSnapshot) {
   EXPECT_EQ(last.cell_count(), static_cast<std::size_t>(c.gas->grid.nx * c.gas->grid.ny));
   EXPECT_EQ(last.porosity.size(), last.cell_count());
   EXPECT_FALSE(last.scalars.empty());
+
+  // The matrices are the rows of the last diagnostic record, made at the last step: the height
+  // distribution (44 bins) and the vertical-velocity histogram (40 bins, plus the particles
+  // outside it) each count every particle in the riser once.
+  ASSERT_EQ(last.matrices.size(), 44u + 40u + 40u);
+  const auto count = [&last](std::size_t from, std::size_t bins) {
+    double sum = 0.0;
+    for (std::size_t k = from; k < from + bins; ++k) sum += last.matrices[k];
+    return sum;
+  };
+  EXPECT_EQ(count(0, 44), static_cast<double>(last.particle_count()));
+  EXPECT_LE(count(44, 40), static_cast<double>(last.particle_count()));
+  EXPECT_GT(count(44, 40), 0.0);
 }
 
 }  // namespace
