@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RISER_WERROR "Treat compiler warnings as errors" OFF)
 option(RISER_BUILD_TESTS "Build the tests" ON)
 option(RISER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(RISER_BUILD_WEB "Assemble the browser viewer (needs npm)" ON)
 set(RISER_SANITIZER "none" CACHE STRING "Sanitizers: none, address, undefined, address;undefined, thread")
 set_property(CACHE RISER_SANITIZER PROPERTY STRINGS none address undefined "address;undefined" thread)
 
@@ -20,6 +21,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(sim)
 add_subdirectory(server)
+if(RISER_BUILD_WEB)
+  add_subdirectory(web)
+endif()
 
 if(RISER_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@ COPY scripts/deps scripts/deps
 RUN scripts/deps
 COPY . .
 RUN cmake --preset release -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_BENCHMARKS=OFF \
- && cmake --build --preset release --target riserd riser
+ && cmake --build --preset release --target riserd riser riser_web
 
 FROM debian:12-slim
 # Runtime libraries of what riserd links: HDF5 (results and snapshots) and SQLite (the registry).
@@ -21,7 +21,7 @@ RUN apt-get update && apt-get install -y --no-install-recommends libhdf5-103-1 l
 COPY --from=build /src/build/release/server/riserd /usr/local/bin/riserd
 COPY --from=build /src/build/release/sim/riser /usr/local/bin/riser
 COPY --from=build /src/configs /opt/riser/configs
-COPY --from=build /src/web /opt/riser/web
+COPY --from=build /src/build/release/viewer /opt/riser/web
 USER riser
 WORKDIR /home/riser
 VOLUME /var/lib/riser

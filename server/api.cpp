@@ -148,6 +148,7 @@ Json run_document(const RunStatus& status, bool with_case) {
   Json json{{"id", status.id},
             {"state", state_name(status.state)},
             {"terminal", is_terminal(status.state)},
+            {"name", status.case_name},
             {"created", iso_time(status.created_s)},
             {"progress", progress_json(status.progress)}};
   json["reason"] = status.reason.empty() ? Json(nullptr) : Json(status.reason);

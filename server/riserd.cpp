@@ -23,7 +23,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --data DIR             registry and run directories (default ./riserd-data)
   --workers N            runs computed at once (default: the number of cores)
   --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
-  --web DIR              static files served at / (default ./web when it exists)
+  --web DIR              static files served at / (default: the viewer the build assembled,
+                         ../viewer from riserd's directory, when it is there)
   --queue-limit N        runs that may wait for a worker (default 16); beyond, 503
   --viewers-per-run N    WebSocket viewers of one run (default 16)
   --viewer-timeout S     close a viewer that answers no ping for S seconds (default 30)
@@ -55,7 +56,12 @@ int main(int argc, char** argv) {
   config.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (const char* token = std::getenv("RISER_TOKEN"); token != nullptr && *token != '\0')
     config.token = token;
-  if (std::filesystem::is_directory("web")) config.web_dir = "web";
+  // The build assembles the viewer beside the server directory (build/<preset>/viewer).
+  std::error_code ignored;
+  const std::filesystem::path beside =
+      std::filesystem::read_symlink("/proc/self/exe", ignored).parent_path().parent_path() /
+      "viewer";
+  if (std::filesystem::is_regular_file(beside / "index.html", ignored)) config.web_dir = beside;
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view option = args[i];

@@ -101,6 +101,8 @@ void RunManager::recover() {
     run->status.reason = record.reason;
     run->status.created_s = record.created_s;
     run->status.case_json = record.case_json;
+    const nlohmann::json stored = nlohmann::json::parse(record.case_json, nullptr, false);
+    if (stored.is_object()) run->status.case_name = stored.value("name", "");
     run->idempotency_key = record.idempotency_key;
     run->request_digest = record.request_digest;
     run->progress = progress_from_json(record.progress_json);
@@ -168,6 +170,7 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
   run->status.directory = config_.data_dir / "runs" / id;
   run->status.created_s = unix_now();
   run->status.case_json = write_case_json(c);
+  run->status.case_name = c.name;
   run->progress.end_s = c.time.end_s;
   run->progress.total_steps = std::llround(c.time.end_s / c.time.dt_s);
   run->spec = c;

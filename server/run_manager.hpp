@@ -67,8 +67,9 @@ struct RunStatus {
   std::string id;
   RunState state = RunState::queued;
   std::string reason;  // why a run failed
+  std::string case_name;
   RunProgressView progress;
-  std::vector<SeriesValue> latest;  // the last record of the scalar series
+  std::vector<SeriesValue> latest;         // the last record of the scalar series
   std::vector<SeriesMatrixInfo> matrices;  // the matrix series, once the first record is made
   std::filesystem::path directory;
   double created_s = 0.0;  // Unix time

@@ -62,11 +62,11 @@ Json scalars_json(const std::vector<SeriesValue>& latest) {
 Json matrices_json(const std::vector<SeriesMatrixInfo>& matrices) {
   Json list = Json::array();
   for (const SeriesMatrixInfo& matrix : matrices) {
-    list.push_back({{"name", matrix.name},
-                    {"unit", matrix.unit},
-                    {"axis", {{"name", matrix.axis_name},
-                              {"unit", matrix.axis_unit},
-                              {"values", matrix.axis}}}});
+    list.push_back(
+        {{"name", matrix.name},
+         {"unit", matrix.unit},
+         {"axis",
+          {{"name", matrix.axis_name}, {"unit", matrix.axis_unit}, {"values", matrix.axis}}}});
   }
   return list;
 }

@@ -1,6 +1,7 @@
 # Tests. Labels: unit (fast, every run), verification (scenes against analytic and published
 # references), cli (the riser tool end to end), schema (the checked-in JSON Schema against an
-# independent validator), long (validation runs, on request only: scripts/test --long).
+# independent validator), integration (riserd end to end), scripts (the API's curl examples),
+# browser (the viewer in Chromium), long (validation runs, on request only: scripts/test --long).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -95,6 +96,23 @@ add_test(NAME scripts.api_walkthrough
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/api_walkthrough.sh $<TARGET_FILE:riserd>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.api_walkthrough PROPERTIES LABELS scripts TIMEOUT 300)
+
+# The browser viewer in Debian's Chromium, driven by playwright-core (label browser); the
+# screenshots are kept in build/<preset>/tests/browser/.
+if(RISER_BUILD_WEB)
+  find_program(RISER_NODE node REQUIRED)
+  add_test(NAME browser.viewer
+           COMMAND ${RISER_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.mjs
+                   $<TARGET_FILE:riserd> ${RISER_WEB_ROOT} ${RISER_WEB_NODE_MODULES}
+                   ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  set_tests_properties(browser.viewer PROPERTIES LABELS browser TIMEOUT 600)
+  # The viewer's pure modules under Node's test runner (label unit).
+  foreach(name frame case_form)
+    add_test(NAME web.${name} COMMAND ${RISER_NODE} --test
+             ${CMAKE_CURRENT_SOURCE_DIR}/unit/web/${name}_test.mjs)
+    set_tests_properties(web.${name} PROPERTIES LABELS unit TIMEOUT 60)
+  endforeach()
+endif()
 
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})

@@ -46,6 +46,8 @@ TEST(Riserd, ASubmissionRunsAndItsResultsDownloadAndOpen) {
   EXPECT_EQ(created.header("Location"), "/api/v1/runs/" + id);
   EXPECT_EQ(run["case"]["time"]["end_s"], 0.003);  // the override, echoed
   EXPECT_EQ(run["case"]["time"]["dt_s"], 5e-5);    // a default, resolved
+  EXPECT_EQ(run["name"], run["case"]["name"]);
+  EXPECT_EQ(run["name"], "inelastic");
   ASSERT_EQ(wait_for_state(daemon.port(), id, "succeeded"), "succeeded");
   const Json status = Json::parse(http(daemon.port(), "GET", "/api/v1/runs/" + id).body);
   EXPECT_EQ(status["progress"]["steps"], 60);

@@ -62,7 +62,8 @@ TEST(Stream, HelloFramesAndTheEnd) {
   // the first diagnostic record: a height distribution and two histograms, 44 + 40 + 40 values.
   std::size_t matrix_values = 0;
   const auto describe_matrices = [&matrix_values](const Json& matrices) {
-    for (const Json& matrix : matrices) matrix_values += matrix["axis"]["values"].size();
+    for (const Json& matrix : matrices)
+      matrix_values += matrix["axis"]["values"].size();
   };
   describe_matrices(hello["matrices"]);
   while (auto message = client.read()) {

@@ -148,7 +148,8 @@ TEST(Frame, TheLastFrameOfARunIsItsFinalSnapshot) {
   ASSERT_EQ(last.matrices.size(), 44u + 40u + 40u);
   const auto count = [&last](std::size_t from, std::size_t bins) {
     double sum = 0.0;
-    for (std::size_t k = from; k < from + bins; ++k) sum += last.matrices[k];
+    for (std::size_t k = from; k < from + bins; ++k)
+      sum += last.matrices[k];
     return sum;
   };
   EXPECT_EQ(count(0, 44), static_cast<double>(last.particle_count()));

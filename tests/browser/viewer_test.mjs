@@ -1,0 +1,237 @@
+// The browser viewer end to end: a real riserd serving the assembled viewer, driven in Debian's
+// Chromium by playwright-core (label browser). Each check asserts what a user would see.
+//   node viewer_test.mjs RISERD VIEWER_ROOT NODE_MODULES ARTIFACT_DIR
+// Screenshots are written to ARTIFACT_DIR (viewer_submit_error.png, viewer_live.png,
+// viewer_final.png, viewer_speed_arrows.png, viewer_failed.png, viewer_runs.png).
+
+import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import path from "node:path";
+import assert from "node:assert/strict";
+import { launchChromium, startDaemon as start, stopDaemon } from "./browser_support.mjs";
+
+const [riserdPath, viewerRoot, nodeModules, artifactDir] = process.argv.slice(2);
+if (!artifactDir) {
+  console.error("usage: node viewer_test.mjs RISERD VIEWER_ROOT NODE_MODULES ARTIFACT_DIR");
+  process.exit(2);
+}
+mkdirSync(artifactDir, { recursive: true });
+const dataDir = mkdtempSync(path.join(tmpdir(), "riser-viewer-test-"));
+
+// --- the daemon -------------------------------------------------------------------------------
+
+const startDaemon = (port) => start(riserdPath, { port, dataDir, viewerRoot });
+
+let daemon = await startDaemon(0);
+const base = () => `http://127.0.0.1:${daemon.port}`;
+
+async function api(method, route, body) {
+  const response = await fetch(base() + "/api/v1" + route, {
+    method, headers: body ? { "Content-Type": "application/json" } : {},
+    body: body ? JSON.stringify(body) : undefined,
+  });
+  const text = await response.text();
+  return { status: response.status, body: text ? JSON.parse(text) : null };
+}
+
+// --- the browser ------------------------------------------------------------------------------
+
+const browser = await launchChromium(nodeModules);
+const page = await browser.newPage({ viewport: { width: 1500, height: 950 } });
+const pageErrors = [];
+page.on("pageerror", (error) => pageErrors.push(error.message));
+page.on("console", (message) => {
+  if (message.type() === "error") pageErrors.push(message.text());
+});
+
+const results = [];
+async function check(name, body) {
+  const started = Date.now();
+  try {
+    await body();
+    results.push([name, true]);
+    console.log(`ok   ${name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
+  } catch (error) {
+    results.push([name, false]);
+    console.log(`FAIL ${name}: ${error.stack ?? error}`);
+    await page.screenshot({ path: path.join(artifactDir, `failed_${name.replace(/\W+/g, "_")}.png`) });
+  }
+}
+
+// Pixel statistics of the riser canvas: how many pixels have a particle's species colour, and
+// how they spread over the height (fractions in the lower and upper halves).
+async function canvasStatistics() {
+  return page.evaluate(() => {
+    const canvas = document.querySelector("canvas.riser");
+    const { width, height } = canvas;
+    const data = canvas.getContext("2d").getImageData(0, 0, width, height).data;
+    // Species 0 is drawn in #e69f00; the underlay is a dimmed viridis, never that orange.
+    let particle = 0, lower = 0;
+    for (let y = 0; y < height; ++y) {
+      for (let x = 0; x < width; ++x) {
+        const k = 4 * (y * width + x);
+        const r = data[k], g = data[k + 1], b = data[k + 2];
+        if (r > 150 && g > 90 && g < 200 && b < 90 && r - b > 120) {
+          ++particle;
+          if (y >= height / 2) ++lower;
+        }
+      }
+    }
+    return { width, height, particle, lowerFraction: particle ? lower / particle : 0,
+             frames: Number(canvas.dataset.frames ?? 0) };
+  });
+}
+
+const fieldError = (pointer) =>
+  page.locator(`.field[data-pointer="${pointer}"] .field-error`);
+const input = (pointer) => page.locator(`[name="${pointer}"]`);
+
+let liveRun = null;
+
+await check("a bad parameter shows its error next to its field", async () => {
+  await page.goto(`${base()}/#/submit`);
+  await input("/time/end_s").waitFor();
+  await input("/time/end_s").fill("-1");
+  await page.getByRole("button", { name: "Submit run" }).click();
+  await fieldError("/time/end_s").filter({ hasText: "out of range" }).waitFor({ timeout: 10000 });
+  const detail = await fieldError("/time/end_s").textContent();
+  assert.match(detail, /allowed: \(0, /, "the error states the allowed range");
+  assert.equal(await page.locator(".field.invalid").count(), 1, "only that field is marked");
+  assert.match(page.url(), /#\/submit$/, "nothing was submitted");
+  assert.equal((await api("GET", "/runs")).body.runs.length, 0);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_submit_error.png") });
+});
+
+await check("the reference case submits and its particles are drawn live", async () => {
+  await page.goto(`${base()}/#/submit`);
+  await input("/time/end_s").waitFor();
+  await page.locator('select[name="preset"]').selectOption("inelastic");
+  await input("/time/end_s").fill("0.08");
+  await page.getByRole("button", { name: "Submit run" }).click();
+  await page.waitForURL(/#\/runs\/run-\d+$/, { timeout: 10000 });
+  liveRun = page.url().match(/#\/runs\/(run-\d+)$/)[1];
+  const submitted = (await api("GET", `/runs/${liveRun}`)).body;
+  assert.equal(submitted.case.time.end_s, 0.08, "the override reached the daemon");
+  assert.equal(submitted.case.collisions.particle_particle.restitution, 0.9, "the preset's e");
+  await page.waitForFunction(() => Number(document.querySelector("canvas.riser")?.dataset.frames) >= 5,
+                             null, { timeout: 60000 });
+  const stats = await canvasStatistics();
+  // The initial bed is 748 sand particles of 0.7 mm in the lowest 3 cm of 37.8 cm: drawn to
+  // scale they cover at least a pixel each, overlapping where the bed is dense.
+  assert.ok(stats.particle >= 300, `particle pixels: ${stats.particle}`);
+  assert.ok(stats.lowerFraction > 0.6, `lower-half share of particles: ${stats.lowerFraction}`);
+  const readout = await page.getByTestId("readout").textContent();
+  assert.match(readout, /t = \d\.\d{4} s · step \d+ · \d+ particles/);
+});
+
+await check("the plots update while the run goes on", async () => {
+  const points = () => page.getByTestId("plots").getAttribute("data-points").then(Number);
+  await page.waitForFunction(() => Number(document.querySelector("[data-testid=plots]").dataset.points) > 0,
+                             null, { timeout: 30000 });
+  const first = await points();
+  await page.waitForFunction((n) => Number(document.querySelector("[data-testid=plots]").dataset.points) > n,
+                             first, { timeout: 30000 });
+  assert.ok((await points()) > first);
+  // Five plots: counts, cluster measure, vertical distribution, two histograms.
+  assert.equal(await page.locator(".plots .uplot").count(), 5);
+  const titles = await page.locator(".plots .u-title").allTextContents();
+  assert.deepEqual(titles, ["Particles in the riser, fed and left", "Cluster measure",
+                            "Vertical distribution of each species", "Vertical particle velocity",
+                            "Particle kinetic energy"]);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_live.png") });
+});
+
+await check("the viewer reconnects after the daemon restarts", async () => {
+  const framesBefore = (await canvasStatistics()).frames;
+  const port = daemon.port;
+  assert.equal(await stopDaemon(daemon), 0, "riserd exits 0 on SIGTERM");
+  await page.waitForFunction(() => document.querySelector("[data-testid=connection]").dataset.state === "retrying",
+                             null, { timeout: 15000 });
+  daemon = await startDaemon(port);
+  await page.waitForFunction(() => document.querySelector("[data-testid=connection]").dataset.state === "open",
+                             null, { timeout: 30000 });
+  await page.waitForFunction((n) => Number(document.querySelector("canvas.riser").dataset.frames) > n + 3,
+                             framesBefore, { timeout: 60000 });
+});
+
+await check("the run ends and its final frame stays on the canvas", async () => {
+  await page.getByTestId("state").filter({ hasText: "succeeded" }).waitFor({ timeout: 240000 });
+  await page.locator(".run-message").filter({ hasText: "final frame" }).waitFor({ timeout: 10000 });
+  const run = (await api("GET", `/runs/${liveRun}`)).body;
+  assert.equal(run.state, "succeeded");
+  await page.waitForFunction((steps) => document.querySelector("[data-testid=readout]").textContent
+                                          .includes(`step ${steps}`),
+                             run.progress.total_steps, { timeout: 10000 });
+  const stats = await canvasStatistics();
+  assert.ok(stats.particle >= 300, `particle pixels: ${stats.particle}`);
+  assert.ok(await page.locator("a.results").count() === 1, "a link to results.h5");
+  await page.screenshot({ path: path.join(artifactDir, "viewer_final.png") });
+});
+
+await check("colour by speed, velocity arrows and zoom redraw the canvas", async () => {
+  const before = await canvasStatistics();
+  await page.locator('select[name="colour"]').selectOption("speed");
+  await page.locator('select[name="underlay"]').selectOption("arrows");
+  await page.locator('select[name="zoom"]').selectOption("4");
+  const after = await canvasStatistics();
+  // Four times as tall (within the one line the read-out above it may gain or lose).
+  const ratio = after.height / before.height;
+  assert.ok(ratio > 3.7 && ratio < 4.3, `zoomed ${after.height} px from ${before.height} px`);
+  // Coloured by speed (viridis), no particle keeps the species orange.
+  assert.ok(after.particle < 0.01 * before.particle, `orange pixels left: ${after.particle}`);
+  assert.match(await page.getByTestId("legend").textContent(), /particle speed: 0 .*5 m\/s/);
+  assert.match(await page.getByTestId("legend").textContent(), /arrows: gas velocity, longest \d/);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_speed_arrows.png") });
+});
+
+await check("a failed run shows why", async () => {
+  const failing = await api("POST", "/runs", {
+    preset: "inelastic",
+    overrides: { time: { end_s: 0.002 }, gas: { solver: { max_simple_iterations: 2 } } },
+  });
+  assert.equal(failing.status, 201);
+  await page.goto(`${base()}/#/runs/${failing.body.id}`);
+  // The solver's reason, as the daemon gives it.
+  await page.locator(".run-message").filter({ hasText: /The run failed: gas solver: SIMPLE did not converge/ })
+    .waitFor({ timeout: 60000 });
+  assert.match(await page.getByTestId("state").textContent(), /failed/);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_failed.png") });
+});
+
+await check("the run list shows states, progress and controls", async () => {
+  const queued = await api("POST", "/runs", { preset: "inelastic", overrides: { time: { end_s: 1 } } });
+  await page.goto(`${base()}/#/runs`);
+  const row = page.locator(`tr[data-run="${queued.body.id}"]`);
+  await row.waitFor({ timeout: 10000 });
+  await row.locator('button[data-action="pause"]:not([disabled])').click();
+  await row.getByTestId("state").filter({ hasText: "paused" }).waitFor({ timeout: 15000 });
+  await row.locator('button[data-action="cancel"]:not([disabled])').click();
+  await row.getByTestId("state").filter({ hasText: "cancelled" }).waitFor({ timeout: 15000 });
+  assert.equal((await api("GET", `/runs/${queued.body.id}`)).body.state, "cancelled");
+  for (const id of [liveRun]) {
+    const done = page.locator(`tr[data-run="${id}"]`);
+    assert.match(await done.getByTestId("state").textContent(), /succeeded/);
+    assert.match(await done.locator(".progress-text").textContent(), /^100 %/);
+  }
+  assert.equal(await page.locator("tr[data-run] .state.state-failed").count(), 1);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_runs.png") });
+  // Delete asks first; accepted, the run and its files are gone.
+  page.once("dialog", (dialog) => dialog.accept());
+  await row.locator('button[data-action="delete"]').click();
+  await row.waitFor({ state: "detached", timeout: 15000 });
+  assert.equal((await api("GET", `/runs/${queued.body.id}`)).status, 404);
+});
+
+await check("the page raised no script errors", async () => {
+  // Failed requests the page handles itself (the 422, the daemon being down) are logged by
+  // Chromium as resource errors; script errors are what must not happen.
+  const scriptErrors = pageErrors.filter((e) => !/Failed to load resource|WebSocket connection/.test(e));
+  assert.deepEqual(scriptErrors, []);
+});
+
+await browser.close();
+await stopDaemon(daemon);
+rmSync(dataDir, { recursive: true, force: true });
+const failed = results.filter(([, ok]) => !ok).length;
+console.log(`${results.length - failed} of ${results.length} checks passed; screenshots in ${artifactDir}`);
+process.exit(failed === 0 ? 0 : 1);

@@ -1,0 +1,71 @@
+// The daemon's REST API (docs/api.md), as the viewer uses it. Every error answer is
+// application/problem+json; it becomes an ApiError that keeps the problem for the caller.
+
+export const apiBase = "/api/v1";
+
+export class ApiError extends Error {
+  constructor(status, problem) {
+    super(problem?.detail || problem?.title || `HTTP ${status}`);
+    this.status = status;
+    this.problem = problem ?? {};
+  }
+}
+
+async function request(method, path, body) {
+  const init = { method, headers: {} };
+  if (body !== undefined) {
+    init.headers["Content-Type"] = "application/json";
+    init.body = JSON.stringify(body);
+  }
+  const response = await fetch(apiBase + path, init);
+  const text = await response.text();
+  let json = null;
+  try {
+    json = text ? JSON.parse(text) : null;
+  } catch {
+    json = { detail: text };
+  }
+  if (!response.ok) throw new ApiError(response.status, json);
+  return json;
+}
+
+export const listRuns = (limit = 100, pageToken = null) =>
+  request("GET", `/runs?limit=${limit}` + (pageToken ? `&page_token=${encodeURIComponent(pageToken)}` : ""));
+
+// Every run, following the pages.
+export async function allRuns() {
+  const runs = [];
+  let token = null;
+  do {
+    const page = await listRuns(100, token);
+    runs.push(...page.runs);
+    token = page.next_page_token;
+  } while (token);
+  return runs;
+}
+
+export const getRun = (id) => request("GET", `/runs/${encodeURIComponent(id)}`);
+export const controlRun = (id, action) =>
+  request("POST", `/runs/${encodeURIComponent(id)}/${action}`);
+export const deleteRun = (id) => request("DELETE", `/runs/${encodeURIComponent(id)}`);
+export const submitRun = (submission) => request("POST", "/runs", submission);
+export const listPresets = () => request("GET", "/presets");
+export const getPreset = (name) => request("GET", `/presets/${encodeURIComponent(name)}`);
+export const getSchema = () => request("GET", "/schema");
+
+// Records of the scalar series later than `since` (s), as {name: {unit, values}} with time_s.
+export async function getSeries(id, since = null) {
+  const query = since === null ? "" : `?since=${since}`;
+  const answer = await request("GET", `/runs/${encodeURIComponent(id)}/series${query}`);
+  const columns = {};
+  for (const column of answer.columns) columns[column.name] = column;
+  return columns;
+}
+
+export const streamUrl = (id) => {
+  const scheme = location.protocol === "https:" ? "wss:" : "ws:";
+  return `${scheme}//${location.host}${apiBase}/runs/${encodeURIComponent(id)}/stream`;
+};
+export const resultsUrl = (id) => `${apiBase}/runs/${encodeURIComponent(id)}/results.h5`;
+
+export const terminalStates = new Set(["succeeded", "failed", "cancelled"]);

@@ -1,0 +1,326 @@
+// One run, live: its state and controls, the riser canvas, and the plots the paper shows
+// (particles in the riser, fed and left; the cluster measure over time; the vertical
+// distribution of each species; the vertical-velocity and kinetic-energy histograms).
+
+import * as api from "./api.js";
+import { drawColourBar, formatNumber } from "./colour.js";
+import { matrixRows } from "./frame.js";
+import { ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
+import { RiserCanvas } from "./riser_canvas.js";
+import { RunStream } from "./stream.js";
+import { element, runControls, stateBadge } from "./ui.js";
+
+const pollMs = 1000;
+const frameRateHz = 20;
+// Profiles need not be redrawn at the frame rate: a diagnostic record comes every ms of
+// simulated time, and the eye reads a histogram at a few updates per second.
+const profileIntervalMs = 250;
+
+export class RunView {
+  constructor(root, id) {
+    this.root = root;
+    this.id = id;
+    this.seriesSince = null;
+    this.lastProfileMs = 0;
+    this.pendingFrame = null;
+    this.build();
+    this.stream = new RunStream(id, {
+      hello: (m) => this.onHello(m),
+      scalars: (m) => this.onMatrices(m.matrices),
+      frame: (f) => this.onFrame(f),
+      status: (m) => this.showRun(m.run),
+      ended: (m) => this.onEnded(m),
+      connection: (state, detail) => this.showConnection(state, detail),
+    }, { rate_hz: frameRateHz, quantise: false });
+    this.poll();
+  }
+
+  build() {
+    this.root.replaceChildren();
+    this.header = element("div", { class: "run-header" });
+    this.message = element("div", { class: "run-message", role: "status" });
+    this.connection = element("span", { class: "connection", "data-testid": "connection" });
+    const riserPanel = element("section", { class: "riser-panel" });
+    this.readout = element("div", { class: "readout", "data-testid": "readout" });
+    this.canvas = element("canvas", { class: "riser", "data-testid": "riser-canvas" });
+    this.canvasBox = element("div", { class: "canvas-box" }, [this.canvas]);
+    this.legend = element("div", { class: "legend", "data-testid": "legend" });
+    riserPanel.append(this.viewControls(), this.readout, this.canvasBox, this.legend);
+    this.plots = element("section", { class: "plots", "data-testid": "plots" });
+    this.root.append(this.header, this.message,
+                     element("div", { class: "run-body" }, [riserPanel, this.plots]));
+  }
+
+  viewControls() {
+    const choose = (label, name, options, value) => {
+      const select = element("select", { name, "aria-label": label },
+        options.map(([v, text]) => element("option", { value: v, selected: v === value }, text)));
+      select.addEventListener("change", () => this.applyViewOptions());
+      return element("label", {}, [label + " ", select]);
+    };
+    this.speedMax = element("input", { name: "speed_max", type: "text", inputmode: "decimal",
+                                       value: "5", size: "4", "aria-label": "speed scale maximum" });
+    this.speedMax.addEventListener("change", () => this.applyViewOptions());
+    this.viewForm = element("form", { class: "view-controls" }, [
+      choose("colour", "colour", [["species", "species"], ["speed", "speed"]], "species"),
+      choose("gas", "underlay", [["porosity", "porosity"], ["gas_speed", "gas speed"],
+                                 ["arrows", "velocity arrows"], ["none", "none"]], "porosity"),
+      element("label", {}, ["speed scale 0 to ", this.speedMax, " m/s"]),
+      choose("zoom", "zoom", [["1", "whole riser"], ["2", "2×"], ["4", "4×"]], "1"),
+    ]);
+    this.viewForm.addEventListener("submit", (e) => e.preventDefault());
+    return this.viewForm;
+  }
+
+  applyViewOptions() {
+    const form = new FormData(this.viewForm);
+    const zoom = Number(form.get("zoom"));
+    if (this.riser && zoom !== this.zoom) {
+      this.zoom = zoom;
+      this.fitCanvas();
+      // Zoomed in, the box scrolls; start at the bottom, where the bed is.
+      this.canvasBox.scrollTop = this.canvasBox.scrollHeight;
+    }
+    const speedMax = Number(form.get("speed_max"));
+    this.speedMax.classList.toggle("invalid", !(speedMax > 0));
+    this.riser?.setOptions({
+      colour: form.get("colour"),
+      underlay: form.get("underlay"),
+      ...(speedMax > 0 ? { speedMax } : {}),
+    });
+    this.drawLegend();
+  }
+
+  onHello(hello) {
+    this.hello = hello;
+    this.showRun({ id: hello.run, state: hello.state });
+    if (!this.riser) {
+      this.riser = new RiserCanvas(this.canvas, hello);
+      this.fitCanvas();
+      new ResizeObserver(() => this.fitCanvas()).observe(this.canvasBox);
+      this.applyViewOptions();
+      this.buildTimePlots(hello);
+    }
+    this.onMatrices(hello.matrices);
+  }
+
+  // The whole riser fits the window's height; a zoom makes it taller inside a scrolling box.
+  fitCanvas() {
+    const height = Math.max(240, window.innerHeight - this.canvasBox.getBoundingClientRect().top - 80);
+    this.canvasBox.style.maxHeight = `${Math.round(height) + 2}px`;
+    this.riser.resize(Math.round(height * (this.zoom ?? 1)));
+  }
+
+  buildTimePlots(hello) {
+    const names = hello.species.map((s) => s.name);
+    const box = () => {
+      const div = element("div", { class: "plot" });
+      this.plots.append(div);
+      return div;
+    };
+    this.countPlot = new TimePlot(box(), {
+      title: "Particles in the riser, fed and left",
+      yLabel: "particles",
+      lines: [
+        { label: "in the riser", column: "particles_in_riser", colour: plotColour(0) },
+        { label: "fed", sum: names.map((n) => `fed_${n}`), colour: plotColour(1) },
+        { label: "left", sum: names.map((n) => `left_${n}`), colour: plotColour(2) },
+      ],
+    });
+    this.clusterPlot = new TimePlot(box(), {
+      title: "Cluster measure",
+      yLabel: "fraction in clusters",
+      y2Label: "clusters",
+      lines: [
+        { label: "particles in clusters", column: "cluster_particle_fraction", colour: plotColour(3) },
+        { label: "clusters", column: "cluster_count", colour: plotColour(4), scale: "y2" },
+      ],
+    });
+    this.profileBoxes = ["Vertical distribution of each species", "Vertical particle velocity",
+                         "Particle kinetic energy"].map((title) => {
+      const div = box();
+      div.append(element("p", { class: "placeholder" },
+                         `${title}: shown from the run's first diagnostic record on.`));
+      return div;
+    });
+  }
+
+  // The matrix series arrive with the first diagnostic record; their plots are made then.
+  onMatrices(matrices) {
+    if (!matrices?.length || this.matrices || !this.profileBoxes) return;
+    this.matrices = matrices;
+    for (const div of this.profileBoxes) div.replaceChildren();
+    const byName = Object.fromEntries(matrices.map((m) => [m.name, m]));
+    const species = this.hello.species;
+    const heights = byName[`height_distribution_${species[0].name}`];
+    if (heights) {
+      this.heightPlot = new ProfilePlot(this.profileBoxes[0], {
+        title: "Vertical distribution of each species",
+        axis: heights.axis.values, xLabel: "height (m)", yLabel: "particles per bin",
+        lines: species.map((s, k) => ({ label: s.name, colour: speciesColour(k),
+                                        matrix: `height_distribution_${s.name}` })),
+      });
+    }
+    const histogram = (box, name, title, xLabel) => {
+      const matrix = byName[name];
+      if (!matrix) return null;
+      return new ProfilePlot(box, {
+        title, axis: matrix.axis.values, xLabel, yLabel: "particles", bars: true,
+        lines: [{ label: "particles", colour: plotColour(0), matrix: name }],
+      });
+    };
+    this.velocityPlot = histogram(this.profileBoxes[1], "vertical_velocity_histogram",
+                                  "Vertical particle velocity", "vertical velocity (m/s)");
+    this.energyPlot = histogram(this.profileBoxes[2], "kinetic_energy_histogram",
+                                "Particle kinetic energy", "kinetic energy per mass (J/kg)");
+  }
+
+  onFrame(frame) {
+    // Only the newest frame is drawn, once per display refresh.
+    if (!this.pendingFrame) requestAnimationFrame(() => this.drawPending());
+    this.pendingFrame = frame;
+  }
+
+  drawPending() {
+    const frame = this.pendingFrame;
+    this.pendingFrame = null;
+    if (!frame || !this.riser) return;
+    this.riser.draw(frame);
+    this.lastFrame = frame;
+    this.frames = (this.frames ?? 0) + 1;
+    this.canvas.dataset.frames = String(this.frames);
+    this.showReadout();
+    this.drawLegend();
+    const now = performance.now();
+    if (this.matrices && frame.matrices && now - this.lastProfileMs >= profileIntervalMs) {
+      this.lastProfileMs = now;
+      const rows = matrixRows(frame, this.matrices);
+      for (const plot of [this.heightPlot, this.velocityPlot, this.energyPlot])
+        plot?.set(plot.lines.map((line) => rows[line.matrix]));
+    }
+  }
+
+  showReadout() {
+    const f = this.lastFrame;
+    const p = this.run?.progress;
+    const parts = [];
+    if (f) parts.push(`t = ${f.time_s.toFixed(4)} s`, `step ${f.step}`, `${f.particles} particles`);
+    if (p?.steps_per_s) {
+      parts.push(`${formatNumber(p.steps_per_s)} steps/s`,
+                 `${formatNumber(p.sim_s_per_wall_s)} sim s per wall s`);
+    }
+    if (p?.eta_s !== null && p?.eta_s !== undefined) parts.push(`ETA ${formatNumber(p.eta_s)} s`);
+    this.readout.textContent = parts.join(" · ");
+  }
+
+  drawLegend() {
+    if (!this.riser || !this.hello) return;
+    const { colour, underlay, speedMax } = this.riser.options;
+    const items = [];
+    if (colour === "species") {
+      this.hello.species.forEach((s, k) => items.push(element("span", { class: "swatch-item" }, [
+        element("span", { class: "swatch", style: `background:${speciesColour(k)}` }),
+        `${s.name} (${formatNumber(s.diameter_m * 1000)} mm, ${formatNumber(s.density_kg_m3)} kg/m³)`,
+      ])));
+    } else {
+      items.push(colourBar("particle speed", 0, speedMax, "m/s"));
+    }
+    const range = this.riser.underlayRange;
+    if (underlay === "porosity" && range) items.push(colourBar("porosity (dimmed)", ...range, "", true));
+    if (underlay === "gas_speed" && range) items.push(colourBar("gas speed (dimmed)", ...range, "m/s"));
+    if (underlay === "arrows" && range) {
+      items.push(element("span", {}, `arrows: gas velocity, longest ${formatNumber(range[1])} m/s`));
+    }
+    const key = JSON.stringify([colour, underlay, speedMax, range?.map((v) => formatNumber(v))]);
+    if (key === this.legendKey) return;
+    this.legendKey = key;
+    this.legend.replaceChildren(...items);
+  }
+
+  async poll() {
+    if (this.closed) return;
+    try {
+      this.showRun(await api.getRun(this.id));
+      await this.pollSeries();
+      this.message.classList.remove("unreachable");
+      if (this.message.dataset.kind === "unreachable") this.setMessage("", "");
+    } catch (error) {
+      if (error instanceof api.ApiError && error.status === 404 && !this.run) {
+        this.setMessage(`No run ${this.id}.`, "error");
+        return;
+      }
+      if (!(error instanceof api.ApiError)) {
+        this.setMessage("The daemon does not answer; retrying.", "unreachable");
+      }
+    }
+    if (this.run && api.terminalStates.has(this.run.state) && this.seriesDone) return;
+    this.pollTimer = setTimeout(() => this.poll(), pollMs);
+  }
+
+  async pollSeries() {
+    if (!this.countPlot || this.run?.state === "queued") return;
+    let columns;
+    try {
+      columns = await api.getSeries(this.id, this.seriesSince);
+    } catch (error) {
+      if (error instanceof api.ApiError && error.status === 404) return;  // not started yet
+      throw error;
+    }
+    const times = columns.time_s.values;
+    if (times.length > 0) {
+      this.seriesSince = times[times.length - 1];
+      this.countPlot.append(columns);
+      this.clusterPlot.append(columns);
+      this.plots.dataset.points = String(this.countPlot.points());
+    }
+    // Once the run has ended and a fetch came after that, the series is complete.
+    this.seriesDone = api.terminalStates.has(this.run?.state);
+  }
+
+  showRun(run) {
+    // Answers can cross: a poll sent before the run ended may arrive after the stream said so.
+    // An ended run never runs again, so its terminal state stands.
+    if (api.terminalStates.has(this.run?.state) && !api.terminalStates.has(run.state)) return;
+    this.run = { ...this.run, ...run };
+    const r = this.run;
+    this.header.replaceChildren(
+      element("h2", {}, [r.id, " ", stateBadge(r.state)]),
+      runControls(r, () => this.poll()),
+      this.connection,
+    );
+    // The hello has no reason; the status, the end message and the poll bring it.
+    if (r.state === "failed") this.setMessage(r.reason ? `The run failed: ${r.reason}` : "The run failed.", "error");
+    else if (r.state === "cancelled") this.setMessage("The run was cancelled.", "info");
+    this.showReadout();
+  }
+
+  onEnded(message) {
+    this.showRun({ state: message.state, reason: message.reason });
+    if (message.state === "succeeded") this.setMessage("The run has ended; this is its final frame.", "info");
+  }
+
+  showConnection(state, detail) {
+    const text = { connecting: "connecting…", open: "live", retrying: detail ?? "reconnecting",
+                   closed: "stream closed" }[state];
+    this.connection.textContent = text;
+    this.connection.dataset.state = state;
+  }
+
+  setMessage(text, kind) {
+    this.message.textContent = text;
+    this.message.dataset.kind = kind;
+  }
+
+  close() {
+    this.closed = true;
+    clearTimeout(this.pollTimer);
+    this.stream.close();
+  }
+}
+
+function colourBar(label, low, high, unit, reversed = false) {
+  const bar = element("canvas", { class: "colour-bar", width: "120", height: "10" });
+  drawColourBar(bar, reversed);
+  return element("span", { class: "bar-item" }, [
+    `${label}: ${formatNumber(low)} `, bar, ` ${formatNumber(high)} ${unit}`]);
+}

@@ -1,0 +1,76 @@
+// Small DOM helpers shared by the views.
+
+import * as api from "./api.js";
+
+// element("a", {href: "#"}, ["text", child]): attributes set as given; `false` and null
+// attributes are left out, so boolean attributes read naturally.
+export function element(tag, attributes = {}, children = []) {
+  const node = document.createElement(tag);
+  for (const [name, value] of Object.entries(attributes)) {
+    if (value === false || value === null || value === undefined) continue;
+    node.setAttribute(name, value === true ? "" : value);
+  }
+  node.append(...(Array.isArray(children) ? children : [children]));
+  return node;
+}
+
+export function stateBadge(state) {
+  return element("span", { class: `state state-${state}`, "data-testid": "state" }, state);
+}
+
+// The progress of a run as a bar with its fraction, simulated time and speed.
+export function progressBar(run) {
+  const p = run.progress ?? {};
+  const fraction = Math.max(0, Math.min(1, p.fraction ?? 0));
+  return element("div", { class: "progress", title: `${(100 * fraction).toFixed(1)} %` }, [
+    element("div", { class: `progress-fill state-${run.state}`, style: `width:${100 * fraction}%` }),
+    element("span", { class: "progress-text" },
+            `${(100 * fraction).toFixed(0)} % · ${(p.time_s ?? 0).toFixed(3)} of ${p.end_s ?? "?"} s`),
+  ]);
+}
+
+// Pause, resume and cancel as the run's state allows them, and the results once written;
+// with `deletable`, Delete for a run that has ended (after a confirmation: it removes the
+// run's files). after() runs when a request has been answered, to refresh the view.
+export function runControls(run, after, { deletable = false } = {}) {
+  const controls = element("div", { class: "controls" });
+  const act = (action, label, enabled) => {
+    const button = element("button", { type: "button", "data-action": action, disabled: !enabled },
+                           label);
+    button.addEventListener("click", async () => {
+      button.disabled = true;
+      try {
+        await api.controlRun(run.id, action);
+      } catch (error) {
+        alert(`${label} ${run.id}: ${error.message}`);
+      }
+      after();
+    });
+    return button;
+  };
+  const s = run.state;
+  controls.append(
+    act("pause", "Pause", s === "queued" || s === "running"),
+    act("resume", "Resume", s === "paused"),
+    act("cancel", "Cancel", s === "queued" || s === "running" || s === "paused"),
+  );
+  if (s === "succeeded" || s === "failed") {
+    controls.append(element("a", { href: api.resultsUrl(run.id), class: "results", download: "" },
+                            "results.h5"));
+  }
+  if (deletable && api.terminalStates.has(s)) {
+    const remove = element("button", { type: "button", "data-action": "delete" }, "Delete");
+    remove.addEventListener("click", async () => {
+      if (!confirm(`Delete ${run.id} and all its files?`)) return;
+      remove.disabled = true;
+      try {
+        await api.deleteRun(run.id);
+      } catch (error) {
+        alert(`Delete ${run.id}: ${error.message}`);
+      }
+      after();
+    });
+    controls.append(remove);
+  }
+  return controls;
+}
