@@ -11,6 +11,8 @@ import { RunStream } from "./stream.js";
 import { element, runControls, stateBadge } from "./ui.js";
 
 const pollMs = 1000;
+const profileTitles = ["Vertical distribution of each species", "Vertical particle velocity",
+                       "Particle kinetic energy"];
 const frameRateHz = 20;
 // Profiles need not be redrawn at the frame rate: a diagnostic record comes every ms of
 // simulated time, and the eye reads a histogram at a few updates per second.
@@ -136,8 +138,7 @@ export class RunView {
         { label: "clusters", column: "cluster_count", colour: plotColour(4), scale: "y2" },
       ],
     });
-    this.profileBoxes = ["Vertical distribution of each species", "Vertical particle velocity",
-                         "Particle kinetic energy"].map((title) => {
+    this.profileBoxes = profileTitles.map((title) => {
       const div = box();
       div.append(element("p", { class: "placeholder" },
                          `${title}: shown from the run's first diagnostic record on.`));
@@ -155,7 +156,7 @@ export class RunView {
     const heights = byName[`height_distribution_${species[0].name}`];
     if (heights) {
       this.heightPlot = new ProfilePlot(this.profileBoxes[0], {
-        title: "Vertical distribution of each species",
+        title: profileTitles[0],
         axis: heights.axis.values, xLabel: "height (m)", yLabel: "particles per bin",
         lines: species.map((s, k) => ({ label: s.name, colour: speciesColour(k),
                                         matrix: `height_distribution_${s.name}` })),
@@ -170,9 +171,9 @@ export class RunView {
       });
     };
     this.velocityPlot = histogram(this.profileBoxes[1], "vertical_velocity_histogram",
-                                  "Vertical particle velocity", "vertical velocity (m/s)");
+                                  profileTitles[1], "vertical velocity (m/s)");
     this.energyPlot = histogram(this.profileBoxes[2], "kinetic_energy_histogram",
-                                "Particle kinetic energy", "kinetic energy per mass (J/kg)");
+                                profileTitles[2], "kinetic energy per mass (J/kg)");
   }
 
   onFrame(frame) {
@@ -296,6 +297,13 @@ export class RunView {
 
   onEnded(message) {
     this.showRun({ state: message.state, reason: message.reason });
+    // A run that ended before the daemon's last start streams its last snapshot, which has no
+    // diagnostic record; so does one that failed before its first.
+    if (!this.matrices && this.profileBoxes) {
+      this.profileBoxes.forEach((div, k) => div.replaceChildren(element("p", { class: "placeholder" },
+        `${profileTitles[k]}: not in this run's stream (it ended before the daemon's last start, ` +
+        "or before its first record); results.h5 holds every record.")));
+    }
     if (message.state === "succeeded") this.setMessage("The run has ended; this is its final frame.", "info");
   }
 
