@@ -39,7 +39,8 @@ export class TimePlot {
     this.plot = new uPlot({
       title,
       ...sizeOf(container, height),
-      scales: { x: { time: false } },
+      // One record has no extent of its own; uPlot's default would span 0 to 100 s.
+      scales: { x: { time: false, range: (_plot, low, high) => (low === high ? [low, low + 1e-3] : [low, high]) } },
       series: [{ label: "t (s)" },
                ...lines.map((line) => ({ label: line.label, stroke: line.colour, width: 1.5,
                                          scale: line.scale ?? "y" }))],
