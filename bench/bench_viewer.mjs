@@ -2,7 +2,8 @@
 // software rendering: no GPU here). Synthetic frames of N particles in the reference riser
 // (0.07 m x 0.378 m, sand 0.7 mm and alumina 1.2 mm, 22 x 44 gas cells), drawn by the viewer's
 // own RiserCanvas in each colour and underlay mode; the draw is flushed (a pixel read) so that
-// the rasterisation is timed too. Prints the median and the 90th percentile of 60 draws.
+// the rasterisation is timed too. Prints the median and the 90th percentile of 60 draws; then
+// the same on the live run page of a 20 000-particle run (below).
 //   node bench/bench_viewer.mjs RISERD VIEWER_ROOT NODE_MODULES [PARTICLES...]
 // e.g. node bench/bench_viewer.mjs build/release/server/riserd build/release/viewer \
 //          build/release/web/npm/node_modules 2000 20000 100000
@@ -74,6 +75,50 @@ for (const n of particleCounts) {
                 `${result.median.toFixed(2).padStart(9)}  ${result.p90.toFixed(2).padStart(6)}  (${result.size})`);
   }
 }
+// Live: the viewer's own run page on a real stream of 20 000 particles (no gas, no collisions,
+// so that the simulation makes frames faster than the 20 Hz the page subscribes at). Over 10 s:
+// frames drawn per second, display refreshes (requestAnimationFrame) per second, and the longest
+// gap between two refreshes, which is what a stall would show as.
+const liveCase = {
+  preset: "inelastic",
+  overrides: {
+    gas: "none", feed: "none", coupling: { mode: "none" }, collisions: { enabled: false },
+    boundaries: { bottom: { kind: "wall", inflow_velocity_m_s: null, particles: null },
+                  top: { kind: "wall", particles: null } },
+    initial_particles: { random_beds: [{ count: 20000, number_fractions: { sand: 1 },
+      region: { x_min_m: 0, x_max_m: 0.07, y_min_m: 0.05, y_max_m: 0.378 },
+      velocity_m_s: [0, 0], velocity_disturbance_m_s: 0.5 }] },
+    time: { end_s: 2 }, output: { snapshot_interval_s: 2, checkpoint_interval_s: 2 },
+  },
+};
+const submitted = await fetch(`http://127.0.0.1:${daemon.port}/api/v1/runs`, {
+  method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(liveCase) });
+const run = await submitted.json();
+if (submitted.status !== 201) throw new Error(`live case refused: ${JSON.stringify(run)}`);
+await page.goto(`http://127.0.0.1:${daemon.port}/#/runs/${run.id}`);
+await page.waitForFunction(() => Number(document.querySelector("canvas.riser")?.dataset.frames) >= 5);
+const live = await page.evaluate(() => new Promise((resolve) => {
+  const canvas = document.querySelector("canvas.riser");
+  const framesAtStart = Number(canvas.dataset.frames);
+  const start = performance.now();
+  let refreshes = 0, last = start, longestGap = 0;
+  const tick = (now) => {
+    longestGap = Math.max(longestGap, now - last);
+    last = now;
+    ++refreshes;
+    if (now - start < 10000) return requestAnimationFrame(tick);
+    const seconds = (now - start) / 1000;
+    resolve({ framesPerSecond: (Number(canvas.dataset.frames) - framesAtStart) / seconds,
+              refreshesPerSecond: refreshes / seconds, longestGap,
+              particles: document.querySelector("[data-testid=readout]").textContent });
+  };
+  requestAnimationFrame(tick);
+}));
+console.log(`live, 20 000 particles at 20 Hz: ${live.framesPerSecond.toFixed(1)} frames drawn/s, ` +
+            `${live.refreshesPerSecond.toFixed(1)} display refreshes/s, longest gap ` +
+            `${live.longestGap.toFixed(1)} ms (${live.particles})`);
+await fetch(`http://127.0.0.1:${daemon.port}/api/v1/runs/${run.id}/cancel`, { method: "POST" });
+
 await browser.close();
 await stopDaemon(daemon);
 rmSync(dataDir, { recursive: true, force: true });
