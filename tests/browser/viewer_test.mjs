@@ -102,6 +102,21 @@ await check("a bad parameter shows its error next to its field", async () => {
   await page.screenshot({ path: path.join(artifactDir, "viewer_submit_error.png") });
 });
 
+await check("switching a boundary's kind shows that kind's fields", async () => {
+  await page.goto(`${base()}/#/submit`);
+  await input("/boundaries/bottom/inflow_velocity_m_s").waitFor();
+  await page.locator('select[name="/boundaries/bottom/kind"]').selectOption("wall");
+  await input("/boundaries/bottom/tangential_velocity_m_s").waitFor();
+  assert.equal(await input("/boundaries/bottom/inflow_velocity_m_s").count(), 0);
+});
+
+await check("a run that does not exist says so and stops trying", async () => {
+  await page.goto(`${base()}/#/runs/run-999999`);
+  await page.locator(".run-message").filter({ hasText: "No run run-999999." }).waitFor({ timeout: 10000 });
+  await page.waitForFunction(() => document.querySelector("[data-testid=connection]").dataset.state === "closed",
+                             null, { timeout: 10000 });
+});
+
 await check("the reference case submits and its particles are drawn live", async () => {
   await page.goto(`${base()}/#/submit`);
   await input("/time/end_s").waitFor();
@@ -134,6 +149,15 @@ await check("the plots update while the run goes on", async () => {
   assert.ok((await points()) > first);
   // Five plots: counts, cluster measure, vertical distribution, two histograms.
   assert.equal(await page.locator(".plots .uplot").count(), 5);
+  // The vertical distribution counts every particle of the frame's diagnostic record once: its
+  // total is the particle count of the frame drawn, within the particles fed or lost since that
+  // record (at most 1 ms earlier: 5.5 fed per ms at the preset's 5500 per s).
+  await page.waitForFunction(() => document.querySelector(".plot[data-total]"), null, { timeout: 30000 });
+  const { total, particles } = await page.evaluate(() => ({
+    total: Number(document.querySelector(".plot[data-total]").dataset.total),
+    particles: Number(document.querySelector("[data-testid=readout]").textContent.match(/(\d+) particles/)[1]),
+  }));
+  assert.ok(Math.abs(total - particles) <= 0.02 * particles, `distribution ${total}, frame ${particles}`);
   const titles = await page.locator(".plots .u-title").allTextContents();
   assert.deepEqual(titles, ["Particles in the riser, fed and left", "Cluster measure",
                             "Vertical distribution of each species", "Vertical particle velocity",
@@ -164,7 +188,11 @@ await check("the run ends and its final frame stays on the canvas", async () => 
                              run.progress.total_steps, { timeout: 10000 });
   const stats = await canvasStatistics();
   assert.ok(stats.particle >= 300, `particle pixels: ${stats.particle}`);
-  assert.ok(await page.locator("a.results").count() === 1, "a link to results.h5");
+  assert.equal(await page.locator("a.results").count(), 1, "a link to results.h5");
+  // Across the restart, every record of the series reached the plots once.
+  const series = (await api("GET", `/runs/${liveRun}/series?columns=particles_in_riser`)).body;
+  await page.waitForFunction((n) => Number(document.querySelector("[data-testid=plots]").dataset.points) === n,
+                             series.columns[0].values.length, { timeout: 10000 });
   await page.screenshot({ path: path.join(artifactDir, "viewer_final.png") });
 });
 
@@ -208,11 +236,9 @@ await check("the run list shows states, progress and controls", async () => {
   await row.locator('button[data-action="cancel"]:not([disabled])').click();
   await row.getByTestId("state").filter({ hasText: "cancelled" }).waitFor({ timeout: 15000 });
   assert.equal((await api("GET", `/runs/${queued.body.id}`)).body.state, "cancelled");
-  for (const id of [liveRun]) {
-    const done = page.locator(`tr[data-run="${id}"]`);
-    assert.match(await done.getByTestId("state").textContent(), /succeeded/);
-    assert.match(await done.locator(".progress-text").textContent(), /^100 %/);
-  }
+  const done = page.locator(`tr[data-run="${liveRun}"]`);
+  assert.match(await done.getByTestId("state").textContent(), /succeeded/);
+  assert.match(await done.locator(".progress-text").textContent(), /^100 %/);
   assert.equal(await page.locator("tr[data-run] .state.state-failed").count(), 1);
   await page.screenshot({ path: path.join(artifactDir, "viewer_runs.png") });
   // Delete asks first; accepted, the run and its files are gone.

@@ -2,69 +2,89 @@
 // distribution or a histogram) over their bin centres, replaced with each new record.
 
 import uPlot from "../vendor/uplot/uPlot.esm.js";
-import { speciesPalette } from "./colour.js";
+import { decimalsFor, speciesPalette } from "./colour.js";
 
 const lineColours = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
                      "#e377c2", "#17becf"];
 export const plotColour = (k) => lineColours[k % lineColours.length];
 export const speciesColour = (k) => speciesPalette[k % speciesPalette.length];
 
-// Tick labels with as many digits as the tick spacing needs (uPlot's default rounds 0.0005 to
-// 0.001 on a time axis in seconds).
 function tickValues(_plot, ticks, _axisIndex, _space, increment) {
-  const decimals = Math.max(0, -Math.floor(Math.log10(increment) + 1e-9));
-  return ticks.map((t) => (t === null ? "" : Math.abs(t) >= 1e5 ? t.toExponential(1) : t.toFixed(Math.min(decimals, 8))));
+  const decimals = decimalsFor(increment);
+  return ticks.map((t) => (t === null ? "" : Math.abs(t) >= 1e5 ? t.toExponential(1) : t.toFixed(decimals)));
 }
+
+// Tick spacings for counts: whole numbers only (no 2.5 clusters).
+const wholeIncrements = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000,
+                         1e5, 2e5, 5e5, 1e6];
 
 function sizeOf(container, height) {
   return { width: Math.max(200, container.clientWidth), height };
 }
 
-// Keeps a uPlot as wide as its container.
-function fitWidth(plot, container, height) {
-  new ResizeObserver(() => plot.setSize(sizeOf(container, height))).observe(container);
+// A uPlot in a container, kept as wide as the container until close().
+class FittedPlot {
+  constructor(options, data, container, height) {
+    this.plot = new uPlot({ ...options, ...sizeOf(container, height) }, data, container);
+    this.resizer = new ResizeObserver(() => this.plot.setSize(sizeOf(container, height)));
+    this.resizer.observe(container);
+  }
+
+  close() {
+    this.resizer.disconnect();
+    this.plot.destroy();
+  }
 }
 
-// Lines over simulated time. lines: [{label, unit, colour, scale?}]; scales other than "y"
-// are drawn on a second axis at the right.
-export class TimePlot {
-  constructor(container, { title, lines, yLabel, y2Label = null, height = 190 }) {
-    this.lines = lines;
-    this.data = [[], ...lines.map(() => [])];
-    const axes = [{ label: "simulated time (s)", values: tickValues },
-                  { label: yLabel, scale: "y", values: tickValues }];
+// Lines over simulated time. lines: [{label, colour, column | sum, scale?}]; a line on scale
+// "y2" is drawn against a second axis at the right. yRange fixes the left axis (e.g. [0, 1] for
+// a fraction, so that noise does not look like a trend); y2Whole keeps the right axis' ticks
+// whole numbers.
+export class TimePlot extends FittedPlot {
+  constructor(container, { title, lines, yLabel, yRange = null, y2Label = null, yWhole = false,
+                           y2Whole = false, height = 190 }) {
+    const data = [[], ...lines.map(() => [])];
+    // Time labels carry up to five decimals; wider spacing keeps them apart.
+    const axes = [{ label: "simulated time (s)", values: tickValues, space: 70 },
+                  { label: yLabel, scale: "y", values: tickValues,
+                    ...(yWhole ? { incrs: wholeIncrements } : {}) }];
     if (y2Label) {
-      axes.push({ label: y2Label, scale: "y2", side: 1, grid: { show: false }, values: tickValues });
+      axes.push({ label: y2Label, scale: "y2", side: 1, grid: { show: false }, values: tickValues,
+                  ...(y2Whole ? { incrs: wholeIncrements } : {}) });
     }
-    this.plot = new uPlot({
-      title,
-      ...sizeOf(container, height),
-      // One record has no extent of its own; uPlot's default would span 0 to 100 s.
-      scales: { x: { time: false, range: (_plot, low, high) => (low === high ? [low, low + 1e-3] : [low, high]) } },
+    const scales = { x: { time: false } };
+    if (yRange) scales.y = { range: () => yRange };
+    if (y2Whole) scales.y2 = { range: (_plot, low, high) => [0, Math.max(1, Math.ceil(high))] };
+    super({
+      title, scales, axes,
       series: [{ label: "t (s)" },
                ...lines.map((line) => ({ label: line.label, stroke: line.colour, width: 1.5,
                                          scale: line.scale ?? "y" }))],
-      axes,
-      legend: { live: true },
-    }, this.data, container);
-    fitWidth(this.plot, container, height);
+    }, data, container, height);
+    this.lines = lines;
+    this.data = data;
   }
 
-  // Appends records: columns is the series endpoint's {name: {values}}; each line reads
-  // the column of its `column` name (or sums those of `sum`).
+  // Appends the records of a series answer ({name: {values}}, with time_s) that are later than
+  // those it has: two answers that overlap add each record once.
   append(columns) {
     const times = columns.time_s?.values ?? [];
-    if (times.length === 0) return;
-    this.data[0].push(...times);
-    this.lines.forEach((line, k) => {
-      const names = line.sum ?? [line.column];
-      for (let r = 0; r < times.length; ++r) {
+    const last = this.data[0].length ? this.data[0][this.data[0].length - 1] : -Infinity;
+    let added = 0;
+    for (let r = 0; r < times.length; ++r) {
+      if (!(times[r] > last)) continue;
+      this.data[0].push(times[r]);
+      this.lines.forEach((line, k) => {
         let value = 0;
-        for (const name of names) value += columns[name]?.values[r] ?? NaN;
+        for (const name of line.sum ?? [line.column]) value += columns[name]?.values[r] ?? NaN;
         this.data[k + 1].push(Number.isFinite(value) ? value : null);
-      }
-    });
+      });
+      ++added;
+    }
+    if (added === 0) return;
     this.plot.setData(this.data);
+    // One record has no extent: uPlot would span 0 to 100 s.
+    if (this.data[0].length === 1) this.plot.setScale("x", { min: this.data[0][0], max: this.data[0][0] + 1e-3 });
   }
 
   points() {
@@ -72,32 +92,60 @@ export class TimePlot {
   }
 }
 
-// Profiles over a fixed axis, e.g. particles per height bin of each species.
-export class ProfilePlot {
-  constructor(container, { title, axis, xLabel, yLabel, lines, bars = false, height = 190 }) {
-    this.lines = lines;
-    this.data = [Array.from(axis), ...lines.map(() => axis.map(() => null))];
+// Profiles over a fixed axis, e.g. particles per height bin of each species. With `trim`, the
+// x axis shows only the bins that hold particles (a histogram's tail of empty bins says nothing).
+export class ProfilePlot extends FittedPlot {
+  constructor(container, { title, axis, xLabel, yLabel, lines, bars = false, trim = false,
+                           height = 190 }) {
+    const data = [Array.from(axis), ...lines.map(() => axis.map(() => null))];
     const paths = bars ? uPlot.paths.bars({ size: [0.9, Infinity] }) : undefined;
-    this.plot = new uPlot({
+    super({
       title,
-      ...sizeOf(container, height),
       scales: { x: { time: false } },
       series: [{ label: xLabel },
                ...lines.map((line) => ({ label: line.label, stroke: line.colour, width: 1.5,
                                          fill: bars ? line.colour + "88" : undefined,
                                          paths, points: { show: false } }))],
       axes: [{ label: xLabel, values: tickValues }, { label: yLabel, values: tickValues }],
-    }, this.data, container);
-    fitWidth(this.plot, container, height);
-    this.updates = 0;
+    }, data, container, height);
+    this.container = container;
+    this.title = title;
+    this.lines = lines;
+    this.data = data;
+    this.trim = trim;
   }
 
-  // rows: one array per line, as long as the axis.
+  // A note after the title, e.g. how many particles lie outside a histogram.
+  annotate(note) {
+    const title = this.container.querySelector(".u-title");
+    if (title) title.textContent = note ? `${this.title} (${note})` : this.title;
+  }
+
+  // rows: one array per line, as long as the axis. The container's data-total is the sum of the
+  // first line (for a vertical distribution: the particles it counts).
   set(rows) {
     rows.forEach((row, k) => {
       if (row) this.data[k + 1] = Array.from(row);
     });
     this.plot.setData(this.data);
-    ++this.updates;
+    this.container.dataset.total = String(this.data[1].reduce((sum, v) => sum + (v ?? 0), 0));
+    if (this.trim) this.trimToOccupiedBins();
+  }
+
+  trimToOccupiedBins() {
+    const axis = this.data[0];
+    let first = axis.length, last = -1;
+    for (let b = 0; b < axis.length; ++b) {
+      if (this.data.slice(1).some((row) => row[b] > 0)) {
+        first = Math.min(first, b);
+        last = b;
+      }
+    }
+    if (last < 0) return;
+    const halfBin = axis.length > 1 ? 0.5 * (axis[1] - axis[0]) : 0.5;
+    // A margin of two bins each side, so that a lone occupied bin still reads as a histogram.
+    const low = Math.max(axis[0] - halfBin, axis[first] - 5 * halfBin);
+    const high = Math.min(axis[axis.length - 1] + halfBin, axis[last] + 5 * halfBin);
+    this.plot.setScale("x", { min: low, max: high });
   }
 }

@@ -3,12 +3,11 @@
 // column and row lookup, particles by a disc stamp per species) and put on the canvas at once:
 // a path of 20 000 arcs or squares costs Canvas 2D ten times more (bench/bench_viewer.mjs).
 
-import { speciesPalette, viridis } from "./colour.js";
+import { arrowColour, speciesPalette, speedLevel, underlayPosition, underlayShade,
+         viridis } from "./colour.js";
 
 const speedLevels = 64;
-const background = [16, 19, 26];
-// Gas colours are dimmed, so that the particles stand out on top.
-const underlayBrightness = 0.55;
+const background = underlayShade(0);
 
 // A colour as the canvas's pixel word (RGBA bytes in memory order, little-endian).
 const pixelWord = ([r, g, b]) => ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
@@ -37,8 +36,18 @@ export class RiserCanvas {
     this.width_m = hello.domain.width_m;
     this.height_m = hello.domain.height_m;
     this.diameters = hello.species.map((s) => s.diameter_m);
-    this.options = { colour: "species", underlay: "porosity", speedMax: 5 };
+    // porosityFloor: the case's coupling.porosity_floor, the densest the underlay shows.
+    this.options = { colour: "species", underlay: "porosity", speedMax: 5, porosityFloor: 0.35 };
+    this.gasSpeedTop = 0;  // the fastest gas seen so far: one scale for the whole run
     this.frame = null;
+  }
+
+  // The underlays a frame can show: its gas fields decide.
+  static underlaysOf(frame) {
+    const available = ["none"];
+    if (frame.porosity) available.push("porosity");
+    if (frame.gas_velocity) available.push("gas_speed", "arrows");
+    return available;
   }
 
   setOptions(options) {
@@ -46,10 +55,12 @@ export class RiserCanvas {
     if (this.frame) this.draw(this.frame);
   }
 
-  // Fits the canvas to `heightPx` CSS pixels of height, keeping the domain's aspect ratio.
-  resize(heightPx) {
+  // Fits the canvas inside widthPx x heightPx CSS pixels, keeping the domain's aspect ratio.
+  resize(widthPx, heightPx) {
     const ratio = window.devicePixelRatio || 1;
-    const cssWidth = Math.max(1, Math.round(heightPx * this.width_m / this.height_m));
+    const aspect = this.width_m / this.height_m;
+    if (heightPx * aspect > widthPx) heightPx = Math.max(1, Math.round(widthPx / aspect));
+    const cssWidth = Math.max(1, Math.round(heightPx * aspect));
     this.canvas.style.width = `${cssWidth}px`;
     this.canvas.style.height = `${heightPx}px`;
     this.canvas.width = Math.round(cssWidth * ratio);
@@ -82,23 +93,20 @@ export class RiserCanvas {
     const values = underlay === "porosity" ? frame.porosity : gasSpeeds(frame);
     if (!values) return;
     const { nx, ny } = frame;
-    let low = Infinity, high = -Infinity;
-    for (const v of values) {
-      low = Math.min(low, v);
-      high = Math.max(high, v);
+    // Fixed scales, so that frames compare: porosity from the case's floor to empty; gas speed
+    // from 0 to the fastest seen in the run so far.
+    let low = 0, high = 1;
+    if (underlay === "porosity") {
+      low = this.options.porosityFloor;
+    } else {
+      for (const v of values) this.gasSpeedTop = Math.max(this.gasSpeedTop, v);
+      high = this.gasSpeedTop;
     }
-    // Porosity from the presets' porosity floor (or lower) to empty, so that frames compare;
-    // gas speeds over their own range.
-    if (underlay === "porosity") [low, high] = [Math.min(0.35, low), 1];
     this.underlayRange = [low, high];
-    // Empty gas is dark and dense suspension light for porosity; slow gas dark for speed.
     const reversed = underlay === "porosity";
     const cellWords = new Uint32Array(nx * ny);
-    for (let k = 0; k < nx * ny; ++k) {
-      const along = high > low ? (values[k] - low) / (high - low) : 0.5;
-      const [r, g, b] = viridis(reversed ? 1 - along : along);
-      cellWords[k] = pixelWord([r, g, b].map((c) => Math.round(underlayBrightness * c)));
-    }
+    for (let k = 0; k < nx * ny; ++k)
+      cellWords[k] = pixelWord(underlayShade(underlayPosition(values[k], low, high, reversed)));
     const { width, height } = this.canvas;
     const lookup = this.lookupFor(nx, ny);
     for (let y = 0; y < height; ++y) {
@@ -125,10 +133,10 @@ export class RiserCanvas {
     const position = frame.position;
     const species = frame.species;
     const bySpeed = this.options.colour === "speed" && frame.speed;
-    const speedStep = speedLevels / this.options.speedMax;
+    const { speedMax } = this.options;
     for (let p = 0; p < frame.particles; ++p) {
       const s = species ? species[p] : 0;
-      const word = bySpeed ? speedWords[Math.min(speedLevels - 1, Math.floor(frame.speed[p] * speedStep))]
+      const word = bySpeed ? speedWords[speedLevel(frame.speed[p], speedMax, speedLevels)]
                            : speciesWords[s % speciesWords.length];
       const cx = Math.floor(position[2 * p] * scale);
       const cy = Math.floor(height - position[2 * p + 1] * scale);
@@ -157,7 +165,7 @@ export class RiserCanvas {
     this.underlayRange = [0, fastest];
     if (fastest === 0) return;
     const longest = 0.9 * Math.min(cellW, cellH);
-    context.strokeStyle = "rgba(160, 200, 255, 0.75)";
+    context.strokeStyle = arrowColour;
     context.lineWidth = Math.max(1, canvas.width / 400);
     context.beginPath();
     for (let j = 0; j < ny; ++j) {

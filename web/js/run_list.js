@@ -17,23 +17,40 @@ export class RunList {
     this.refresh();
   }
 
+  // One refresh loop: a control click while a refresh is out asks for one more when it returns.
+  refreshSoon() {
+    if (this.refreshing) {
+      this.refreshAgain = true;
+      return;
+    }
+    clearTimeout(this.timer);
+    this.refresh();
+  }
+
   async refresh() {
     if (this.closed) return;
+    this.refreshing = true;
     try {
       this.show(await api.allRuns());
       this.message.textContent = "";
     } catch (error) {
       this.message.textContent = `The daemon does not answer (${error.message}); retrying.`;
     }
+    this.refreshing = false;
+    if (this.closed) return;
+    if (this.refreshAgain) {
+      this.refreshAgain = false;
+      return this.refresh();
+    }
     this.timer = setTimeout(() => this.refresh(), refreshMs);
   }
 
   show(runs) {
-    const head = element("tr", {}, ["run", "case", "state", "progress", "speed", ""].map(
+    const head = element("tr", {}, ["run", "case", "state", "progress", "steps/s", ""].map(
       (h) => element("th", {}, h)));
     const rows = runs.slice().reverse().map((run) => {
       const p = run.progress ?? {};
-      const speed = p.steps_per_s ? `${p.steps_per_s.toFixed(0)} steps/s` : "";
+      const speed = run.state === "running" && p.steps_per_s ? `${p.steps_per_s.toFixed(0)}` : "";
       return element("tr", { "data-run": run.id }, [
         element("td", {}, element("a", { href: `#/runs/${run.id}` }, run.id)),
         element("td", {}, run.name ?? ""),
@@ -41,8 +58,7 @@ export class RunList {
                            run.reason ? element("div", { class: "reason" }, run.reason) : ""]),
         element("td", {}, progressBar(run)),
         element("td", {}, speed),
-        element("td", {}, runControls(run, () => { clearTimeout(this.timer); this.refresh(); },
-                                      { deletable: true })),
+        element("td", {}, runControls(run, () => this.refreshSoon(), { deletable: true })),
       ]);
     });
     this.table.replaceChildren(element("thead", {}, head), element("tbody", {}, rows));

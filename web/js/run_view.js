@@ -3,20 +3,24 @@
 // distribution of each species; the vertical-velocity and kinetic-energy histograms).
 
 import * as api from "./api.js";
-import { drawColourBar, formatNumber } from "./colour.js";
-import { matrixRows } from "./frame.js";
+import { drawColourBar, formatNumber, simulationRateText, underlayShade, viridis } from "./colour.js";
+import { matrixRows, scalarValues } from "./frame.js";
 import { ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
 import { RiserCanvas } from "./riser_canvas.js";
 import { RunStream } from "./stream.js";
 import { element, runControls, stateBadge } from "./ui.js";
 
 const pollMs = 1000;
-const profileTitles = ["Vertical distribution of each species", "Vertical particle velocity",
-                       "Particle kinetic energy"];
 const frameRateHz = 20;
 // Profiles need not be redrawn at the frame rate: a diagnostic record comes every ms of
 // simulated time, and the eye reads a histogram at a few updates per second.
 const profileIntervalMs = 250;
+// The riser takes at most this share of the window's width (a wide domain would crowd out the plots).
+const canvasWidthShare = 0.45;
+const profileTitles = ["Vertical distribution of each species", "Vertical particle velocity",
+                       "Particle kinetic energy"];
+const underlayNames = [["porosity", "porosity"], ["gas_speed", "gas speed"],
+                       ["arrows", "velocity arrows"], ["none", "none"]];
 
 export class RunView {
   constructor(root, id) {
@@ -25,7 +29,11 @@ export class RunView {
     this.seriesSince = null;
     this.lastProfileMs = 0;
     this.pendingFrame = null;
+    this.observers = [];
+    this.plotList = [];
     this.build();
+    this.onWindowResize = () => this.fitCanvas();
+    window.addEventListener("resize", this.onWindowResize);
     this.stream = new RunStream(id, {
       hello: (m) => this.onHello(m),
       scalars: (m) => this.onMatrices(m.matrices),
@@ -42,6 +50,7 @@ export class RunView {
     this.header = element("div", { class: "run-header" });
     this.message = element("div", { class: "run-message", role: "status" });
     this.connection = element("span", { class: "connection", "data-testid": "connection" });
+    this.header.append(element("h2", {}, this.id), this.connection);
     const riserPanel = element("section", { class: "riser-panel" });
     this.readout = element("div", { class: "readout", "data-testid": "readout" });
     this.canvas = element("canvas", { class: "riser", "data-testid": "riser-canvas" });
@@ -63,11 +72,14 @@ export class RunView {
     this.speedMax = element("input", { name: "speed_max", type: "text", inputmode: "decimal",
                                        value: "5", size: "4", "aria-label": "speed scale maximum" });
     this.speedMax.addEventListener("change", () => this.applyViewOptions());
+    this.speedError = element("span", { class: "field-error", role: "alert" });
+    const underlay = choose("gas", "underlay", underlayNames, "porosity");
+    this.underlaySelect = underlay.querySelector("select");
     this.viewForm = element("form", { class: "view-controls" }, [
       choose("colour", "colour", [["species", "species"], ["speed", "speed"]], "species"),
-      choose("gas", "underlay", [["porosity", "porosity"], ["gas_speed", "gas speed"],
-                                 ["arrows", "velocity arrows"], ["none", "none"]], "porosity"),
+      underlay,
       element("label", {}, ["speed scale 0 to ", this.speedMax, " m/s"]),
+      this.speedError,
       choose("zoom", "zoom", [["1", "whole riser"], ["2", "2×"], ["4", "4×"]], "1"),
     ]);
     this.viewForm.addEventListener("submit", (e) => e.preventDefault());
@@ -84,11 +96,13 @@ export class RunView {
       this.canvasBox.scrollTop = this.canvasBox.scrollHeight;
     }
     const speedMax = Number(form.get("speed_max"));
-    this.speedMax.classList.toggle("invalid", !(speedMax > 0));
+    const speedOk = speedMax > 0 && Number.isFinite(speedMax);
+    this.speedMax.classList.toggle("invalid", !speedOk);
+    this.speedError.textContent = speedOk ? "" : "the speed scale needs a number above 0 (m/s)";
     this.riser?.setOptions({
       colour: form.get("colour"),
       underlay: form.get("underlay"),
-      ...(speedMax > 0 ? { speedMax } : {}),
+      ...(speedOk ? { speedMax } : {}),
     });
     this.drawLegend();
   }
@@ -98,46 +112,65 @@ export class RunView {
     this.showRun({ id: hello.run, state: hello.state });
     if (!this.riser) {
       this.riser = new RiserCanvas(this.canvas, hello);
+      this.applyCase();
       this.fitCanvas();
-      new ResizeObserver(() => this.fitCanvas()).observe(this.canvasBox);
       this.applyViewOptions();
       this.buildTimePlots(hello);
     }
     this.onMatrices(hello.matrices);
   }
 
-  // The whole riser fits the window's height; a zoom makes it taller inside a scrolling box.
+  // What the view takes from the resolved case (the poll brings it).
+  applyCase() {
+    const floor = this.run?.case?.coupling?.porosity_floor;
+    if (this.riser && Number.isFinite(floor)) this.riser.setOptions({ porosityFloor: floor });
+  }
+
+  // The whole riser fits the window's height (and its share of the width); a zoom makes it
+  // taller inside a scrolling box.
   fitCanvas() {
-    const height = Math.max(240, window.innerHeight - this.canvasBox.getBoundingClientRect().top - 80);
+    if (!this.riser) return;
+    const top = this.canvasBox.getBoundingClientRect().top + window.scrollY;
+    const height = Math.max(240, window.innerHeight - top - 80);
     this.canvasBox.style.maxHeight = `${Math.round(height) + 2}px`;
-    this.riser.resize(Math.round(height * (this.zoom ?? 1)));
+    const width = Math.max(120, canvasWidthShare * window.innerWidth);
+    const zoom = this.zoom ?? 1;
+    this.riser.resize(Math.round(width * zoom), Math.round(height * zoom));
   }
 
   buildTimePlots(hello) {
+    if (hello.species.length === 0) {
+      this.plots.append(element("p", { class: "placeholder" },
+                                "A case without particles: the riser shows the gas alone."));
+      return;
+    }
     const names = hello.species.map((s) => s.name);
     const box = () => {
       const div = element("div", { class: "plot" });
       this.plots.append(div);
       return div;
     };
-    this.countPlot = new TimePlot(box(), {
+    this.countPlot = this.keep(new TimePlot(box(), {
       title: "Particles in the riser, fed and left",
       yLabel: "particles",
+      yWhole: true,
       lines: [
         { label: "in the riser", column: "particles_in_riser", colour: plotColour(0) },
         { label: "fed", sum: names.map((n) => `fed_${n}`), colour: plotColour(1) },
         { label: "left", sum: names.map((n) => `left_${n}`), colour: plotColour(2) },
       ],
-    });
-    this.clusterPlot = new TimePlot(box(), {
+    }));
+    this.clusterPlot = this.keep(new TimePlot(box(), {
       title: "Cluster measure",
       yLabel: "fraction in clusters",
+      yRange: [0, 1],
       y2Label: "clusters",
+      y2Whole: true,
       lines: [
         { label: "particles in clusters", column: "cluster_particle_fraction", colour: plotColour(3) },
         { label: "clusters", column: "cluster_count", colour: plotColour(4), scale: "y2" },
       ],
-    });
+    }));
     this.profileBoxes = profileTitles.map((title) => {
       const div = box();
       div.append(element("p", { class: "placeholder" },
@@ -146,34 +179,43 @@ export class RunView {
     });
   }
 
+  keep(plot) {
+    this.plotList.push(plot);
+    return plot;
+  }
+
   // The matrix series arrive with the first diagnostic record; their plots are made then.
   onMatrices(matrices) {
     if (!matrices?.length || this.matrices || !this.profileBoxes) return;
     this.matrices = matrices;
     for (const div of this.profileBoxes) div.replaceChildren();
     const byName = Object.fromEntries(matrices.map((m) => [m.name, m]));
+    const axisLabel = (matrix) => `${matrix.axis.name.replaceAll("_", " ")} (${matrix.axis.unit})`;
     const species = this.hello.species;
     const heights = byName[`height_distribution_${species[0].name}`];
     if (heights) {
-      this.heightPlot = new ProfilePlot(this.profileBoxes[0], {
+      this.heightPlot = this.keep(new ProfilePlot(this.profileBoxes[0], {
         title: profileTitles[0],
-        axis: heights.axis.values, xLabel: "height (m)", yLabel: "particles per bin",
+        axis: heights.axis.values, xLabel: axisLabel(heights), yLabel: "particles per bin",
         lines: species.map((s, k) => ({ label: s.name, colour: speciesColour(k),
                                         matrix: `height_distribution_${s.name}` })),
-      });
+      }));
     }
-    const histogram = (box, name, title, xLabel) => {
+    const histogram = (box, name, title, outside) => {
       const matrix = byName[name];
       if (!matrix) return null;
-      return new ProfilePlot(box, {
-        title, axis: matrix.axis.values, xLabel, yLabel: "particles", bars: true,
+      const plot = this.keep(new ProfilePlot(box, {
+        title, axis: matrix.axis.values, xLabel: axisLabel(matrix), yLabel: "particles",
+        bars: true, trim: true,
         lines: [{ label: "particles", colour: plotColour(0), matrix: name }],
-      });
+      }));
+      plot.outside = outside;
+      return plot;
     };
     this.velocityPlot = histogram(this.profileBoxes[1], "vertical_velocity_histogram",
-                                  profileTitles[1], "vertical velocity (m/s)");
+                                  profileTitles[1], "vertical_velocity_out_of_range");
     this.energyPlot = histogram(this.profileBoxes[2], "kinetic_energy_histogram",
-                                profileTitles[2], "kinetic energy per mass (J/kg)");
+                                profileTitles[2], "kinetic_energy_out_of_range");
   }
 
   onFrame(frame) {
@@ -185,7 +227,8 @@ export class RunView {
   drawPending() {
     const frame = this.pendingFrame;
     this.pendingFrame = null;
-    if (!frame || !this.riser) return;
+    if (!frame || !this.riser || this.closed) return;
+    if (!this.lastFrame) this.offerUnderlays(frame);
     this.riser.draw(frame);
     this.lastFrame = frame;
     this.frames = (this.frames ?? 0) + 1;
@@ -196,27 +239,47 @@ export class RunView {
     if (this.matrices && frame.matrices && now - this.lastProfileMs >= profileIntervalMs) {
       this.lastProfileMs = now;
       const rows = matrixRows(frame, this.matrices);
-      for (const plot of [this.heightPlot, this.velocityPlot, this.energyPlot])
-        plot?.set(plot.lines.map((line) => rows[line.matrix]));
+      const scalars = scalarValues(frame, this.hello.scalars);
+      for (const plot of [this.heightPlot, this.velocityPlot, this.energyPlot]) {
+        if (!plot) continue;
+        plot.set(plot.lines.map((line) => rows[line.matrix]));
+        // The histograms count the particles beyond their range apart; the title says how many.
+        const outside = scalars[plot.outside];
+        if (plot.outside) plot.annotate(outside > 0 ? `${outside} outside the range` : "");
+      }
+    }
+  }
+
+  // The gas fields this run sends decide the underlays; the others are disabled.
+  offerUnderlays(frame) {
+    const available = RiserCanvas.underlaysOf(frame);
+    for (const option of this.underlaySelect.options) option.disabled = !available.includes(option.value);
+    if (!available.includes(this.underlaySelect.value)) {
+      this.underlaySelect.value = ["porosity", "gas_speed", "none"].find((u) => available.includes(u));
+      this.applyViewOptions();
     }
   }
 
   showReadout() {
     const f = this.lastFrame;
-    const p = this.run?.progress;
+    const r = this.run ?? {};
+    const p = r.progress;
     const parts = [];
     if (f) parts.push(`t = ${f.time_s.toFixed(4)} s`, `step ${f.step}`, `${f.particles} particles`);
-    if (p?.steps_per_s) {
-      parts.push(`${formatNumber(p.steps_per_s)} steps/s`,
-                 `${formatNumber(p.sim_s_per_wall_s)} sim s per wall s`);
+    if (r.state === "running" && p?.steps_per_s) {
+      parts.push(`${formatNumber(p.steps_per_s)} steps/s`, simulationRateText(p.sim_s_per_wall_s));
+      if (p.eta_s !== null && p.eta_s !== undefined) parts.push(`ETA ${formatNumber(p.eta_s)} s`);
     }
-    if (p?.eta_s !== null && p?.eta_s !== undefined) parts.push(`ETA ${formatNumber(p.eta_s)} s`);
     this.readout.textContent = parts.join(" · ");
   }
 
   drawLegend() {
     if (!this.riser || !this.hello) return;
     const { colour, underlay, speedMax } = this.riser.options;
+    const range = this.riser.underlayRange;
+    const key = JSON.stringify([colour, underlay, speedMax, range?.map((v) => formatNumber(v))]);
+    if (key === this.legendKey) return;
+    this.legendKey = key;
     const items = [];
     if (colour === "species") {
       this.hello.species.forEach((s, k) => items.push(element("span", { class: "swatch-item" }, [
@@ -224,35 +287,57 @@ export class RunView {
         `${s.name} (${formatNumber(s.diameter_m * 1000)} mm, ${formatNumber(s.density_kg_m3)} kg/m³)`,
       ])));
     } else {
-      items.push(colourBar("particle speed", 0, speedMax, "m/s"));
+      items.push(colourBar("particle speed", 0, speedMax, "m/s or more", viridis));
     }
-    const range = this.riser.underlayRange;
-    if (underlay === "porosity" && range) items.push(colourBar("porosity (dimmed)", ...range, "", true));
-    if (underlay === "gas_speed" && range) items.push(colourBar("gas speed (dimmed)", ...range, "m/s"));
+    if (underlay === "porosity" && range) {
+      items.push(colourBar("porosity", range[0], range[1], "", (t) => underlayShade(1 - t)));
+    }
+    if (underlay === "gas_speed" && range) {
+      items.push(colourBar("gas speed", range[0], range[1], "m/s (fastest so far)", underlayShade));
+    }
     if (underlay === "arrows" && range) {
       items.push(element("span", {}, `arrows: gas velocity, longest ${formatNumber(range[1])} m/s`));
     }
-    const key = JSON.stringify([colour, underlay, speedMax, range?.map((v) => formatNumber(v))]);
-    if (key === this.legendKey) return;
-    this.legendKey = key;
     this.legend.replaceChildren(...items);
+  }
+
+  // One poll loop: a request (a control click, say) while a poll is out asks for one more
+  // when it returns instead of starting a second loop.
+  refresh() {
+    if (this.polling) {
+      this.pollAgain = true;
+      return;
+    }
+    clearTimeout(this.pollTimer);
+    this.poll();
   }
 
   async poll() {
     if (this.closed) return;
+    this.polling = true;
     try {
-      this.showRun(await api.getRun(this.id));
+      const run = await api.getRun(this.id);
+      const hadCase = Boolean(this.run?.case);
+      this.showRun(run);
+      if (!hadCase) this.applyCase();
       await this.pollSeries();
-      this.message.classList.remove("unreachable");
       if (this.message.dataset.kind === "unreachable") this.setMessage("", "");
     } catch (error) {
-      if (error instanceof api.ApiError && error.status === 404 && !this.run) {
-        this.setMessage(`No run ${this.id}.`, "error");
+      if (error instanceof api.ApiError && error.status === 404) {
+        this.stream.close();
+        this.setMessage(this.run ? `${this.id} was deleted.` : `No run ${this.id}.`, "error");
+        this.polling = false;
         return;
       }
       if (!(error instanceof api.ApiError)) {
         this.setMessage("The daemon does not answer; retrying.", "unreachable");
       }
+    }
+    this.polling = false;
+    if (this.closed) return;
+    if (this.pollAgain) {
+      this.pollAgain = false;
+      return this.poll();
     }
     if (this.run && api.terminalStates.has(this.run.state) && this.seriesDone) return;
     this.pollTimer = setTimeout(() => this.poll(), pollMs);
@@ -260,6 +345,8 @@ export class RunView {
 
   async pollSeries() {
     if (!this.countPlot || this.run?.state === "queued") return;
+    // Complete once a fetch sent after the run ended has come back.
+    const endedBeforeFetch = api.terminalStates.has(this.run?.state);
     let columns;
     try {
       columns = await api.getSeries(this.id, this.seriesSince);
@@ -274,8 +361,7 @@ export class RunView {
       this.clusterPlot.append(columns);
       this.plots.dataset.points = String(this.countPlot.points());
     }
-    // Once the run has ended and a fetch came after that, the series is complete.
-    this.seriesDone = api.terminalStates.has(this.run?.state);
+    this.seriesDone = endedBeforeFetch;
   }
 
   showRun(run) {
@@ -284,19 +370,28 @@ export class RunView {
     if (api.terminalStates.has(this.run?.state) && !api.terminalStates.has(run.state)) return;
     this.run = { ...this.run, ...run };
     const r = this.run;
-    this.header.replaceChildren(
-      element("h2", {}, [r.id, " ", stateBadge(r.state)]),
-      runControls(r, () => this.poll()),
-      this.connection,
-    );
+    // The header is rebuilt only when what it shows changes, so that a focused button keeps focus.
+    const headerKey = `${r.id} ${r.state}`;
+    if (headerKey !== this.headerKey) {
+      this.headerKey = headerKey;
+      this.header.replaceChildren(
+        element("h2", {}, [r.id, " ", stateBadge(r.state)]),
+        runControls(r, () => this.refresh()),
+        this.connection,
+      );
+    }
     // The hello has no reason; the status, the end message and the poll bring it.
     if (r.state === "failed") this.setMessage(r.reason ? `The run failed: ${r.reason}` : "The run failed.", "error");
     else if (r.state === "cancelled") this.setMessage("The run was cancelled.", "info");
+    else if (r.state === "queued") this.setMessage("Queued: waiting for a worker.", "info");
+    else if (r.state === "paused") this.setMessage("Paused at its last step; Resume continues it exactly.", "info");
+    else if (r.state === "running" && this.message.dataset.kind === "info") this.setMessage("", "");
     this.showReadout();
   }
 
   onEnded(message) {
     this.showRun({ state: message.state, reason: message.reason });
+    if (message.state === "succeeded") this.setMessage("The run has ended; this is its final frame.", "info");
     // A run that ended before the daemon's last start streams its last snapshot, which has no
     // diagnostic record; so does one that failed before its first.
     if (!this.matrices && this.profileBoxes) {
@@ -304,7 +399,6 @@ export class RunView {
         `${profileTitles[k]}: not in this run's stream (it ended before the daemon's last start, ` +
         "or before its first record); results.h5 holds every record.")));
     }
-    if (message.state === "succeeded") this.setMessage("The run has ended; this is its final frame.", "info");
   }
 
   showConnection(state, detail) {
@@ -322,13 +416,15 @@ export class RunView {
   close() {
     this.closed = true;
     clearTimeout(this.pollTimer);
+    window.removeEventListener("resize", this.onWindowResize);
+    for (const plot of this.plotList) plot.close();
     this.stream.close();
   }
 }
 
-function colourBar(label, low, high, unit, reversed = false) {
+function colourBar(label, low, high, unit, map) {
   const bar = element("canvas", { class: "colour-bar", width: "120", height: "10" });
-  drawColourBar(bar, reversed);
+  drawColourBar(bar, map);
   return element("span", { class: "bar-item" }, [
     `${label}: ${formatNumber(low)} `, bar, ` ${formatNumber(high)} ${unit}`]);
 }

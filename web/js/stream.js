@@ -56,12 +56,6 @@ export class RunStream {
     this.emit(message.type, message);
   }
 
-  // Changes the rate or sections; the server answers with "subscribed".
-  subscribe(subscription) {
-    this.subscription = { ...this.subscription, ...subscription };
-    this.send({ type: "subscribe", ...this.subscription });
-  }
-
   send(message) {
     if (this.socket?.readyState === WebSocket.OPEN) this.socket.send(JSON.stringify(message));
   }
@@ -74,5 +68,6 @@ export class RunStream {
     this.closed = true;
     clearTimeout(this.timer);
     this.socket?.close();
+    this.emit("connection", "closed");
   }
 }

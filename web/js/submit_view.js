@@ -47,11 +47,19 @@ export class SubmitView {
     }
   }
 
+  // Submitting waits for the preset: a patch is only meaningful against the case it came from.
   async loadPreset(name) {
     this.showMessage("");
-    this.presetCase = await api.getPreset(name);
-    this.description.textContent = this.presets.find((p) => p.name === name)?.description ?? "";
-    this.form = buildCaseForm(this.formBox, this.schema, this.presetCase);
+    this.submitButton.disabled = true;
+    try {
+      this.presetCase = await api.getPreset(name);
+      this.presetName = name;
+      this.description.textContent = this.presets.find((p) => p.name === name)?.description ?? "";
+      this.form = buildCaseForm(this.formBox, this.schema, this.presetCase);
+      this.submitButton.disabled = false;
+    } catch (error) {
+      this.showMessage(`Could not load the preset ${name}: ${error.message}`);
+    }
   }
 
   async submit() {
@@ -66,7 +74,7 @@ export class SubmitView {
     const overrides = mergePatch(this.presetCase, edited);
     this.submitButton.disabled = true;
     try {
-      const run = await api.submitRun({ preset: this.presetSelect.value, overrides });
+      const run = await api.submitRun({ preset: this.presetName, overrides });
       this.navigate(`#/runs/${run.id}`);
     } catch (error) {
       this.showProblem(error);

@@ -1,6 +1,7 @@
 // Small DOM helpers shared by the views.
 
 import * as api from "./api.js";
+import { formatNumber } from "./colour.js";
 
 // element("a", {href: "#"}, ["text", child]): attributes set as given; `false` and null
 // attributes are left out, so boolean attributes read naturally.
@@ -25,7 +26,7 @@ export function progressBar(run) {
   return element("div", { class: "progress", title: `${(100 * fraction).toFixed(1)} %` }, [
     element("div", { class: `progress-fill state-${run.state}`, style: `width:${100 * fraction}%` }),
     element("span", { class: "progress-text" },
-            `${(100 * fraction).toFixed(0)} % · ${(p.time_s ?? 0).toFixed(3)} of ${p.end_s ?? "?"} s`),
+            `${(100 * fraction).toFixed(0)} % · ${formatNumber(p.time_s ?? 0)} of ${formatNumber(p.end_s)} s`),
   ]);
 }
 
