@@ -38,7 +38,7 @@ for (const n of particleCounts) {
       const canvas = document.createElement("canvas");
       document.body.append(canvas);
       const riser = new RiserCanvas(canvas, hello);
-      riser.resize(height);
+      riser.resize(100000, height);  // as tall as asked; the width follows the domain
       riser.setOptions({ colour, underlay, speedMax: 5 });
       // A seeded generator, so every run draws the same particles.
       let state = 12345;
