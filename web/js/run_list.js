@@ -1,7 +1,7 @@
 // Every run the daemon knows, refreshed while the page is open: state, progress and controls.
 
 import * as api from "./api.js";
-import { element, progressBar, runControls, stateBadge } from "./ui.js";
+import { Poller, element, progressBar, runControls, stateBadge } from "./ui.js";
 
 const refreshMs = 2000;
 
@@ -14,35 +14,17 @@ export class RunList {
       element("div", { class: "list-header" }, [
         element("h2", {}, "Runs"), element("a", { href: "#/submit", class: "button" }, "New run")]),
       this.message, this.table);
-    this.refresh();
-  }
-
-  // One refresh loop: a control click while a refresh is out asks for one more when it returns.
-  refreshSoon() {
-    if (this.refreshing) {
-      this.refreshAgain = true;
-      return;
-    }
-    clearTimeout(this.timer);
-    this.refresh();
+    this.poller = new Poller(() => this.refresh(), refreshMs);
+    this.poller.now();
   }
 
   async refresh() {
-    if (this.closed) return;
-    this.refreshing = true;
     try {
       this.show(await api.allRuns());
       this.message.textContent = "";
     } catch (error) {
       this.message.textContent = `The daemon does not answer (${error.message}); retrying.`;
     }
-    this.refreshing = false;
-    if (this.closed) return;
-    if (this.refreshAgain) {
-      this.refreshAgain = false;
-      return this.refresh();
-    }
-    this.timer = setTimeout(() => this.refresh(), refreshMs);
   }
 
   show(runs) {
@@ -58,7 +40,7 @@ export class RunList {
                            run.reason ? element("div", { class: "reason" }, run.reason) : ""]),
         element("td", {}, progressBar(run)),
         element("td", {}, speed),
-        element("td", {}, runControls(run, () => this.refreshSoon(), { deletable: true })),
+        element("td", {}, runControls(run, () => this.poller.now(), { deletable: true })),
       ]);
     });
     this.table.replaceChildren(element("thead", {}, head), element("tbody", {}, rows));
@@ -68,7 +50,6 @@ export class RunList {
   }
 
   close() {
-    this.closed = true;
-    clearTimeout(this.timer);
+    this.poller.stop();
   }
 }

@@ -8,7 +8,7 @@ import { matrixRows, scalarValues } from "./frame.js";
 import { ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
 import { RiserCanvas } from "./riser_canvas.js";
 import { RunStream } from "./stream.js";
-import { element, runControls, stateBadge } from "./ui.js";
+import { Poller, element, runControls, stateBadge } from "./ui.js";
 
 const pollMs = 1000;
 const frameRateHz = 20;
@@ -42,7 +42,8 @@ export class RunView {
       ended: (m) => this.onEnded(m),
       connection: (state, detail) => this.showConnection(state, detail),
     }, { rate_hz: frameRateHz, quantise: false });
-    this.poll();
+    this.poller = new Poller(() => this.poll(), pollMs);
+    this.poller.now();
   }
 
   build() {
@@ -301,20 +302,8 @@ export class RunView {
     this.legend.replaceChildren(...items);
   }
 
-  // One poll loop: a request (a control click, say) while a poll is out asks for one more
-  // when it returns instead of starting a second loop.
-  refresh() {
-    if (this.polling) {
-      this.pollAgain = true;
-      return;
-    }
-    clearTimeout(this.pollTimer);
-    this.poll();
-  }
-
+  // One poll: the run, then its new series records. False when there is nothing more to fetch.
   async poll() {
-    if (this.closed) return;
-    this.polling = true;
     try {
       const run = await api.getRun(this.id);
       const hadCase = Boolean(this.run?.case);
@@ -326,21 +315,13 @@ export class RunView {
       if (error instanceof api.ApiError && error.status === 404) {
         this.stream.close();
         this.setMessage(this.run ? `${this.id} was deleted.` : `No run ${this.id}.`, "error");
-        this.polling = false;
-        return;
+        return false;
       }
       if (!(error instanceof api.ApiError)) {
         this.setMessage("The daemon does not answer; retrying.", "unreachable");
       }
     }
-    this.polling = false;
-    if (this.closed) return;
-    if (this.pollAgain) {
-      this.pollAgain = false;
-      return this.poll();
-    }
-    if (this.run && api.terminalStates.has(this.run.state) && this.seriesDone) return;
-    this.pollTimer = setTimeout(() => this.poll(), pollMs);
+    return !(this.run && api.terminalStates.has(this.run.state) && this.seriesDone);
   }
 
   async pollSeries() {
@@ -376,7 +357,7 @@ export class RunView {
       this.headerKey = headerKey;
       this.header.replaceChildren(
         element("h2", {}, [r.id, " ", stateBadge(r.state)]),
-        runControls(r, () => this.refresh()),
+        runControls(r, () => this.poller.now()),
         this.connection,
       );
     }
@@ -415,7 +396,7 @@ export class RunView {
 
   close() {
     this.closed = true;
-    clearTimeout(this.pollTimer);
+    this.poller.stop();
     window.removeEventListener("resize", this.onWindowResize);
     for (const plot of this.plotList) plot.close();
     this.stream.close();

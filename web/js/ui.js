@@ -75,3 +75,43 @@ export function runControls(run, after, { deletable = false } = {}) {
   }
   return controls;
 }
+
+// A task repeated every intervalMs, one run at a time: now() while a run is out asks for one
+// more when it returns, instead of starting a second loop. The task returns false to stop.
+export class Poller {
+  constructor(task, intervalMs) {
+    this.task = task;
+    this.intervalMs = intervalMs;
+  }
+
+  now() {
+    if (this.running) {
+      this.again = true;
+      return;
+    }
+    clearTimeout(this.timer);
+    this.run();
+  }
+
+  async run() {
+    if (this.stopped) return;
+    this.running = true;
+    let goOn = true;
+    try {
+      goOn = (await this.task()) !== false;
+    } finally {
+      this.running = false;
+    }
+    if (this.stopped || !goOn) return;
+    if (this.again) {
+      this.again = false;
+      return this.run();
+    }
+    this.timer = setTimeout(() => this.run(), this.intervalMs);
+  }
+
+  stop() {
+    this.stopped = true;
+    clearTimeout(this.timer);
+  }
+}
