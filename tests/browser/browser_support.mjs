@@ -11,6 +11,8 @@ export function startDaemon(riserdPath, { port = 0, dataDir, viewerRoot, workers
   const daemon = spawn(riserdPath, ["--listen", `127.0.0.1:${port}`, "--data", dataDir,
                                     "--workers", String(workers), "--web", viewerRoot],
                        { stdio: ["ignore", "pipe", "inherit"] });
+  // However the script ends, the daemon ends with it.
+  process.on("exit", () => daemon.kill("SIGKILL"));
   return new Promise((resolve, reject) => {
     let output = "";
     daemon.stdout.on("data", (chunk) => {

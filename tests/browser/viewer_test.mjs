@@ -121,6 +121,8 @@ await check("the reference case submits and its particles are drawn live", async
   await page.goto(`${base()}/#/submit`);
   await input("/time/end_s").waitFor();
   await page.locator('select[name="preset"]').selectOption("inelastic");
+  // The form is the preset's once Submit is enabled again (it is disabled while one loads).
+  await page.waitForFunction(() => !document.querySelector("[data-testid=submit-form] button[type=submit]").disabled);
   await input("/time/end_s").fill("0.08");
   await page.getByRole("button", { name: "Submit run" }).click();
   await page.waitForURL(/#\/runs\/run-\d+$/, { timeout: 10000 });

@@ -49,6 +49,7 @@ export class SubmitView {
 
   // Submitting waits for the preset: a patch is only meaningful against the case it came from.
   async loadPreset(name) {
+    if (name === this.presetName && this.form) return;  // already loaded: keep what was typed
     this.showMessage("");
     this.submitButton.disabled = true;
     try {
