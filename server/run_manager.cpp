@@ -349,9 +349,11 @@ void RunManager::work() {
         run.latest.clear();
         for (const SeriesColumn& column : p.series->columns())
           run.latest.push_back({column.name, column.unit, column.values.back()});
-        if (run.matrices.empty()) {
+        if (!run.matrices) {
+          std::vector<SeriesMatrixInfo> matrices;
           for (const SeriesMatrix& m : p.series->matrices())
-            run.matrices.push_back({m.name, m.unit, m.axis_name, m.axis_unit, m.axis});
+            matrices.push_back({m.name, m.unit, m.axis_name, m.axis_unit, m.axis});
+          run.matrices = std::make_shared<const std::vector<SeriesMatrixInfo>>(std::move(matrices));
         }
       }
     };

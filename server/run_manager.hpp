@@ -69,8 +69,10 @@ struct RunStatus {
   std::string reason;  // why a run failed
   std::string case_name;
   RunProgressView progress;
-  std::vector<SeriesValue> latest;         // the last record of the scalar series
-  std::vector<SeriesMatrixInfo> matrices;  // the matrix series, once the first record is made
+  std::vector<SeriesValue> latest;  // the last record of the scalar series
+  // The matrix series, once the first record is made; fixed from then on, so every status
+  // shares one copy.
+  std::shared_ptr<const std::vector<SeriesMatrixInfo>> matrices;
   std::filesystem::path directory;
   double created_s = 0.0;  // Unix time
   std::string case_json;   // the resolved case
@@ -136,7 +138,7 @@ class RunManager {
     mutable std::mutex progress_mutex;
     RunProgressView progress;
     std::vector<SeriesValue> latest;
-    std::vector<SeriesMatrixInfo> matrices;
+    std::shared_ptr<const std::vector<SeriesMatrixInfo>> matrices;
     std::size_t latest_records = 0;
   };
 

@@ -59,9 +59,10 @@ Json scalars_json(const std::vector<SeriesValue>& latest) {
   return list;
 }
 
-Json matrices_json(const std::vector<SeriesMatrixInfo>& matrices) {
+Json matrices_json(const std::shared_ptr<const std::vector<SeriesMatrixInfo>>& matrices) {
   Json list = Json::array();
-  for (const SeriesMatrixInfo& matrix : matrices) {
+  if (!matrices) return list;
+  for (const SeriesMatrixInfo& matrix : *matrices) {
     list.push_back(
         {{"name", matrix.name},
          {"unit", matrix.unit},
