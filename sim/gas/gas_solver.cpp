@@ -17,7 +17,8 @@ using Index = std::int32_t;
 // Momentum systems are strongly diagonally dominant (the transient term alone is rho dx dy / dt
 // against convective coefficients rho u dx), so line TDMA reaches a residual of 1e-10 in a few
 // sweeps, three times faster than the sparse LU on the paper's grid (measured: 64 -> 20 ms per
-// coupled step at 22 x 44). The pressure correction, a Poisson problem, keeps the LU.
+// coupled step at 22 x 44). The pressure correction, a symmetric Poisson problem, is solved
+// directly by SymmetricStencil5Solver.
 void solve_momentum(const Stencil5System& system, std::vector<double>& x) {
   constexpr double kTolerance = 1e-10;
   constexpr int kMaxSweeps = 200;
@@ -97,9 +98,11 @@ double GasPhase::theta() const {
 CellIdx GasPhase::neighbourhood_cell(Index i, Index j) const {
   // Outside the grid: the partner cell across a periodic side, else the nearest cell (zero
   // normal gradient of porosity at the other sides).
-  const Boundaries& b = case_.boundaries;
-  i = periodic(b.left) ? wrap(i, grid_.nx()) : std::clamp(i, 0, grid_.nx() - 1);
-  j = periodic(b.bottom) ? wrap(j, grid_.ny()) : std::clamp(j, 0, grid_.ny() - 1);
+  const Index nx = grid_.nx();
+  const Index ny = grid_.ny();
+  if (i < 0 || i >= nx) i = periodic(case_.boundaries.left) ? wrap(i, nx) : std::clamp(i, 0, nx - 1);
+  if (j < 0 || j >= ny)
+    j = periodic(case_.boundaries.bottom) ? wrap(j, ny) : std::clamp(j, 0, ny - 1);
   return grid_.cell(i, j);
 }
 
@@ -459,7 +462,8 @@ double GasPhase::continuity_residual(double dt) const {
   return worst / (u_ref_ * grid_.dx());
 }
 
-double GasPhase::correct(double dt, const UFaceField& d_u, const VFaceField& d_v) {
+double GasPhase::correct(double dt, const UFaceField& d_u, const VFaceField& d_v,
+                         bool refactorize) {
   const Index nx = grid_.nx();
   const Index ny = grid_.ny();
   const double dx = grid_.dx();
@@ -493,9 +497,15 @@ double GasPhase::correct(double dt, const UFaceField& d_u, const VFaceField& d_v
     }
   }
   // The correction is determined up to a constant: fix it in the first cell.
-  system.at(0, 0) = Stencil5{1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  pin_to_zero(system, 0, 0);
   std::vector<double> correction(system.rows.size(), 0.0);
-  solve_stencil5(system, correction, LinearSolver::sparse_lu);
+  if (refactorize) pressure_solver_.factorize(system);
+  const LinearSolveReport solved = pressure_solver_.solve(system, correction);
+  if (!solved.converged) {
+    throw SimulationError("gas solver: the pressure correction could not be factorised at step " +
+                          std::to_string(steps_ + 1) + " (residual " +
+                          std::to_string(solved.residual) + "); lower time.dt_s");
+  }
   const auto pc = [&](Index i, Index j) {
     return correction[static_cast<std::size_t>(j * nx + i)];
   };
@@ -525,8 +535,14 @@ GasStepReport GasPhase::step(double dt) {
   v_old_ = state_.v;
   apply_boundary_velocities();
   balance_outflow(dt);
+  // The velocity-correction coefficients d = A / a_P of the first iteration serve the whole
+  // step: a_P is dominated by the transient term rho dx dy / dt, so d hardly changes between
+  // iterations, and the converged state (p' = 0) does not depend on d. So the pressure
+  // correction's matrix is factorised once per step; later iterations only substitute.
   UFaceField d_u;
   VFaceField d_v;
+  UFaceField d_u_later;
+  VFaceField d_v_later;
   const double tolerance = gas_.solver.simple_tolerance;
   // Converged when continuity holds before the correction and the velocities no longer change
   // from one iteration to the next (under-relaxation slows them down), both over U_ref.
@@ -534,11 +550,12 @@ GasStepReport GasPhase::step(double dt) {
   for (std::int64_t k = 0; k < gas_.solver.max_simple_iterations; ++k) {
     const UFaceField u_before = state_.u;
     const VFaceField v_before = state_.v;
-    solve_u(dt, d_u);
-    solve_v(dt, d_v);
+    const bool first = k == 0;
+    solve_u(dt, first ? d_u : d_u_later);
+    solve_v(dt, first ? d_v : d_v_later);
     apply_boundary_velocities();
     balance_outflow(dt);
-    report.mass_residual = correct(dt, d_u, d_v);
+    report.mass_residual = correct(dt, d_u, d_v, first);
     report.simple_iterations = static_cast<int>(k + 1);
     change = 0.0;
     for (std::size_t f = 0; f < u_before.size(); ++f) {

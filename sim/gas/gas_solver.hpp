@@ -81,7 +81,9 @@ class GasPhase {
   void balance_outflow(double dt);
   void solve_u(double dt, UFaceField& d_u);
   void solve_v(double dt, VFaceField& d_v);
-  double correct(double dt, const UFaceField& d_u, const VFaceField& d_v);
+  // Solves the pressure correction with d_u, d_v (factorising its matrix again when
+  // `refactorize`) and corrects p, u, v; returns the mass residual before the correction.
+  double correct(double dt, const UFaceField& d_u, const VFaceField& d_v, bool refactorize);
   double imbalance(std::int32_t i, std::int32_t j, double dt) const;
   double theta() const;
 
@@ -92,6 +94,7 @@ class GasPhase {
   UFaceField u_old_;
   VFaceField v_old_;
   MomentumSources sources_;
+  SymmetricStencil5Solver pressure_solver_;
   double u_ref_ = 1.0;
   std::int64_t steps_ = 0;
   std::array<std::int32_t, 2> worst_cell_{};  // where continuity was worst, for messages

@@ -1,8 +1,10 @@
 #include "sim/gas/linear_solvers.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <tuple>
 
 namespace riser {
 namespace {
@@ -44,12 +46,12 @@ double neighbour_sum(const Stencil5& row, const Neighbours& n, const std::vector
 
 // Thomas algorithm for -lower x[k-1] + diagonal x[k] - upper x[k+1] = rhs. With periodic
 // lines the wrap-around terms are moved to the right-hand side (they lag by one sweep).
+// `c` and `d` are scratch of the line's length.
 void tdma(const std::vector<double>& lower, const std::vector<double>& diagonal,
-          const std::vector<double>& upper, std::vector<double>& rhs) {
+          const std::vector<double>& upper, std::vector<double>& rhs, std::vector<double>& c,
+          std::vector<double>& d) {
   const std::size_t m = rhs.size();
   if (m == 0) return;
-  std::vector<double> c(m);
-  std::vector<double> d(m);
   c[0] = upper[0] / diagonal[0];
   d[0] = rhs[0] / diagonal[0];
   for (std::size_t k = 1; k < m; ++k) {
@@ -68,7 +70,7 @@ void sweep_lines(const Stencil5System& a, std::vector<double>& x, bool along_x) 
   const std::int32_t lines = along_x ? a.ny : a.nx;
   const std::int32_t length = along_x ? a.nx : a.ny;
   const auto m = static_cast<std::size_t>(length);
-  std::vector<double> lower(m), diagonal(m), upper(m), rhs(m);
+  std::vector<double> lower(m), diagonal(m), upper(m), rhs(m), c(m), d(m);
   const auto value = [&x](std::int32_t q) { return q < 0 ? 0.0 : x[static_cast<std::size_t>(q)]; };
   for (std::int32_t line = 0; line < lines; ++line) {
     for (std::int32_t k = 0; k < length; ++k) {
@@ -89,13 +91,24 @@ void sweep_lines(const Stencil5System& a, std::vector<double>& x, bool along_x) 
       rhs[slot] = row.b + across + (k == 0 ? before * value(previous) : 0.0) +
                   (k + 1 == length ? after * value(next) : 0.0);
     }
-    tdma(lower, diagonal, upper, rhs);
+    tdma(lower, diagonal, upper, rhs, c, d);
     for (std::int32_t k = 0; k < length; ++k) {
       const std::int32_t i = along_x ? k : line;
       const std::int32_t j = along_x ? line : k;
       x[static_cast<std::size_t>(j * a.nx + i)] = rhs[static_cast<std::size_t>(k)];
     }
   }
+}
+
+LinearSolveReport finish(const Stencil5System& a, std::vector<double>& x,
+                         const Eigen::VectorXd& solution) {
+  for (Eigen::Index k = 0; k < solution.size(); ++k)
+    x[static_cast<std::size_t>(k)] = solution[k];
+  LinearSolveReport report;
+  report.iterations = 1;
+  report.residual = stencil5_residual(a, x);
+  report.converged = std::isfinite(report.residual);
+  return report;
 }
 
 LinearSolveReport solve_direct(const Stencil5System& a, std::vector<double>& x) {
@@ -126,15 +139,91 @@ LinearSolveReport solve_direct(const Stencil5System& a, std::vector<double>& x) 
     report.residual = stencil5_residual(a, x);
     return report;
   }
-  const Eigen::VectorXd solution = lu.solve(rhs);
-  for (Eigen::Index k = 0; k < size; ++k)
-    x[static_cast<std::size_t>(k)] = solution[k];
-  report.residual = stencil5_residual(a, x);
-  report.converged = std::isfinite(report.residual);
-  return report;
+  return finish(a, x, lu.solve(rhs));
 }
 
 }  // namespace
+
+struct SymmetricStencil5Solver::Factorization {
+  std::tuple<std::int32_t, std::int32_t, bool, bool> shape{-1, -1, false, false};
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::VectorXd rhs;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+  bool factorized = false;
+};
+
+SymmetricStencil5Solver::SymmetricStencil5Solver()
+    : factorization_(std::make_unique<Factorization>()) {}
+SymmetricStencil5Solver::~SymmetricStencil5Solver() = default;
+SymmetricStencil5Solver::SymmetricStencil5Solver(SymmetricStencil5Solver&&) noexcept = default;
+SymmetricStencil5Solver& SymmetricStencil5Solver::operator=(SymmetricStencil5Solver&&) noexcept =
+    default;
+
+bool SymmetricStencil5Solver::factorize(const Stencil5System& a) {
+  Factorization& f = *factorization_;
+  const auto size = static_cast<Eigen::Index>(a.rows.size());
+  // Every structural entry is kept, zero or not, so that the pattern depends on the shape alone.
+  f.entries.clear();
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      const std::int32_t k = j * a.nx + i;
+      const Stencil5& row = a.rows[static_cast<std::size_t>(k)];
+      const Neighbours n = neighbours(a, i, j);
+      f.entries.emplace_back(k, k, row.p);
+      const auto lower = [&](std::int32_t neighbour, double coefficient) {
+        if (neighbour >= 0 && neighbour < k) f.entries.emplace_back(k, neighbour, -coefficient);
+      };
+      lower(n.east, row.e);
+      lower(n.west, row.w);
+      lower(n.north, row.n);
+      lower(n.south, row.s);
+    }
+  }
+  f.matrix.resize(size, size);
+  f.matrix.setFromTriplets(f.entries.begin(), f.entries.end());
+  const auto shape = std::make_tuple(a.nx, a.ny, a.periodic_x, a.periodic_y);
+  if (shape != f.shape) {
+    f.ldlt.analyzePattern(f.matrix);
+    f.shape = shape;
+  }
+  f.ldlt.factorize(f.matrix);
+  f.factorized = f.ldlt.info() == Eigen::Success;
+  return f.factorized;
+}
+
+LinearSolveReport SymmetricStencil5Solver::solve(const Stencil5System& a,
+                                                 std::vector<double>& x) const {
+  Factorization& f = *factorization_;
+  if (!f.factorized) {
+    LinearSolveReport report;
+    report.residual = stencil5_residual(a, x);
+    return report;
+  }
+  f.rhs.resize(static_cast<Eigen::Index>(a.rows.size()));
+  for (std::size_t k = 0; k < a.rows.size(); ++k)
+    f.rhs[static_cast<Eigen::Index>(k)] = a.rows[k].b;
+  return finish(a, x, f.ldlt.solve(f.rhs));
+}
+
+void pin_to_zero(Stencil5System& a, std::int32_t i, std::int32_t j) {
+  const Neighbours n = neighbours(a, i, j);
+  const std::int32_t k = j * a.nx + i;
+  const auto release = [&a, k](std::int32_t neighbour) {
+    if (neighbour < 0) return;
+    Stencil5& row = a.rows[static_cast<std::size_t>(neighbour)];
+    const Neighbours around = neighbours(a, neighbour % a.nx, neighbour / a.nx);
+    if (around.east == k) row.e = 0.0;
+    if (around.west == k) row.w = 0.0;
+    if (around.north == k) row.n = 0.0;
+    if (around.south == k) row.s = 0.0;
+  };
+  release(n.east);
+  release(n.west);
+  release(n.north);
+  release(n.south);
+  a.rows[static_cast<std::size_t>(k)] = Stencil5{1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+}
 
 double stencil5_residual(const Stencil5System& a, const std::vector<double>& x) {
   double residual = 0.0;

@@ -2,11 +2,13 @@
 
 // Solvers for the five-point systems of the finite-volume gas equations (Patankar 1980):
 //   a_P x_P = a_E x_E + a_W x_W + a_N x_N + a_S x_S + b
-// on an nx x ny block of unknowns, with neighbours wrapping along periodic axes. Two solvers:
-// a direct sparse LU (Eigen) and Patankar's line-by-line TDMA, alternating sweeps along rows and
-// columns until the residual falls below the tolerance.
+// on an nx x ny block of unknowns, with neighbours wrapping along periodic axes. Three solvers:
+// a direct sparse LU (Eigen), Patankar's line-by-line TDMA, alternating sweeps along rows and
+// columns until the residual falls below the tolerance, and for symmetric systems (the pressure
+// correction) a sparse LDLT whose ordering and symbolic factorisation are kept between solves.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace riser {
@@ -48,5 +50,35 @@ LinearSolveReport solve_stencil5(const Stencil5System& system, std::vector<doubl
 
 // The relative residual of x, as LinearSolveReport::residual.
 double stencil5_residual(const Stencil5System& system, const std::vector<double>& x);
+
+// Fixes unknown (i, j) at zero: its row becomes x = 0 and its neighbours lose their coupling to
+// it (a known zero contributes nothing), so a symmetric system stays symmetric.
+void pin_to_zero(Stencil5System& system, std::int32_t i, std::int32_t j);
+
+// A direct solver for symmetric positive definite five-point systems, a_E of a cell being a_W of
+// its east neighbour and a_N that of its north neighbour's a_S: the SIMPLE pressure correction.
+// Sparse LDLT (Eigen, approximate minimum degree ordering); the ordering and the symbolic
+// factorisation depend only on the grid's shape, so they are made on the first factorisation and
+// reused while the shape stays. Only the coefficients to lower-numbered neighbours are read, the
+// others being their mirror images.
+class SymmetricStencil5Solver {
+ public:
+  SymmetricStencil5Solver();
+  ~SymmetricStencil5Solver();
+  SymmetricStencil5Solver(SymmetricStencil5Solver&&) noexcept;
+  SymmetricStencil5Solver& operator=(SymmetricStencil5Solver&&) noexcept;
+
+  // Factorises the coefficients (p, e, w, n, s) of `system`; false when it is not positive
+  // definite.
+  bool factorize(const Stencil5System& system);
+
+  // Solves for the right-hand sides b of `system`, whose coefficients must be those of the last
+  // factorize(); converged is false when there is no factorisation.
+  LinearSolveReport solve(const Stencil5System& system, std::vector<double>& x) const;
+
+ private:
+  struct Factorization;
+  std::unique_ptr<Factorization> factorization_;
+};
 
 }  // namespace riser
