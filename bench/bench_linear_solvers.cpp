@@ -1,4 +1,4 @@
-// The two five-point solvers on the pressure-correction-like systems of the riser grids
+// The five-point solvers on the pressure-correction-like systems of the riser grids
 // (22 x 44 of the paper, and refined by 2, 4, 8): an isotropic diffusion operator with the
 // cell aspect ratio of the riser (dx = 3.2 mm, dy = 8.6 mm) and a weak diagonal, solved to a
 // relative residual of 1e-10 from zero. This is the measurement behind the gas solver's choice.
@@ -51,7 +51,36 @@ void BM_SparseLu(benchmark::State& state) {
 void BM_LineTdma(benchmark::State& state) {
   solve(state, riser::LinearSolver::line_tdma);
 }
+// The symmetric solver as the SIMPLE pressure correction uses it: one numeric factorisation per
+// time step (the ordering is made once per grid), then one substitution per SIMPLE iteration.
+void BM_SymmetricLdltFactorizeAndSolve(benchmark::State& state) {
+  const riser::Stencil5System system = riser_system(static_cast<std::int32_t>(state.range(0)));
+  riser::SymmetricStencil5Solver solver;
+  for (auto _ : state) {
+    std::vector<double> x(system.rows.size(), 0.0);
+    solver.factorize(system);
+    benchmark::DoNotOptimize(solver.solve(system, x));
+  }
+  state.counters["cells"] = static_cast<double>(system.rows.size());
+}
+void BM_SymmetricLdltSolve(benchmark::State& state) {
+  const riser::Stencil5System system = riser_system(static_cast<std::int32_t>(state.range(0)));
+  riser::SymmetricStencil5Solver solver;
+  solver.factorize(system);
+  for (auto _ : state) {
+    std::vector<double> x(system.rows.size(), 0.0);
+    benchmark::DoNotOptimize(solver.solve(system, x));
+  }
+  state.counters["cells"] = static_cast<double>(system.rows.size());
+}
 BENCHMARK(BM_SparseLu)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SymmetricLdltFactorizeAndSolve)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SymmetricLdltSolve)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineTdma)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
 }  // namespace

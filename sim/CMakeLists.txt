@@ -34,6 +34,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(riser_sim STATIC
+  accuracy/references.cpp
   case/case.cpp
   case/case_description.cpp
   case/case_error.cpp
@@ -75,6 +76,10 @@ target_link_libraries(riser_sim
 
 add_subdirectory(output)
 add_subdirectory(run)
+add_subdirectory(accuracy)
 
-add_executable(riser cli/riser.cpp cli/progress_bar.cpp)
-target_link_libraries(riser PRIVATE riser_run)
+add_executable(riser cli/riser.cpp cli/progress_bar.cpp cli/bench_command.cpp)
+target_link_libraries(riser PRIVATE riser_run riser_accuracy)
+# `riser bench` runs the report script from beside its executable.
+configure_file(${PROJECT_SOURCE_DIR}/bench/speed_vs_error_report.py
+               ${CMAKE_CURRENT_BINARY_DIR}/speed_vs_error_report.py COPYONLY)

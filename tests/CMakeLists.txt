@@ -37,6 +37,10 @@ riser_unit_test(collision_sequence_fuzz_test unit/step/collision_sequence_fuzz_t
 riser_unit_test(staggered_grid_test unit/gas/staggered_grid_test.cpp)
 riser_unit_test(linear_solvers_test unit/gas/linear_solvers_test.cpp)
 riser_unit_test(gas_solver_test unit/gas/gas_solver_test.cpp)
+foreach(name references scenes riser_study accuracy_cost)
+  riser_unit_test(${name}_test unit/accuracy/${name}_test.cpp)
+  target_link_libraries(${name}_test PRIVATE riser_accuracy)
+endforeach()
 riser_unit_test(disk_cell_overlap_test unit/models/coupling/disk_cell_overlap_test.cpp)
 riser_unit_test(drag_model_test unit/models/coupling/drag_model_test.cpp)
 riser_unit_test(face_weights_test unit/models/coupling/face_weights_test.cpp)
@@ -117,6 +121,8 @@ endif()
 add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.sh $<TARGET_FILE:riser>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.riser PROPERTIES LABELS cli)
+add_test(NAME cli.bench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_test.sh $<TARGET_FILE:riser>)
+set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME schema.independent_validator
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${PROJECT_SOURCE_DIR})

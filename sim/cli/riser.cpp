@@ -16,6 +16,7 @@
 
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/cli/bench_command.hpp"
 #include "sim/cli/progress_bar.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "sim/run/case_run.hpp"
@@ -43,6 +44,13 @@ commands:
   resolve [LIMITS] CASE [--set JSON]
                               print the case with every default filled in; --set applies a JSON
                               merge patch (RFC 7396) first, e.g. --set '{"time":{"end_s":0.1}}'
+  bench [--report DIR] [--quick] [--only SECTIONS] [--scenes NAMES] [--seeds N]
+                              the accuracy-cost report: every verification scene over its cost
+                              knobs, the reference riser over time step and grid with N seeds
+                              (default 3), cost per step against particle and cell count;
+                              writes DIR/results.json, DIR/report.md and its PNG plots (default
+                              DIR runs/bench, about 30 minutes; --quick about a minute).
+                              SECTIONS: scenes,riser,scaling. Exit 0, 1 usage, 3 failed
   schema                      print the JSON Schema of a case file
   presets                     list the preset cases
   help                        print this text
@@ -360,6 +368,7 @@ int main(int argc, char** argv) {
   const std::string_view command = args.front();
   const std::vector<std::string_view> rest(args.begin() + 1, args.end());
   if (command == "run") return run(rest);
+  if (command == "bench") return riser::cli::bench(rest);
   if (command == "validate") return validate(rest);
   if (command == "resolve") return resolve(rest);
   if (command == "schema" && rest.empty()) {

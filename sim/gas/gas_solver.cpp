@@ -100,7 +100,8 @@ CellIdx GasPhase::neighbourhood_cell(Index i, Index j) const {
   // normal gradient of porosity at the other sides).
   const Index nx = grid_.nx();
   const Index ny = grid_.ny();
-  if (i < 0 || i >= nx) i = periodic(case_.boundaries.left) ? wrap(i, nx) : std::clamp(i, 0, nx - 1);
+  if (i < 0 || i >= nx)
+    i = periodic(case_.boundaries.left) ? wrap(i, nx) : std::clamp(i, 0, nx - 1);
   if (j < 0 || j >= ny)
     j = periodic(case_.boundaries.bottom) ? wrap(j, ny) : std::clamp(j, 0, ny - 1);
   return grid_.cell(i, j);

@@ -152,12 +152,14 @@ await check("the plots update while the run goes on", async () => {
   // Five plots: counts, cluster measure, vertical distribution, two histograms.
   assert.equal(await page.locator(".plots .uplot").count(), 5);
   // The vertical distribution counts every particle of the frame's diagnostic record once: its
-  // total is the particle count of the frame drawn, within the particles fed or lost since that
-  // record (at most 1 ms earlier: 5.5 fed per ms at the preset's 5500 per s).
+  // total is the particle count of the frame it came with, within the particles fed or lost
+  // since that record (at most 1 ms earlier: 5.5 fed per ms at the preset's 5500 per s). The
+  // profiles are redrawn every 250 ms, the read-out every frame, so the count is the one kept
+  // with the profiles.
   await page.waitForFunction(() => document.querySelector(".plot[data-total]"), null, { timeout: 30000 });
   const { total, particles } = await page.evaluate(() => ({
     total: Number(document.querySelector(".plot[data-total]").dataset.total),
-    particles: Number(document.querySelector("[data-testid=readout]").textContent.match(/(\d+) particles/)[1]),
+    particles: Number(document.querySelector("[data-frame-particles]").dataset.frameParticles),
   }));
   assert.ok(Math.abs(total - particles) <= 0.02 * particles, `distribution ${total}, frame ${particles}`);
   const titles = await page.locator(".plots .u-title").allTextContents();

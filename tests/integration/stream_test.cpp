@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -141,7 +142,12 @@ TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
   stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
   EXPECT_EQ(wait_for_state(daemon.port(), id, "succeeded"), "succeeded");
   EXPECT_GT(metric(daemon.port(), "riser_frames_dropped_total"), 0.0);
-  // It answered no ping within the 3 s idle timeout, so the daemon has closed it.
+  // It answers no ping, so the daemon closes it after the 3 s idle timeout (the run itself may
+  // end sooner).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (metric(daemon.port(), "riser_viewers") != 0.0 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(metric(daemon.port(), "riser_viewers"), 0.0);
   EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/accuracy/references.hpp"
 #include "tests/support/scene.hpp"
 
 namespace riser {
@@ -27,24 +28,17 @@ double granular_temperature(const ParticleStore& s) {
 TEST(GranularCooling, TemperatureFollowsHaffsLaw) {
   ParticleScene scene(test::preset_case("granular_gas_cooling"));
   const ParticleStore& s = scene.particles();
-  const double sigma = 2.0 * s.radius[0];
   const double n = static_cast<double>(s.size()) / (0.1 * 0.1);
-  const double phi = n * std::numbers::pi * sigma * sigma / 4.0;
-  const double g = (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
-  const double e = 0.9;
-  const double a =
-      (1.0 - e * e) * std::sqrt(std::numbers::pi) * n * sigma * g / std::sqrt(s.mass_of(0));
   // Start the comparison once the uniform initial velocities have relaxed (a few collisions).
   while (scene.time() < 0.02 - 1e-12)
     scene.step();
   const double t_start = scene.time();
   const double t0_temperature = granular_temperature(s);
-  const double t0 = 2.0 / (a * std::sqrt(t0_temperature));
+  const double t0 = haff_cooling_time(t0_temperature, n, 2.0 * s.radius[0], s.mass_of(0), 0.9);
   double worst = 0.0;
   while (scene.time() < 0.5 - 1e-12) {
     scene.step();
-    const double tau = (scene.time() - t_start) / t0;
-    const double haff = t0_temperature / ((1.0 + tau) * (1.0 + tau));
+    const double haff = haff_temperature(t0_temperature, t0, scene.time() - t_start);
     worst = std::max(worst, std::fabs(granular_temperature(s) / haff - 1.0));
   }
   const double cooled = granular_temperature(s) / t0_temperature;

@@ -15,6 +15,7 @@
 #include <numbers>
 #include <string>
 
+#include "sim/accuracy/references.hpp"
 #include "sim/case/case_validation.hpp"
 #include "tests/support/scene.hpp"
 
@@ -31,12 +32,10 @@ struct Rebound {
   double surface_spin;  // R w
 };
 
+// The closed form (sim/accuracy/references.hpp).
 Rebound closed_form(double v_t, double v_n) {
-  const double critical = 7.0 * kMu * (1.0 + kE) / (2.0 * (1.0 + kBeta0));
-  if (v_t / v_n <= critical) {
-    return {(5.0 - 2.0 * kBeta0) / 7.0 * v_t, kE * v_n, -5.0 * (1.0 + kBeta0) / 7.0 * v_t};
-  }
-  return {v_t - kMu * (1.0 + kE) * v_n, kE * v_n, -2.5 * kMu * (1.0 + kE) * v_n};
+  const WallRebound r = wall_rebound(kE, kMu, kBeta0, v_t, v_n);
+  return {r.tangential_m_s, r.normal_m_s, r.surface_spin_m_s};
 }
 
 Rebound simulate(double angle_degrees) {

@@ -7,8 +7,7 @@
 
 #include <cmath>
 
-#include "sim/models/coupling/drag_model.hpp"
-#include "sim/models/feed/feed_rate.hpp"
+#include "sim/accuracy/references.hpp"
 #include "sim/simulation.hpp"
 #include "tests/support/scene.hpp"
 
@@ -17,17 +16,11 @@ namespace {
 
 double schiller_naumann_terminal_velocity(const Case& c) {
   const Species& s = c.species.front();
-  const GasProperties gas{c.gas->density_kg_m3, c.gas->viscosity_pa_s};
-  const double weight = sphere_mass(s.diameter_m, s.density_kg_m3) * std::fabs(c.gravity_m_s2.y);
-  double low = 0.0;
-  double high = 100.0;
-  for (int k = 0; k < 200; ++k) {
-    const double mid = 0.5 * (low + high);
-    const double drag =
-        drag_per_slip(1.0, mid, s.diameter_m, c.coupling.porosity_exponent, gas) * mid;
-    (drag < weight ? low : high) = mid;
-  }
-  return 0.5 * (low + high);
+  return terminal_velocity({s.diameter_m,
+                            s.density_kg_m3,
+                            c.coupling.porosity_exponent,
+                            std::fabs(c.gravity_m_s2.y),
+                            {c.gas->density_kg_m3, c.gas->viscosity_pa_s}});
 }
 
 void expect_terminal_velocity(const char* preset, double published_m_s) {

@@ -240,6 +240,8 @@ export class RunView {
     if (this.matrices && frame.matrices && now - this.lastProfileMs >= profileIntervalMs) {
       this.lastProfileMs = now;
       const rows = matrixRows(frame, this.matrices);
+      // The particle count of the frame whose record the profiles show, beside their totals.
+      this.profileBoxes[0].dataset.frameParticles = String(frame.particles);
       const scalars = scalarValues(frame, this.hello.scalars);
       for (const plot of [this.heightPlot, this.velocityPlot, this.energyPlot]) {
         if (!plot) continue;

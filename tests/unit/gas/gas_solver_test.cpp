@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/accuracy/references.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "tests/support/scene.hpp"
 
@@ -54,19 +55,6 @@ TEST(GasSolver, PoiseuilleProfileConvergesAtSecondOrder) {
                                           std::to_string(fine));
 }
 
-// Ghia, Ghia and Shin (1982), J. Comput. Phys. 48, 387, Table I and II, Re = 100: u on the
-// vertical centreline against y, and v on the horizontal centreline against x (lid at y = 1).
-constexpr double kGhiaY[] = {0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000,
-                             0.4531, 0.2813, 0.1719, 0.1016, 0.0703, 0.0625, 0.0547};
-constexpr double kGhiaU[] = {0.84123,  0.78871,  0.73722,  0.68717,  0.23151,
-                             0.00332,  -0.13641, -0.20581, -0.21090, -0.15662,
-                             -0.10150, -0.06434, -0.04775, -0.04192, -0.03717};
-constexpr double kGhiaX[] = {0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5000,
-                             0.2344, 0.2266, 0.1563, 0.0938, 0.0781, 0.0703, 0.0625};
-constexpr double kGhiaV[] = {-0.05906, -0.07391, -0.08864, -0.10313, -0.16914,
-                             -0.22445, -0.24533, 0.05454,  0.17527,  0.17507,
-                             0.16077,  0.12317,  0.10890,  0.10091,  0.09233};
-
 TEST(GasSolver, LidDrivenCavityAtRe100MatchesGhia) {
   // 32 x 32 cells, first-order upwind, run 30 s (30 lid passages) to steady state.
   const Case c = test::preset_case("lid_driven_cavity", R"({"gas": {"grid": {"nx": 32, "ny": 32},
@@ -82,17 +70,19 @@ TEST(GasSolver, LidDrivenCavityAtRe100MatchesGhia) {
     const double w = f - k;
     return (1.0 - w) * value(k) + w * value(k + 1);
   };
+  // Ghia, Ghia and Shin (1982), Re = 100 (sim/accuracy/references.hpp).
+  const GhiaCentrelines ghia = ghia_re100();
   double worst_u = 0.0;
   double worst_v = 0.0;
-  for (std::size_t k = 0; k < std::size(kGhiaY); ++k) {
+  for (std::size_t k = 0; k < ghia.y.size(); ++k) {
     const double u = interpolate(
-        kGhiaY[k], g.dy(), [&](std::int32_t j) { return gas.state().u[g.u_face(g.nx() / 2, j)]; },
+        ghia.y[k], g.dy(), [&](std::int32_t j) { return gas.state().u[g.u_face(g.nx() / 2, j)]; },
         g.ny());
     const double v = interpolate(
-        kGhiaX[k], g.dx(), [&](std::int32_t i) { return gas.state().v[g.v_face(i, g.ny() / 2)]; },
+        ghia.x[k], g.dx(), [&](std::int32_t i) { return gas.state().v[g.v_face(i, g.ny() / 2)]; },
         g.nx());
-    worst_u = std::max(worst_u, std::fabs(u - kGhiaU[k]));
-    worst_v = std::max(worst_v, std::fabs(v - kGhiaV[k]));
+    worst_u = std::max(worst_u, std::fabs(u - ghia.u[k]));
+    worst_v = std::max(worst_v, std::fabs(v - ghia.v[k]));
   }
   RecordProperty("ghia_worst_u", std::to_string(worst_u));
   RecordProperty("ghia_worst_v", std::to_string(worst_v));

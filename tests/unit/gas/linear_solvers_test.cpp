@@ -1,12 +1,14 @@
-// Five-point solvers (sim/gas/linear_solvers.cpp): both recover a known solution of a
+// Five-point solvers (sim/gas/linear_solvers.cpp): they recover a known solution of a
 // diffusion-like system (diagonally dominant, a_P = sum a_nb + a_P0, as the finite-volume
-// equations of Patankar 1980 with a transient term), walled and periodic.
+// equations of Patankar 1980 with a transient term), walled and periodic; the symmetric solver
+// also the pinned Poisson problem of the SIMPLE pressure correction.
 
 #include "sim/gas/linear_solvers.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "sim/core/rng.hpp"
 
@@ -104,6 +106,106 @@ TEST(Stencil5Solvers, LineSolverReportsWhenItStopsShort) {
   EXPECT_EQ(report.iterations, 2);
   EXPECT_FALSE(report.converged);
   EXPECT_GT(report.residual, 1e-14);
+}
+
+// A symmetric system: each face's coefficient is shared by the cells on its two sides. Without
+// a transient term (the pressure correction's Poisson operator) it is singular until a cell is
+// pinned.
+Stencil5System symmetric_system(std::int32_t nx, std::int32_t ny, bool px, bool py,
+                                double transient) {
+  Stencil5System a{nx, ny, px, py, std::vector<Stencil5>(static_cast<std::size_t>(nx * ny))};
+  Rng rng(static_cast<std::uint64_t>(nx * 7 + ny), 1);
+  for (std::int32_t j = 0; j < ny; ++j) {
+    for (std::int32_t i = 0; i < nx; ++i) {
+      if (i + 1 < nx || (px && nx > 1)) {
+        const double face = rng.uniform(0.5, 2.0);
+        a.at(i, j).e = face;
+        a.at((i + 1) % nx, j).w = face;
+      }
+      if (j + 1 < ny || (py && ny > 1)) {
+        const double face = rng.uniform(0.5, 2.0);
+        a.at(i, j).n = face;
+        a.at(i, (j + 1) % ny).s = face;
+      }
+    }
+  }
+  for (Stencil5& row : a.rows) {
+    row.p = (row.e + row.w + row.n + row.s) * (1.0 + transient);
+    row.b = rng.uniform(-1.0, 1.0);
+  }
+  return a;
+}
+
+class SymmetricSolver : public testing::TestWithParam<GridShape> {};
+
+TEST_P(SymmetricSolver, AgreesWithTheSparseLuOnThePinnedPoissonProblem) {
+  const GridShape c = GetParam();
+  Stencil5System a = symmetric_system(c.nx, c.ny, c.px, c.py, 0.0);
+  // b must sum to zero for the singular operator; pinning a cell makes it regular anyway.
+  pin_to_zero(a, c.nx / 2, c.ny / 2);
+  std::vector<double> lu(a.rows.size(), 0.0);
+  ASSERT_TRUE(solve_stencil5(a, lu, LinearSolver::sparse_lu).converged);
+  SymmetricStencil5Solver solver;
+  ASSERT_TRUE(solver.factorize(a));
+  std::vector<double> ldlt(a.rows.size(), 0.0);
+  const LinearSolveReport report = solver.solve(a, ldlt);
+  EXPECT_TRUE(report.converged);
+  EXPECT_LT(report.residual, 1e-12);
+  EXPECT_LT(max_error(ldlt, lu), 1e-9);
+  EXPECT_EQ(ldlt[static_cast<std::size_t>((c.ny / 2) * c.nx + c.nx / 2)], 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, SymmetricSolver,
+                         testing::Values(GridShape{22, 44, false, false},
+                                         GridShape{16, 8, true, false},
+                                         GridShape{8, 16, false, true},
+                                         GridShape{12, 12, true, true},
+                                         GridShape{1, 30, false, false}));
+
+TEST(SymmetricSolver, PinningKeepsTheSystemSymmetric) {
+  Stencil5System a = symmetric_system(6, 5, true, false, 0.0);
+  pin_to_zero(a, 0, 2);
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      EXPECT_EQ(a.at(i, j).e, a.at((i + 1) % a.nx, j).w) << i << " " << j;
+      if (j + 1 < a.ny) {
+        EXPECT_EQ(a.at(i, j).n, a.at(i, j + 1).s) << i << " " << j;
+      }
+    }
+  }
+  EXPECT_EQ(a.at(5, 2).e, 0.0);  // the periodic neighbour across x = 0
+  EXPECT_EQ(a.at(0, 2).p, 1.0);
+}
+
+TEST(SymmetricSolver, KeepsOneFactorisationForManyRightHandSidesAndFollowsAShapeChange) {
+  SymmetricStencil5Solver solver;
+  for (const auto& [nx, ny] : {std::pair{10, 20}, std::pair{20, 10}}) {
+    Stencil5System a = symmetric_system(nx, ny, false, false, 0.05);
+    ASSERT_TRUE(solver.factorize(a));
+    for (int k = 0; k < 3; ++k) {
+      Rng rng(static_cast<std::uint64_t>(k), 2);
+      for (Stencil5& row : a.rows)
+        row.b = rng.uniform(-1.0, 1.0);
+      std::vector<double> ldlt(a.rows.size(), 0.0);
+      std::vector<double> lu(a.rows.size(), 0.0);
+      EXPECT_TRUE(solver.solve(a, ldlt).converged);
+      solve_stencil5(a, lu, LinearSolver::sparse_lu);
+      EXPECT_LT(max_error(ldlt, lu), 1e-10) << nx << " x " << ny << " right-hand side " << k;
+    }
+  }
+}
+
+TEST(SymmetricSolver, RefusesAnIndefiniteSystemAndSaysSoOnSolve) {
+  Stencil5System a = symmetric_system(4, 4, false, false, 0.0);
+  for (Stencil5& row : a.rows)
+    row.p = -row.p;  // negative definite: LDLT factorises it, so make one pivot zero instead
+  a.at(0, 0) = Stencil5{0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  a.at(1, 0).w = 0.0;
+  a.at(0, 1).s = 0.0;
+  SymmetricStencil5Solver solver;
+  EXPECT_FALSE(solver.factorize(a));
+  std::vector<double> x(a.rows.size(), 0.0);
+  EXPECT_FALSE(solver.solve(a, x).converged);
 }
 
 }  // namespace

@@ -1,0 +1,199 @@
+#include "sim/accuracy/accuracy_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "sim/accuracy/riser_study.hpp"
+#include "sim/accuracy/scenes.hpp"
+#include "sim/case/case_json.hpp"
+#include "sim/case/presets.hpp"
+
+namespace riser {
+namespace {
+
+using nlohmann::json;
+
+bool wanted(const std::vector<std::string>& list, const std::string& name) {
+  return list.empty() || std::find(list.begin(), list.end(), name) != list.end();
+}
+
+json stages_json(const StageTimes& t) {
+  return {{"forces_s", t.forces_s},
+          {"collisions_s", t.collisions_s},
+          {"sources_s", t.sources_s},
+          {"gas_s", t.gas_s}};
+}
+
+json cost_json(const Measurement& m) {
+  return {{"wall_s", m.wall_s},
+          {"steps", m.steps},
+          {"stages", stages_json(m.stages)},
+          {"simple_iterations_per_step", m.simple_iterations_per_step}};
+}
+
+std::string describe(const std::vector<Knob>& knobs) {
+  std::ostringstream text;
+  for (const Knob& k : knobs)
+    text << (&k == &knobs.front() ? "" : " ") << k.member << "=" << k.value;
+  return text.str();
+}
+
+json run_scenes(const AccuracyCostPlan& plan,
+                const std::function<void(const std::string&)>& progress) {
+  json scenes = json::array();
+  for (const Scene& scene : verification_scenes()) {
+    if (!wanted(plan.scenes, scene.name)) continue;
+    json runs = json::array();
+    const auto& settings = plan.quick ? scene.quick_settings : scene.settings;
+    for (const std::vector<Knob>& knobs : settings) {
+      std::string patch = merge_patch(scene.base_patch, plan.quick ? scene.quick_patch : "{}");
+      patch = merge_patch(patch, knob_patch(knobs));
+      const Measurement m = scene.measure(preset_case_with(scene.preset, patch));
+      json knob_values = json::object();
+      for (const Knob& k : knobs)
+        knob_values[k.member] = k.value;
+      json run = cost_json(m);
+      run["knobs"] = knob_values;
+      run["error"] = m.error;
+      runs.push_back(run);
+      std::ostringstream line;
+      line << scene.name << " " << describe(knobs) << ": error " << m.error << ", " << m.wall_s
+           << " s, " << m.steps << " steps";
+      progress(line.str());
+    }
+    scenes.push_back({{"name", scene.name},
+                      {"preset", scene.preset},
+                      {"reference", scene.reference},
+                      {"error_measure", scene.error_measure},
+                      {"runs", runs}});
+  }
+  return scenes;
+}
+
+json statistics_json(const RiserStatistics& s) {
+  return {{"holdup", s.holdup},
+          {"outflow_kg_s", s.outflow_kg_s},
+          {"cluster_fraction", s.cluster_fraction},
+          {"slip_m_s", s.slip_m_s}};
+}
+
+json run_riser(const AccuracyCostPlan& plan,
+               const std::function<void(const std::string&)>& progress) {
+  // The paper's run is 1.2 s. The first solids reach the top at 0.35 s; the statistics are
+  // averaged over 0.5-1.0 s, which keeps the matrix near half an hour on two cores (the finest
+  // setting, 44 x 88 cells at the paper's step, takes about 5 minutes a seed).
+  const double end_s = plan.quick ? 0.02 : 1.0;
+  const double from_s = plan.quick ? 0.01 : 0.5;
+  const std::vector<RiserSetting> settings =
+      plan.quick ? std::vector<RiserSetting>{{1e-4, 22, 44}, {2e-4, 22, 44}}
+                 : std::vector<RiserSetting>{{5e-5, 44, 88}, {2e-4, 44, 88}, {5e-5, 22, 44},
+                                             {1e-4, 22, 44}, {2e-4, 22, 44}, {4e-4, 22, 44},
+                                             {1e-4, 11, 22}};
+  const int seeds = plan.quick ? 2 : plan.seeds;
+  json runs = json::array();
+  json heights;
+  for (const RiserSetting& setting : settings) {
+    json samples = json::array();
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const RiserSample sample =
+          run_riser_sample(setting, static_cast<std::uint64_t>(seed), end_s, from_s);
+      heights = sample.statistics.height_m;
+      json entry = cost_json(sample.cost);
+      entry["seed"] = sample.seed;
+      entry["statistics"] = statistics_json(sample.statistics);
+      samples.push_back(entry);
+      std::ostringstream line;
+      line << "riser dt=" << setting.dt_s << " grid=" << setting.nx << "x" << setting.ny
+           << " seed=" << seed << ": " << sample.cost.wall_s << " s, outflow "
+           << sample.statistics.outflow_kg_s << " kg/s";
+      progress(line.str());
+    }
+    runs.push_back(
+        {{"knobs",
+          {{"time.dt_s", setting.dt_s}, {"gas.grid.nx", setting.nx}, {"gas.grid.ny", setting.ny}}},
+         {"samples", samples}});
+  }
+  return {{"preset", "inelastic"},
+          {"end_s", end_s},
+          {"average_from_s", from_s},
+          {"height_m", heights},
+          {"runs", runs}};
+}
+
+// Seconds per step, median over `steps` steps after two that settle the start.
+json time_steps(const std::string& case_json, int steps) {
+  const CaseParseResult parsed = parse_case(case_json);
+  if (!parsed.ok()) throw std::invalid_argument(parsed.errors.front().to_string());
+  Simulation sim(*parsed.value);
+  sim.step();
+  sim.step();
+  std::vector<double> seconds;
+  StageTimes stages;
+  for (int k = 0; k < steps; ++k) {
+    const WallClock clock;
+    const StepReport report = sim.step();
+    seconds.push_back(clock.seconds());
+    stages += report.times;
+  }
+  std::sort(seconds.begin(), seconds.end());
+  std::int64_t cells = 0;
+  if (sim.has_gas()) cells = std::int64_t{sim.gas().grid().nx()} * sim.gas().grid().ny();
+  return {{"particles", sim.particles().particles().size()},
+          {"cells", cells},
+          {"steps", steps},
+          {"seconds_per_step", seconds[seconds.size() / 2]},
+          {"stages", stages_json(stages)}};
+}
+
+json run_scaling(const AccuracyCostPlan& plan,
+                 const std::function<void(const std::string&)>& progress) {
+  const json reference = json::parse(find_preset("inelastic")->json);
+  // Particle count: the initial bed of the reference case (748 particles of 0.7 mm in the lowest
+  // 3 cm, area fraction 0.14) with N particles of diameter 0.7 mm sqrt(748 / N), no feed, on the
+  // paper's grid.
+  json particles = json::array();
+  const std::vector<double> counts =
+      plan.quick ? std::vector<double>{1e3, 1e4} : std::vector<double>{1e3, 1e4, 1e5, 1e6};
+  for (const double n : counts) {
+    json c = reference;
+    c["feed"] = nullptr;
+    c["initial_particles"]["random_beds"][0]["count"] = static_cast<std::int64_t>(n);
+    c["species"][0]["diameter_m"] = 0.0007 * std::sqrt(748.0 / n);
+    const json point = time_steps(c.dump(), n >= 1e6 ? 3 : 10);
+    particles.push_back(point);
+    progress("scaling particles=" + std::to_string(static_cast<long>(n)) + ": " +
+             std::to_string(point["seconds_per_step"].get<double>()) + " s/step");
+  }
+  // Cell count: the reference case with its feed, the grid refined k times each way.
+  json cells = json::array();
+  const std::vector<int> refinements =
+      plan.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8};
+  for (const int k : refinements) {
+    json c = reference;
+    c["gas"]["grid"]["nx"] = 22 * k;
+    c["gas"]["grid"]["ny"] = 44 * k;
+    const json point = time_steps(c.dump(), 10);
+    cells.push_back(point);
+    progress("scaling cells=" + std::to_string(22 * 44 * k * k) + ": " +
+             std::to_string(point["seconds_per_step"].get<double>()) + " s/step");
+  }
+  return {{"particles", particles}, {"cells", cells}};
+}
+
+}  // namespace
+
+std::string run_accuracy_cost(const AccuracyCostPlan& plan,
+                              const std::function<void(const std::string&)>& progress) {
+  json document = {{"quick", plan.quick},
+                   {"hardware_threads", std::thread::hardware_concurrency()},
+                   {"riser_version", "0.1.0"}};
+  if (wanted(plan.sections, "scenes")) document["scenes"] = run_scenes(plan, progress);
+  if (wanted(plan.sections, "riser")) document["riser"] = run_riser(plan, progress);
+  if (wanted(plan.sections, "scaling")) document["scaling"] = run_scaling(plan, progress);
+  return document.dump(1);
+}
+
+}  // namespace riser

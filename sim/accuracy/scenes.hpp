@@ -1,0 +1,41 @@
+#pragma once
+
+// The verification scenes of the accuracy-cost report, each with an exact or published
+// reference and the cost knobs it is swept over (docs/speed-vs-error/README.md).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/accuracy/measurement.hpp"
+#include "sim/case/case.hpp"
+
+namespace riser {
+
+struct Scene {
+  std::string name;
+  std::string preset;
+  std::string reference;                    // what the error is measured against, with its citation
+  std::string error_measure;                // what the error number is
+  std::vector<std::vector<Knob>> settings;  // the full matrix
+  std::vector<std::vector<Knob>> quick_settings;  // `riser bench --quick`
+  std::string base_patch;   // applied to the preset under the knobs of every setting
+  std::string quick_patch;  // and, in quick runs, a shorter end time
+  Measurement (*measure)(const Case& c);
+};
+
+std::vector<Scene> verification_scenes();
+
+// The preset `name` with the merge patch applied; throws std::invalid_argument naming every
+// error when the result does not validate.
+Case preset_case_with(std::string_view name, std::string_view patch);
+
+// Each scene's error measure, for the tests.
+Measurement measure_settling(const Case& c);
+Measurement measure_oblique_impact(const Case& c);
+Measurement measure_granular_cooling(const Case& c);
+Measurement measure_poiseuille(const Case& c);
+Measurement measure_cavity(const Case& c);
+Measurement measure_fluidized_bed(const Case& c);
+
+}  // namespace riser
