@@ -11,6 +11,7 @@ called an error. Then the cost per step against particle and cell count, with fi
 import json
 import math
 import os
+import subprocess
 import sys
 
 import matplotlib
@@ -78,24 +79,77 @@ def fmt(value, digits=3):
     return f"{value:.{digits}g}"
 
 
+def failure_text(reason):
+    """The solver's reason, up to its first semicolon (the advice follows it)."""
+    return reason.split(";")[0]
+
+
+def preset_values(preset, members):
+    """The preset's own values of the knobs, from `riser resolve` beside this script (None where
+    there is no riser to ask)."""
+    riser = os.path.join(os.path.dirname(os.path.abspath(__file__)), "riser")
+    if not os.path.exists(riser):
+        return None
+    resolved = json.loads(subprocess.run([riser, "resolve", f"preset:{preset}"], check=True,
+                                         capture_output=True, text=True).stdout)
+    values = {}
+    for member in members:
+        node = resolved
+        for key in member.split("."):
+            node = node[key]
+        values[member] = node
+    return values
+
+
+def is_preset(knobs, defaults):
+    return defaults is not None and all(defaults[k] == v for k, v in knobs.items())
+
+
+def recommendation(runs, front, defaults):
+    """The sentence that chooses a default from the front: the cheapest setting on it whose error
+    is no worse than the preset's own (or, without the preset's setting in the matrix, the knee:
+    the cheapest within twice the best error)."""
+    mine = [r for r in runs if is_preset(r["knobs"], defaults)]
+    best = min(r["error"] for r in runs)
+    if mine:
+        target = mine[0]["error"] * 1.05 + mine[0].get("error_scatter", 0.0) * SIGNIFICANCE
+        basis = f"no worse than the preset's own setting ({knob_text(mine[0]['knobs'])}: {fmt(mine[0]['error'])} for {fmt(mine[0]['wall_s'])} s)"
+    else:
+        target = 2.0 * best
+        basis = "within twice the best error of the matrix (the preset's own setting is not in it)"
+    choice = min((runs[i] for i in front if runs[i]["error"] <= target), key=lambda r: r["wall_s"])
+    return choice, f"Choice: **{knob_text(choice['knobs'])}**, the cheapest setting on the front {basis}: {fmt(choice['error'])} for {fmt(choice['wall_s'])} s."
+
+
 def scene_section(scene, out, lines):
-    runs = scene["runs"]
+    failed = [r for r in scene["runs"] if "failed" in r]
+    runs = [r for r in scene["runs"] if "failed" not in r]
+    members = sorted({m for r in runs for m in r["knobs"]})
+    defaults = preset_values(scene["preset"], members) if runs else None
     points = [(r["wall_s"], max(r["error"], 1e-17)) for r in runs]
     front = pareto(points)
     lines.append(f"### {scene['name']}\n")
     lines.append(f"Reference: {scene['reference']}. Error: {scene['error_measure']}.\n")
+    if scene.get("base_patch"):
+        lines.append(f"Every run applies `{json.dumps(scene['base_patch'])}` to the preset, then its knobs. "
+                     "`(preset)` marks the run whose knobs are the preset's own values.\n")
     lines.append("| setting | error | wall s | steps | ms per step | SIMPLE its/step | on the front |")
     lines.append("|---|---|---|---|---|---|---|")
     for i, r in enumerate(runs):
         per_step = 1e3 * r["wall_s"] / r["steps"] if r["steps"] else 0.0
+        error = fmt(r["error"]) + (f" ± {fmt(r['error_scatter'])}" if r.get("seeds", 1) > 1 else "")
         lines.append(
-            f"| {knob_text(r['knobs'])} | {fmt(r['error'])} | {fmt(r['wall_s'])} | {r['steps']} | "
+            f"| {knob_text(r['knobs'])}{' (preset)' if is_preset(r['knobs'], defaults) else ''} | {error} | {fmt(r['wall_s'])} | {r['steps']} | "
             f"{fmt(per_step)} | {r['simple_iterations_per_step']:.1f} | {'yes' if i in front else ''} |"
         )
+    for r in failed:
+        lines.append(f"| {knob_text(r['knobs'])} | failed: {failure_text(r['failed'])} | | | | | |")
     words = "; ".join(
         f"{knob_text(runs[i]['knobs'])} ({fmt(runs[i]['error'])} for {fmt(runs[i]['wall_s'])} s)" for i in front
     )
     lines.append(f"\nFront, cheapest first: {words}.\n")
+    if runs:
+        lines.append(recommendation(runs, front, defaults)[1] + "\n")
     fig, ax = plt.subplots(figsize=(6, 4.2))
     xs = [p[0] for p in points]
     ys = [p[1] for p in points]
@@ -154,14 +208,16 @@ def finest_index(summaries):
 
 
 def riser_section(riser, out, lines):
-    summaries = [riser_summary(r) for r in riser["runs"]]
+    failed = [r for r in riser["runs"] if "failed" in r]
+    summaries = [riser_summary(r) for r in riser["runs"] if "failed" not in r]
     ref = summaries[finest_index(summaries)]
+    defaults = preset_values(riser["preset"], list(ref["knobs"].keys()))
     ref_total = float(ref["holdup_mean"].sum())
     lines.append("## The reference riser\n")
     lines.append(
         f"Preset `{riser['preset']}` (the paper's reference case) run to {riser['end_s']:g} s; every statistic is "
         f"averaged over the diagnostic records from {riser['average_from_s']:g} s on, then over {ref['seeds']} seeds "
-        f"(the random bed and feed). The yardstick is the finest setting, {knob_text(ref['knobs'])}. "
+        f"(the random bed and feed), with `{json.dumps(riser.get('base_patch', {}))}` applied to every setting. The yardstick is the finest setting, {knob_text(ref['knobs'])}. "
         f"A difference is called an error only when it exceeds {SIGNIFICANCE:g} standard errors of the difference "
         "of the two seed means (the scatter); otherwise the table marks it `~` (within the scatter).\n"
     )
@@ -198,11 +254,13 @@ def riser_section(riser, out, lines):
             cells.append(f"{fmt(mean)} ± {fmt(error)} ({'+' if delta >= 0 else ''}{fmt(delta)}{'' if hit else ' ~'})")
         s["significant"] = any(significant)
         rows.append(
-            f"| {knob_text(s['knobs'])} | {fmt(s['wall_s'])} | {s['steps']} | {s['iterations']:.1f} | "
+            f"| {knob_text(s['knobs'])}{' (preset)' if is_preset(s['knobs'], defaults) else ''} | {fmt(s['wall_s'])} | {s['steps']} | {s['iterations']:.1f} | "
             + " | ".join(cells)
             + f" | {shares(s['stages'])} |"
         )
     lines.extend(rows)
+    for r in failed:
+        lines.append(f"| {knob_text(r['knobs'])} | failed: {failure_text(r['failed'])} |" + " |" * (len(STATISTICS) + 4))
     lines.append("")
     points = [(s["wall_s"], max(s["holdup_difference"], s["holdup_scatter"], 1e-6)) for s in summaries]
     front = pareto([(s["wall_s"], s["holdup_difference"]) for s in summaries])
@@ -218,6 +276,13 @@ def riser_section(riser, out, lines):
         f"{fmt(cheapest['wall_s'])} s against {fmt(ref['wall_s'])} s for the finest "
         f"({ref['wall_s'] / cheapest['wall_s']:.1f} times cheaper).\n"
     )
+    mine = [s for s in summaries if is_preset(s["knobs"], defaults)]
+    if mine:
+        verdict = "within the scatter of the finest" if not mine[0]["significant"] or mine[0] is ref else "different from the finest beyond the scatter"
+        lines.append(
+            f"The preset's own setting, {knob_text(mine[0]['knobs'])}, takes {fmt(mine[0]['wall_s'])} s and is {verdict}; "
+            f"the cheapest setting within the scatter is {mine[0]['wall_s'] / cheapest['wall_s']:.1f} times cheaper than it.\n"
+        )
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
     for i, s in enumerate(summaries):
         colour = "#d55e00" if i in front else "#777777"
@@ -229,6 +294,8 @@ def riser_section(riser, out, lines):
     fx = [summaries[i]["wall_s"] for i in front if summaries[i] is not ref]
     fy = [summaries[i]["holdup_difference"] for i in front if summaries[i] is not ref]
     ax.plot(fx, fy, "-", color="#d55e00", label="Pareto front")
+    floor = SIGNIFICANCE * math.sqrt(2.0) * float(ref["holdup_se"].sum() / ref_total)
+    ax.axhline(floor, ls="--", color="#0072b2", lw=0.8, label="scatter floor (2 s.e. of a difference)")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall time per run (s, median of seeds)")

@@ -37,6 +37,7 @@ riser_unit_test(collision_sequence_fuzz_test unit/step/collision_sequence_fuzz_t
 riser_unit_test(staggered_grid_test unit/gas/staggered_grid_test.cpp)
 riser_unit_test(linear_solvers_test unit/gas/linear_solvers_test.cpp)
 riser_unit_test(gas_solver_test unit/gas/gas_solver_test.cpp)
+target_link_libraries(gas_solver_test PRIVATE riser_accuracy)
 foreach(name references scenes riser_study accuracy_cost)
   riser_unit_test(${name}_test unit/accuracy/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_accuracy)
@@ -71,6 +72,7 @@ riser_verification_test(resting_contact_test verification/resting_contact_test.c
 riser_verification_test(determinism_test verification/determinism_test.cpp)
 riser_verification_test(terminal_velocity_test verification/terminal_velocity_test.cpp)
 riser_verification_test(fluidized_bed_test verification/fluidized_bed_test.cpp)
+target_link_libraries(fluidized_bed_test PRIVATE riser_accuracy)
 
 add_subdirectory(unit/output)
 

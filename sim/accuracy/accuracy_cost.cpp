@@ -10,6 +10,7 @@
 #include "sim/accuracy/scenes.hpp"
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/core/simulation_error.hpp"
 
 namespace riser {
 namespace {
@@ -51,23 +52,34 @@ json run_scenes(const AccuracyCostPlan& plan,
     for (const std::vector<Knob>& knobs : settings) {
       std::string patch = merge_patch(scene.base_patch, plan.quick ? scene.quick_patch : "{}");
       patch = merge_patch(patch, knob_patch(knobs));
-      const Measurement m = scene.measure(preset_case_with(scene.preset, patch));
       json knob_values = json::object();
       for (const Knob& k : knobs)
         knob_values[k.member] = k.value;
-      json run = cost_json(m);
-      run["knobs"] = knob_values;
-      run["error"] = m.error;
-      runs.push_back(run);
       std::ostringstream line;
-      line << scene.name << " " << describe(knobs) << ": error " << m.error << ", " << m.wall_s
-           << " s, " << m.steps << " steps";
+      line << scene.name << " " << describe(knobs) << ": ";
+      json run;
+      // A setting the solver cannot run is a result too: it is reported, not the end of the matrix.
+      try {
+        const Measurement m = scene.measure(preset_case_with(scene.preset, patch));
+        run = cost_json(m);
+        run["error"] = m.error;
+        run["error_scatter"] = m.error_scatter;
+        run["seeds"] = m.seeds;
+        line << "error " << m.error << ", " << m.wall_s << " s, " << m.steps << " steps";
+      } catch (const SimulationError& failure) {
+        run = {{"failed", failure.what()}};
+        line << "failed: " << failure.what();
+      }
+      run["knobs"] = knob_values;
+      runs.push_back(run);
       progress(line.str());
     }
     scenes.push_back({{"name", scene.name},
                       {"preset", scene.preset},
                       {"reference", scene.reference},
                       {"error_measure", scene.error_measure},
+                      {"base_patch", json::parse(merge_patch(
+                                         scene.base_patch, plan.quick ? scene.quick_patch : "{}"))},
                       {"runs", runs}});
   }
   return scenes;
@@ -97,9 +109,16 @@ json run_riser(const AccuracyCostPlan& plan,
   json heights;
   for (const RiserSetting& setting : settings) {
     json samples = json::array();
+    std::string failed;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const RiserSample sample =
-          run_riser_sample(setting, static_cast<std::uint64_t>(seed), end_s, from_s);
+      RiserSample sample;
+      try {
+        sample = run_riser_sample(setting, static_cast<std::uint64_t>(seed), end_s, from_s);
+      } catch (const SimulationError& failure) {
+        failed = failure.what();
+        progress("riser dt=" + std::to_string(setting.dt_s) + " failed: " + failed);
+        break;
+      }
       heights = sample.statistics.height_m;
       json entry = cost_json(sample.cost);
       entry["seed"] = sample.seed;
@@ -111,12 +130,15 @@ json run_riser(const AccuracyCostPlan& plan,
            << sample.statistics.outflow_kg_s << " kg/s";
       progress(line.str());
     }
-    runs.push_back(
-        {{"knobs",
-          {{"time.dt_s", setting.dt_s}, {"gas.grid.nx", setting.nx}, {"gas.grid.ny", setting.ny}}},
-         {"samples", samples}});
+    json run = {
+        {"knobs",
+         {{"time.dt_s", setting.dt_s}, {"gas.grid.nx", setting.nx}, {"gas.grid.ny", setting.ny}}},
+        {"samples", samples}};
+    if (!failed.empty()) run["failed"] = failed;
+    runs.push_back(run);
   }
   return {{"preset", "inelastic"},
+          {"base_patch", {{"gas", {{"solver", {{"max_simple_iterations", 200}}}}}}},
           {"end_s", end_s},
           {"average_from_s", from_s},
           {"height_m", heights},

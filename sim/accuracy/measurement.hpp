@@ -21,6 +21,9 @@ struct Knob {
 
 struct Measurement {
   double error = 0.0;
+  // Standard error of `error` over the seeds of a statistical scene (0 for a single run).
+  double error_scatter = 0.0;
+  std::int64_t seeds = 1;
   std::int64_t steps = 0;
   double wall_s = 0.0;  // the time stepping, without building the case's initial state
   StageTimes stages;    // zero for particle-only scenes, which have one stage

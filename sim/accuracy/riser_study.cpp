@@ -62,13 +62,20 @@ RiserStatistics riser_statistics(const Case& c, const DiagnosticsRecorder& recor
   return s;
 }
 
+// On 44 x 88 cells the preset's cap of 50 SIMPLE iterations is not always enough once the
+// solids reach the outlet (a mass residual of 1.1e-6 against the tolerance of 1e-6 after 50, at
+// t = 0.44 s). A step that converges within 50 iterations is the same with a higher cap, so
+// every setting gets 200.
+constexpr double kMaxSimpleIterations = 200;
+
 RiserSample run_riser_sample(const RiserSetting& setting, std::uint64_t seed, double end_s,
                              double average_from_s) {
   const std::string patch =
       merge_patch(knob_patch({{"time.dt_s", setting.dt_s},
                               {"time.end_s", end_s},
                               {"gas.grid.nx", static_cast<double>(setting.nx)},
-                              {"gas.grid.ny", static_cast<double>(setting.ny)}}),
+                              {"gas.grid.ny", static_cast<double>(setting.ny)},
+                              {"gas.solver.max_simple_iterations", kMaxSimpleIterations}}),
                   "{\"seed\": " + std::to_string(seed) + "}");
   const Case c = preset_case_with("inelastic", patch);
   Simulation sim(c);

@@ -32,8 +32,8 @@ struct RiserSample {
   RiserStatistics statistics;
 };
 
-// The reference case with the setting and seed, run to end_s; the statistics are averaged over
-// the diagnostic records from average_from_s on.
+// The reference case with the setting and seed (and at most 200 SIMPLE iterations per step),
+// run to end_s; the statistics are averaged over the diagnostic records from average_from_s on.
 RiserSample run_riser_sample(const RiserSetting& setting, std::uint64_t seed, double end_s,
                              double average_from_s);
 

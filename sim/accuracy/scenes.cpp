@@ -123,14 +123,14 @@ double granular_temperature(const ParticleStore& s) {
 
 }  // namespace
 
-// Largest relative deviation of the granular temperature from Haff's law, from 0.02 s (when the
-// uniform initial speeds have relaxed) to the end.
-Measurement measure_granular_cooling(const Case& c) {
-  constexpr double kStart = 0.02;
+namespace {
+
+// Largest relative deviation of the granular temperature from Haff's law in one run.
+double haff_deviation(const Case& c, Measurement& m) {
+  constexpr double kStart = 0.02;  // when the uniform initial speeds have relaxed
   ParticleScene scene(c);
   const ParticleStore& s = scene.particles();
   const double area = c.domain.width_m * c.domain.height_m;
-  Measurement m;
   const WallClock clock;
   while (scene.time() < kStart - 1e-12) {
     scene.step();
@@ -148,8 +148,33 @@ Measurement measure_granular_cooling(const Case& c) {
     const double haff = haff_temperature(initial, t0, scene.time() - t_start);
     worst = std::max(worst, std::fabs(granular_temperature(s) / haff - 1.0));
   }
-  m.wall_s = clock.seconds();
-  m.error = worst;
+  m.wall_s += clock.seconds();
+  return worst;
+}
+
+}  // namespace
+
+// The deviation from Haff's law fluctuates from one random initial state to the next as much as
+// any knob moves it (1000 disks), so it is the mean over three seeds (the case's and the next
+// two), with its standard error; steps and wall time are summed over the seeds.
+Measurement measure_granular_cooling(const Case& c) {
+  constexpr int kSeeds = 3;
+  Measurement m;
+  std::vector<double> deviations;
+  for (int k = 0; k < kSeeds; ++k) {
+    Case seeded = c;
+    seeded.seed = c.seed + k;
+    deviations.push_back(haff_deviation(seeded, m));
+  }
+  double mean = 0.0;
+  for (const double d : deviations)
+    mean += d / kSeeds;
+  double variance = 0.0;
+  for (const double d : deviations)
+    variance += (d - mean) * (d - mean) / (kSeeds - 1);
+  m.error = mean;
+  m.error_scatter = std::sqrt(variance / kSeeds);
+  m.seeds = kSeeds;
   return m;
 }
 
@@ -190,13 +215,10 @@ Measurement measure_poiseuille(const Case& c) {
   return m;
 }
 
-// Largest deviation of u and v on the centrelines from Ghia et al., over the lid speed
-// (linear interpolation between faces).
-Measurement measure_cavity(const Case& c) {
-  Measurement m;
-  const GasPhase gas = run_gas(c, m);
+GhiaDeviation ghia_deviation(const GasPhase& gas, const Case& c) {
   const StaggeredGrid& g = gas.grid();
   const double lid = c.boundaries.top.wall_tangential_velocity_m_s;
+  // u faces of column nx/2 lie on x = W/2 at y = (j + 1/2) dy; v faces of row ny/2 on y = H/2.
   const auto interpolate = [](double position, double spacing, auto value, std::int32_t count) {
     const double f = position / spacing - 0.5;
     const auto k = std::clamp(static_cast<std::int32_t>(std::floor(f)), 0, count - 2);
@@ -204,24 +226,29 @@ Measurement measure_cavity(const Case& c) {
     return (1.0 - w) * value(k) + w * value(k + 1);
   };
   const GhiaCentrelines ghia = ghia_re100();
-  double worst = 0.0;
+  GhiaDeviation worst;
   for (std::size_t k = 0; k < ghia.y.size(); ++k) {
     const double u = interpolate(
         ghia.y[k] * c.domain.height_m, g.dy(),
         [&](std::int32_t j) { return gas.state().u[g.u_face(g.nx() / 2, j)]; }, g.ny());
-    worst = std::max(worst, std::fabs(u / lid - ghia.u[k]));
+    worst.u = std::max(worst.u, std::fabs(u / lid - ghia.u[k]));
   }
   for (std::size_t k = 0; k < ghia.x.size(); ++k) {
     const double v = interpolate(
         ghia.x[k] * c.domain.width_m, g.dx(),
         [&](std::int32_t i) { return gas.state().v[g.v_face(i, g.ny() / 2)]; }, g.nx());
-    worst = std::max(worst, std::fabs(v / lid - ghia.v[k]));
+    worst.v = std::max(worst.v, std::fabs(v / lid - ghia.v[k]));
   }
-  m.error = worst;
-  return m;
+  return worst;
 }
 
-namespace {
+// The larger of the two centreline deviations from Ghia et al.
+Measurement measure_cavity(const Case& c) {
+  Measurement m;
+  const GhiaDeviation deviation = ghia_deviation(run_gas(c, m), c);
+  m.error = std::max(deviation.u, deviation.v);
+  return m;
+}
 
 double bed_pressure_drop(const Simulation& sim) {
   const GasPhase& gas = sim.gas();
@@ -238,7 +265,6 @@ double bed_pressure_drop(const Simulation& sim) {
   return row_mean(0) - row_mean(grid.ny() - 1) - gas_weight;
 }
 
-// Weight per area of the bed in the slab one mean diameter deep (paper eq 21).
 double bed_weight_per_area(const Simulation& sim) {
   const ParticleStore& p = sim.particles().particles();
   double weight = 0.0;
@@ -250,8 +276,6 @@ double bed_weight_per_area(const Simulation& sim) {
   const double depth = diameter / static_cast<double>(p.size());
   return weight / (sim.spec().domain.width_m * depth);
 }
-
-}  // namespace
 
 // Relative deviation of the pressure drop across the fluidised bed, averaged over the second
 // half of the run, from the bed's weight per area (Kunii and Levenspiel 1991, ch. 3).
@@ -319,20 +343,23 @@ std::vector<Scene> verification_scenes() {
   scenes.push_back(
       {"granular_gas_cooling", "granular_gas_cooling",
        "Haff's law (Haff 1983) with the Enskog cooling time of hard disks (Henderson 1975)",
-       "largest |T / T_Haff - 1| from 0.02 s to the end",
+       "largest |T / T_Haff - 1| from 0.02 s to the end, mean of three seeds",
        joined(
            joined(along("collisions.collapse_remedy.contact_duration_s", {1e-7, 1e-6, 1e-5, 1e-4}),
                   along("collisions.search_cell_diameters", {2.0, 4.0})),
            along("time.dt_s", {1e-4, 1e-2})),
        along("collisions.collapse_remedy.contact_duration_s", {1e-6, 1e-4}), "{}",
        R"({"time": {"end_s": 0.1}})", measure_granular_cooling});
-  scenes.push_back({"poiseuille_channel", "poiseuille_channel",
-                    "plane Poiseuille flow, u = g y (h - y) / (2 nu)",
-                    "largest |u - u_exact| over the centreline velocity, at steady state",
-                    joined(along("gas.grid.ny", {4, 8, 16, 32, 64}),
-                           along("time.dt_s", {0.2, 1.0}, {{"gas.grid.ny", 16}})),
-                    along("gas.grid.ny", {8, 16}), "{}", R"({"time": {"end_s": 5.0}})",
-                    measure_poiseuille});
+  scenes.push_back(
+      {"poiseuille_channel", "poiseuille_channel",
+       "plane Poiseuille flow, u = g y (h - y) / (2 nu)",
+       "largest |u - u_exact| over the centreline velocity, at steady state",
+       joined(joined(along("gas.grid.ny", {4, 8, 16, 32, 64}),
+                     along("time.dt_s", {0.2, 1.0}, {{"gas.grid.ny", 16}})),
+              joined(along("gas.solver.simple_tolerance", {1e-8}, {{"gas.grid.ny", 32}}),
+                     along("gas.solver.simple_tolerance", {1e-8}, {{"gas.grid.ny", 64}}))),
+       along("gas.grid.ny", {8, 16}), R"({"gas": {"solver": {"max_simple_iterations": 2000}}})",
+       R"({"time": {"end_s": 5.0}})", measure_poiseuille});
   scenes.push_back(
       {"lid_driven_cavity", "lid_driven_cavity",
        "Ghia, Ghia and Shin (1982), Re = 100, Tables I and II",

@@ -30,6 +30,24 @@ std::vector<Scene> verification_scenes();
 // error when the result does not validate.
 Case preset_case_with(std::string_view name, std::string_view patch);
 
+class GasPhase;
+class Simulation;
+
+// Largest deviation of u on the vertical and of v on the horizontal centreline of a lid-driven
+// cavity from Ghia et al. (1982), Re = 100, over the lid speed (linear interpolation between
+// faces).
+struct GhiaDeviation {
+  double u = 0.0;
+  double v = 0.0;
+};
+GhiaDeviation ghia_deviation(const GasPhase& gas, const Case& c);
+
+// Pressure drop across a fluidised bed (Pa), between the lowest and the highest row of pressure
+// nodes (the span of the gas momentum equations), less the gas's own weight over that span.
+double bed_pressure_drop(const Simulation& sim);
+// Weight per area (Pa) of the particles in the slab one mean diameter deep (paper eq 21).
+double bed_weight_per_area(const Simulation& sim);
+
 // Each scene's error measure, for the tests.
 Measurement measure_settling(const Case& c);
 Measurement measure_oblique_impact(const Case& c);

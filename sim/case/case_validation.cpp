@@ -466,8 +466,19 @@ class Checker {
     fed_particles_ = rate * (feed_end - feed.start_s);
   }
 
-  void check_interval(double interval, const std::string& pointer) {
+  // `default_interval` is the member's default: an interval left at it may have been left out
+  // (the whole output section may be absent), so the error then points at the time step, which
+  // the case does give.
+  void check_interval(double interval, const std::string& pointer, double default_interval) {
     const Time& time = c_.time;
+    if (interval < time.dt_s && interval == default_interval) {
+      const std::string member = pointer.substr(1, pointer.find('/', 1) - 1) + "." +
+                                 pointer.substr(pointer.rfind('/') + 1);
+      error("/time/dt_s", format_number(time.dt_s) + " s is longer than " + member + " (" +
+                              format_number(interval) + " s, the default); allowed: " + member +
+                              " >= time.dt_s, so give " + member + " too");
+      return;
+    }
     if (interval < time.dt_s) {
       error(pointer, "is shorter than the time step; allowed: >= time.dt_s (" +
                          format_number(time.dt_s) + " s)");
@@ -499,8 +510,10 @@ class Checker {
                 std::to_string(limits_.max_steps) + " (dt_s >= " +
                 format_number(time.end_s / static_cast<double>(limits_.max_steps)) + " s)");
     }
-    check_interval(c_.output.snapshot_interval_s, "/output/snapshot_interval_s");
-    check_interval(c_.output.checkpoint_interval_s, "/output/checkpoint_interval_s");
+    check_interval(c_.output.snapshot_interval_s, "/output/snapshot_interval_s",
+                   Output{}.snapshot_interval_s);
+    check_interval(c_.output.checkpoint_interval_s, "/output/checkpoint_interval_s",
+                   Output{}.checkpoint_interval_s);
     const double series_interval = series_interval_s(c_);
     if (series_interval < time.dt_s) {
       error("/diagnostics/interval_s", "is shorter than the time step; allowed: >= time.dt_s (" +

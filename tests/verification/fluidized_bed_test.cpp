@@ -1,4 +1,4 @@
-// A bed of 2000 sand particles in rising gas (verify/packed_bed_rising_gas, on a coarser grid):
+// A bed of 2000 sand particles in rising gas (verify/packed_bed_rising_gas):
 // fluidised, the time-averaged pressure drop across it equals its weight per area (slab one
 // diameter deep, eq 21) within 3% - the momentum balance of a fluidised bed (Kunii and
 // Levenspiel 1991, ch. 3); below minimum fluidisation the gas does not lift it and carries only
@@ -11,46 +11,20 @@
 #include <cmath>
 #include <string>
 
+#include "sim/accuracy/scenes.hpp"
 #include "sim/simulation.hpp"
 #include "tests/support/scene.hpp"
 
 namespace riser {
 namespace {
 
-double bed_pressure_drop(const Simulation& sim) {
-  const GasPhase& gas = sim.gas();
-  const StaggeredGrid& grid = gas.grid();
-  const auto row_mean = [&](std::int32_t j) {
-    double sum = 0.0;
-    for (std::int32_t i = 0; i < grid.nx(); ++i)
-      sum += gas.state().p[grid.cell(i, j)];
-    return sum / grid.nx();
-  };
-  const double span = sim.spec().domain.height_m - grid.dy();
-  const double gas_weight =
-      sim.spec().gas->density_kg_m3 * std::fabs(sim.spec().gravity_m_s2.y) * span;
-  return row_mean(0) - row_mean(grid.ny() - 1) - gas_weight;
-}
-
-double bed_weight_per_area(const Simulation& sim) {
-  const ParticleStore& p = sim.particles().particles();
-  double weight = 0.0;
-  double diameter = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    weight += p.mass_of(i) * std::fabs(sim.spec().gravity_m_s2.y);
-    diameter += 2.0 * p.radius[i];
-  }
-  const double depth = diameter / static_cast<double>(p.size());
-  return weight / (sim.spec().domain.width_m * depth);
-}
-
-// At 1 m/s the preset's 2000 particles are carried by the gas within 0.2 s; a coarser grid than
-// the preset's keeps the test short.
-constexpr const char* kCoarseBed =
-    R"({"gas": {"grid": {"nx": 8, "ny": 24}}, "time": {"end_s": 0.4}})";
+// At 1 m/s the preset's 2000 particles are carried by the gas within 0.2 s. The preset's grid
+// and step (8 x 24 cells, 2e-4 s) are the ones the speed-against-error report found most
+// accurate for this balance (docs/speed-vs-error/report.md).
+constexpr const char* kFluidisedBed = R"({"time": {"end_s": 0.4}})";
 
 TEST(FluidizedBed, PressureDropEqualsBedWeight) {
-  Simulation sim(test::preset_case("packed_bed_rising_gas", kCoarseBed));
+  Simulation sim(test::preset_case("packed_bed_rising_gas", kFluidisedBed));
   double sum = 0.0;
   int samples = 0;
   while (!sim.finished()) {

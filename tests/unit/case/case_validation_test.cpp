@@ -102,3 +102,24 @@ TEST(SideLength, BottomAndTopSpanTheWidth) {
 
 }  // namespace
 }  // namespace riser
+
+namespace riser {
+namespace {
+
+TEST(OutputIntervals, AnIntervalLeftAtItsDefaultBelowTheStepPointsAtTheStep) {
+  // The output section may be absent altogether, so the error names the member that is there.
+  const CaseParseResult defaulted = parse_case(patched_case(R"({"time": {"dt_s": 0.05}})"));
+  ASSERT_FALSE(defaulted.ok());
+  EXPECT_EQ(defaulted.errors.front().pointer, "/time/dt_s");
+  EXPECT_NE(
+      defaulted.errors.front().message.find("output.snapshot_interval_s (0.01 s, the default)"),
+      std::string::npos)
+      << defaulted.errors.front().message;
+  const CaseParseResult given = parse_case(patched_case(
+      R"({"time": {"dt_s": 0.05}, "output": {"snapshot_interval_s": 0.02, "checkpoint_interval_s": 0.5}})"));
+  ASSERT_FALSE(given.ok());
+  EXPECT_EQ(given.errors.front().pointer, "/output/snapshot_interval_s");
+}
+
+}  // namespace
+}  // namespace riser

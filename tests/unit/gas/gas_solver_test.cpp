@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-#include "sim/accuracy/references.hpp"
+#include "sim/accuracy/scenes.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "tests/support/scene.hpp"
 
@@ -62,28 +62,10 @@ TEST(GasSolver, LidDrivenCavityAtRe100MatchesGhia) {
   GasPhase gas(c);
   for (int k = 0; k < 150; ++k)
     gas.step(c.time.dt_s);
-  const StaggeredGrid& g = gas.grid();
-  // u faces of column nx/2 lie on x = 0.5 at y = (j + 1/2) dy; v faces of row ny/2 on y = 0.5.
-  const auto interpolate = [](double position, double spacing, auto value, std::int32_t count) {
-    const double f = position / spacing - 0.5;
-    const auto k = std::clamp(static_cast<std::int32_t>(std::floor(f)), 0, count - 2);
-    const double w = f - k;
-    return (1.0 - w) * value(k) + w * value(k + 1);
-  };
-  // Ghia, Ghia and Shin (1982), Re = 100 (sim/accuracy/references.hpp).
-  const GhiaCentrelines ghia = ghia_re100();
-  double worst_u = 0.0;
-  double worst_v = 0.0;
-  for (std::size_t k = 0; k < ghia.y.size(); ++k) {
-    const double u = interpolate(
-        ghia.y[k], g.dy(), [&](std::int32_t j) { return gas.state().u[g.u_face(g.nx() / 2, j)]; },
-        g.ny());
-    const double v = interpolate(
-        ghia.x[k], g.dx(), [&](std::int32_t i) { return gas.state().v[g.v_face(i, g.ny() / 2)]; },
-        g.nx());
-    worst_u = std::max(worst_u, std::fabs(u - ghia.u[k]));
-    worst_v = std::max(worst_v, std::fabs(v - ghia.v[k]));
-  }
+  // Ghia, Ghia and Shin (1982), Re = 100 (sim/accuracy/scenes.hpp); the lid moves at 1 m/s.
+  const GhiaDeviation deviation = ghia_deviation(gas, c);
+  const double worst_u = deviation.u;
+  const double worst_v = deviation.v;
   RecordProperty("ghia_worst_u", std::to_string(worst_u));
   RecordProperty("ghia_worst_v", std::to_string(worst_v));
   // Measured 0.022 U for u; first-order upwind on 32 x 32 is allowed 0.04 U on both lines.
