@@ -66,7 +66,7 @@ json run_scenes(const AccuracyCostPlan& plan,
         run["error_scatter"] = m.error_scatter;
         run["seeds"] = m.seeds;
         line << "error " << m.error << ", " << m.wall_s << " s, " << m.steps << " steps";
-      } catch (const SimulationError& failure) {
+      } catch (const std::exception& failure) {
         run = {{"failed", failure.what()}};
         line << "failed: " << failure.what();
       }
@@ -95,10 +95,10 @@ json statistics_json(const RiserStatistics& s) {
 json run_riser(const AccuracyCostPlan& plan,
                const std::function<void(const std::string&)>& progress) {
   // The paper's run is 1.2 s. The first solids reach the top at 0.35 s; the statistics are
-  // averaged over 0.5-1.0 s, which keeps the matrix near half an hour on two cores (the finest
-  // setting, 44 x 88 cells at the paper's step, takes about 5 minutes a seed).
-  const double end_s = plan.quick ? 0.02 : 1.0;
-  const double from_s = plan.quick ? 0.01 : 0.5;
+  // averaged over 0.4-0.8 s, which keeps the section near 35 minutes on one core (the finest
+  // setting, 44 x 88 cells at the paper's step, takes about 7 minutes a seed).
+  const double end_s = plan.quick ? 0.02 : 0.8;
+  const double from_s = plan.quick ? 0.01 : 0.4;
   const std::vector<RiserSetting> settings =
       plan.quick ? std::vector<RiserSetting>{{1e-4, 22, 44}, {2e-4, 22, 44}}
                  : std::vector<RiserSetting>{{5e-5, 44, 88}, {2e-4, 44, 88}, {5e-5, 22, 44},
@@ -114,7 +114,7 @@ json run_riser(const AccuracyCostPlan& plan,
       RiserSample sample;
       try {
         sample = run_riser_sample(setting, static_cast<std::uint64_t>(seed), end_s, from_s);
-      } catch (const SimulationError& failure) {
+      } catch (const std::exception& failure) {
         failed = failure.what();
         progress("riser dt=" + std::to_string(setting.dt_s) + " failed: " + failed);
         break;
@@ -145,11 +145,27 @@ json run_riser(const AccuracyCostPlan& plan,
           {"runs", runs}};
 }
 
-// Seconds per step, median over `steps` steps after two that settle the start.
-json time_steps(const std::string& case_json, int steps) {
+json time_valid_steps(const Case& c, int steps);
+
+// Seconds per step, median over `steps` steps after two that settle the start; null (after
+// saying why) when the case is not valid or cannot run.
+json time_steps(const std::string& case_json, int steps,
+                const std::function<void(const std::string&)>& progress) {
   const CaseParseResult parsed = parse_case(case_json);
-  if (!parsed.ok()) throw std::invalid_argument(parsed.errors.front().to_string());
-  Simulation sim(*parsed.value);
+  if (!parsed.ok()) {
+    progress("scaling: skipped, " + parsed.errors.front().to_string());
+    return nullptr;
+  }
+  try {
+    return time_valid_steps(*parsed.value, steps);
+  } catch (const SimulationError& failure) {
+    progress(std::string("scaling: failed, ") + failure.what());
+    return nullptr;
+  }
+}
+
+json time_valid_steps(const Case& c, int steps) {
+  Simulation sim(c);
   sim.step();
   sim.step();
   std::vector<double> seconds;
@@ -184,7 +200,8 @@ json run_scaling(const AccuracyCostPlan& plan,
     c["feed"] = nullptr;
     c["initial_particles"]["random_beds"][0]["count"] = static_cast<std::int64_t>(n);
     c["species"][0]["diameter_m"] = 0.0007 * std::sqrt(748.0 / n);
-    const json point = time_steps(c.dump(), n >= 1e6 ? 3 : 10);
+    const json point = time_steps(c.dump(), n >= 1e6 ? 3 : 10, progress);
+    if (point.is_null()) continue;
     particles.push_back(point);
     progress("scaling particles=" + std::to_string(static_cast<long>(n)) + ": " +
              std::to_string(point["seconds_per_step"].get<double>()) + " s/step");
@@ -192,12 +209,13 @@ json run_scaling(const AccuracyCostPlan& plan,
   // Cell count: the reference case with its feed, the grid refined k times each way.
   json cells = json::array();
   const std::vector<int> refinements =
-      plan.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8};
+      plan.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 3, 4};  // 4: cells of 0.8 mm
   for (const int k : refinements) {
     json c = reference;
     c["gas"]["grid"]["nx"] = 22 * k;
     c["gas"]["grid"]["ny"] = 44 * k;
-    const json point = time_steps(c.dump(), 10);
+    const json point = time_steps(c.dump(), 10, progress);
+    if (point.is_null()) continue;
     cells.push_back(point);
     progress("scaling cells=" + std::to_string(22 * 44 * k * k) + ": " +
              std::to_string(point["seconds_per_step"].get<double>()) + " s/step");
@@ -215,6 +233,14 @@ std::string run_accuracy_cost(const AccuracyCostPlan& plan,
   if (wanted(plan.sections, "scenes")) document["scenes"] = run_scenes(plan, progress);
   if (wanted(plan.sections, "riser")) document["riser"] = run_riser(plan, progress);
   if (wanted(plan.sections, "scaling")) document["scaling"] = run_scaling(plan, progress);
+  return document.dump(1);
+}
+
+std::string merge_accuracy_cost(std::string_view previous, std::string_view update) {
+  json document = json::parse(previous);
+  const json sections = json::parse(update);
+  for (const auto& [key, value] : sections.items())
+    document[key] = value;
   return document.dump(1);
 }
 

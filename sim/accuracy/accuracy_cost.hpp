@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace riser {
@@ -21,5 +22,9 @@ struct AccuracyCostPlan {
 // Runs the plan and returns the JSON document; `progress` gets one line per run.
 std::string run_accuracy_cost(const AccuracyCostPlan& plan,
                               const std::function<void(const std::string&)>& progress);
+
+// `previous` with every top-level member of `update` put in (a section run again replaces its
+// old results; the others stay).
+std::string merge_accuracy_cost(std::string_view previous, std::string_view update);
 
 }  // namespace riser

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 
 #include "sim/accuracy/accuracy_cost.hpp"
@@ -101,16 +102,30 @@ int bench(std::vector<std::string_view> args) {
     std::cerr << "riser bench: cannot create " << directory << ": " << error.message() << "\n";
     return kExitFailed;
   }
-  std::string document;
-  try {
-    document = run_accuracy_cost(
-        plan, [](const std::string& line) { std::cerr << "riser bench: " << line << std::endl; });
-  } catch (const std::exception& failure) {
-    std::cerr << "riser bench: a run failed: " << failure.what() << "\n";
-    return kExitFailed;
-  }
+  // Section by section, each merged into results.json as it ends: a run that stops loses at
+  // most the section under way, and --only runs one section again over the others' results.
   const std::filesystem::path results = directory / "results.json";
-  {
+  std::string document = "{}";
+  if (!plan.sections.empty() && std::filesystem::is_regular_file(results, error)) {
+    std::ifstream in(results, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    document = text.str();
+  }
+  const std::vector<std::string> sections =
+      plan.sections.empty() ? std::vector<std::string>{"scenes", "riser", "scaling"}
+                            : plan.sections;
+  for (const std::string& section : sections) {
+    AccuracyCostPlan one = plan;
+    one.sections = {section};
+    try {
+      document = merge_accuracy_cost(document, run_accuracy_cost(one, [](const std::string& line) {
+                                       std::cerr << "riser bench: " << line << std::endl;
+                                     }));
+    } catch (const std::exception& failure) {
+      std::cerr << "riser bench: the " << section << " section failed: " << failure.what() << "\n";
+      return kExitFailed;
+    }
     std::ofstream out(results, std::ios::binary);
     out << document << "\n";
     if (!out) {

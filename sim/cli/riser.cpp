@@ -49,8 +49,10 @@ commands:
                               knobs, the reference riser over time step and grid with N seeds
                               (default 3), cost per step against particle and cell count;
                               writes DIR/results.json, DIR/report.md and its PNG plots (default
-                              DIR runs/bench, about 30 minutes; --quick about a minute).
-                              SECTIONS: scenes,riser,scaling. Exit 0, 1 usage, 3 failed
+                              DIR runs/bench, about 50 minutes; --quick a few seconds).
+                              SECTIONS: scenes,riser,scaling; with --only, the sections run
+                              are merged into an existing DIR/results.json. Exit 0, 1 usage,
+                              3 failed
   schema                      print the JSON Schema of a case file
   presets                     list the preset cases
   help                        print this text
