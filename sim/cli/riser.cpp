@@ -49,7 +49,7 @@ commands:
                               knobs, the reference riser over time step and grid with N seeds
                               (default 3), cost per step against particle and cell count;
                               writes DIR/results.json, DIR/report.md and its PNG plots (default
-                              DIR runs/bench, about 50 minutes; --quick a few seconds).
+                              DIR runs/bench, about 40 minutes; --quick a few seconds).
                               SECTIONS: scenes,riser,scaling; with --only, the sections run
                               are merged into an existing DIR/results.json. Exit 0, 1 usage,
                               3 failed
