@@ -70,6 +70,8 @@ add_library(riser_sim STATIC
   ${presets_source}
 )
 target_include_directories(riser_sim PUBLIC ${PROJECT_SOURCE_DIR})
+# The version written into results.h5 and results.json, from project() once.
+target_compile_definitions(riser_sim PUBLIC RISER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(riser_sim
   PUBLIC riser_compiler_options
   PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -229,7 +229,7 @@ std::string run_accuracy_cost(const AccuracyCostPlan& plan,
                               const std::function<void(const std::string&)>& progress) {
   json document = {{"quick", plan.quick},
                    {"hardware_threads", std::thread::hardware_concurrency()},
-                   {"riser_version", "0.1.0"}};
+                   {"riser_version", RISER_VERSION}};
   if (wanted(plan.sections, "scenes")) document["scenes"] = run_scenes(plan, progress);
   if (wanted(plan.sections, "riser")) document["riser"] = run_riser(plan, progress);
   if (wanted(plan.sections, "scaling")) document["scaling"] = run_scaling(plan, progress);

@@ -108,8 +108,6 @@ Measurement measure_oblique_impact(const Case& c) {
   return m;
 }
 
-namespace {
-
 double granular_temperature(const ParticleStore& s) {
   Vec2 momentum{};
   for (const Vec2 v : s.velocity)
@@ -120,8 +118,6 @@ double granular_temperature(const ParticleStore& s) {
     sum += norm_squared(v - mean);
   return 0.5 * s.mass_of(0) * sum / static_cast<double>(s.size());
 }
-
-}  // namespace
 
 namespace {
 

@@ -48,6 +48,11 @@ double bed_pressure_drop(const Simulation& sim);
 // Weight per area (Pa) of the particles in the slab one mean diameter deep (paper eq 21).
 double bed_weight_per_area(const Simulation& sim);
 
+// Granular temperature T = m <|v - V|^2> / 2 of equal particles (two degrees of freedom), V the
+// mean velocity.
+class ParticleStore;
+double granular_temperature(const ParticleStore& s);
+
 // Each scene's error measure, for the tests.
 Measurement measure_settling(const Case& c);
 Measurement measure_oblique_impact(const Case& c);

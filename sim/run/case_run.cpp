@@ -74,7 +74,7 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
   results.text_attributes = {{"status", std::string(status_name(outcome.status))},
                              {"reason", outcome.reason},
                              {"case_name", sim.spec().name},
-                             {"riser_version", "0.1.0"}};
+                             {"riser_version", RISER_VERSION}};
   const RunTotals& totals = diagnostics.totals();
   const double steps = static_cast<double>(std::max<std::int64_t>(totals.steps, 1));
   results.number_attributes = {

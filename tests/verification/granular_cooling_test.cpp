@@ -12,18 +12,11 @@
 #include <numbers>
 
 #include "sim/accuracy/references.hpp"
+#include "sim/accuracy/scenes.hpp"
 #include "tests/support/scene.hpp"
 
 namespace riser {
 namespace {
-
-double granular_temperature(const ParticleStore& s) {
-  const Vec2 mean = test::momentum(s) / (static_cast<double>(s.size()) * s.mass_of(0));
-  double sum = 0.0;
-  for (const Vec2 v : s.velocity)
-    sum += norm_squared(v - mean);
-  return 0.5 * s.mass_of(0) * sum / static_cast<double>(s.size());
-}
 
 TEST(GranularCooling, TemperatureFollowsHaffsLaw) {
   ParticleScene scene(test::preset_case("granular_gas_cooling"));
