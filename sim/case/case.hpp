@@ -87,6 +87,8 @@ enum class ConvectionScheme { upwind, van_leer };
 struct GasSolver {
   PressureVelocityAlgorithm algorithm = PressureVelocityAlgorithm::simple;
   std::int64_t piso_correctors = 2;
+  std::int64_t max_piso_correctors = 10;
+  double piso_tolerance = 1e-4;
   ConvectionScheme convection = ConvectionScheme::upwind;
   TimeScheme time_scheme = TimeScheme::crank_nicolson;
   double linear_relative_tolerance = 1e-4;

@@ -68,7 +68,8 @@ constexpr std::array kAlgorithmChoices = {
            "1984); converges in fewer iterations without pressure relaxation"},
     Choice{"piso",
            "one momentum predictor and gas.solver.piso_correctors pressure correctors "
-           "per step, no outer iterations (Issa 1986); for small time steps"},
+           "per step, more while the momentum residual is above gas.solver.piso_tolerance, "
+           "no outer iterations (Issa 1986); for small time steps"},
 };
 constexpr std::array kConvectionChoices = {
     Choice{"upwind", "first-order upwind, as the paper (section 4)"},
@@ -161,9 +162,26 @@ void describe_solver(FieldVisitor& v, GasSolver& solver) {
                     "pressure-velocity coupling of each gas step");
   v.integer(
       "piso_correctors", solver.piso_correctors,
-      IntegerRule{
-          .min = 2, .max = 10, .description = "pressure correctors per step of the piso algorithm"},
+      IntegerRule{.min = 2,
+                  .max = 10,
+                  .description = "pressure correctors per step of the piso algorithm at least"},
       Need::optional);
+  v.integer("max_piso_correctors", solver.max_piso_correctors,
+            IntegerRule{.min = 2,
+                        .max = 50,
+                        .description = "pressure correctors per step of the piso algorithm at "
+                                       "most, no fewer than piso_correctors; a step still above "
+                                       "piso_tolerance after them is an error"},
+            Need::optional);
+  v.number("piso_tolerance", solver.piso_tolerance,
+           NumberRule{.min = 0.0,
+                      .max = 0.1,
+                      .min_exclusive = true,
+                      .unit = "1",
+                      .description = "piso adds correctors beyond piso_correctors while the "
+                                     "largest residual of a face velocity's momentum equation, "
+                                     "over the largest gas speed on a face, is above this"},
+           Need::optional);
   spec::enumeration(v, "convection", solver.convection, kConvectionChoices,
                     "discretisation of the convective flux of gas momentum");
   spec::enumeration(v, "time_scheme", solver.time_scheme, kTimeSchemeChoices,

@@ -172,6 +172,13 @@ class Checker {
                              " cells (nx * ny) exceed the limit; allowed: at most " +
                              std::to_string(limits_.max_cells));
     }
+    const GasSolver& solver = c_.gas->solver;
+    if (solver.max_piso_correctors < solver.piso_correctors) {
+      error("/gas/solver/max_piso_correctors",
+            std::to_string(solver.max_piso_correctors) + " is fewer than piso_correctors (" +
+                std::to_string(solver.piso_correctors) +
+                "); allowed: " + std::to_string(solver.piso_correctors) + " to 50");
+    }
     const double largest = largest_diameter();
     const double dx = c_.domain.width_m / static_cast<double>(grid.nx);
     const double dy = c_.domain.height_m / static_cast<double>(grid.ny);

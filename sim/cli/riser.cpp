@@ -262,8 +262,11 @@ void print_summary(const riser::RunOutcome& outcome, const riser::Case& c,
     const double steps = static_cast<double>(std::max<std::int64_t>(outcome.totals.steps, 1));
     const riser::GasSolver& solver = c.gas->solver;
     if (solver.algorithm == riser::PressureVelocityAlgorithm::piso) {
-      std::fprintf(stderr, "  gas: PISO, one predictor and %lld pressure correctors per step;",
-                   static_cast<long long>(solver.piso_correctors));
+      std::fprintf(stderr,
+                   "  gas: PISO, one predictor and %.2f pressure correctors per step (most %d), "
+                   "worst momentum residual after them %.2g;",
+                   outcome.totals.piso_correctors_sum / steps, outcome.totals.most_piso_correctors,
+                   outcome.totals.worst_piso_momentum_residual);
     } else {
       std::fprintf(
           stderr, "  gas: %.1f %s iterations per step (most %d);",

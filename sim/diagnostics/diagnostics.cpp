@@ -140,6 +140,10 @@ void DiagnosticsRecorder::observe(const Simulation& sim, const StepReport& repor
     totals_.simple_iterations_sum += gas.simple_iterations;
     totals_.worst_continuity_residual =
         std::max(totals_.worst_continuity_residual, gas.continuity_residual);
+    totals_.most_piso_correctors = std::max(totals_.most_piso_correctors, gas.piso_correctors);
+    totals_.piso_correctors_sum += gas.piso_correctors;
+    totals_.worst_piso_momentum_residual =
+        std::max(totals_.worst_piso_momentum_residual, gas.momentum_residual);
     totals_.worst_momentum_imbalance =
         std::max(totals_.worst_momentum_imbalance, report.exchange.relative_imbalance);
   }

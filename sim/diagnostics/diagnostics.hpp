@@ -28,6 +28,9 @@ struct RunTotals {
   double simple_iterations_sum = 0.0;
   double worst_continuity_residual = 0.0;
   double worst_momentum_imbalance = 0.0;
+  int most_piso_correctors = 0;
+  double piso_correctors_sum = 0.0;
+  double worst_piso_momentum_residual = 0.0;
 };
 
 class DiagnosticsRecorder {

@@ -23,6 +23,7 @@ namespace riser {
 
 struct GasStepReport {
   int simple_iterations = 0;  // outer iterations (1 for PISO)
+  int piso_correctors = 0;    // pressure correctors of PISO (0 for SIMPLE and SIMPLEC)
   // Largest cell volume imbalance before the last correction, over U_ref dx (U_ref: the largest
   // boundary or initial speed, 1 m/s if all are zero).
   double mass_residual = 0.0;
@@ -30,6 +31,11 @@ struct GasStepReport {
   double velocity_change = 0.0;
   // Largest cell imbalance of continuity after the step, with its d(eps)/dt, over U_ref dx.
   double continuity_residual = 0.0;
+  // PISO: what its correctors left unsolved of the momentum equations, the largest share a
+  // further corrector would add to a face velocity (MomentumEquation::largest_neighbour_share),
+  // over the largest gas speed on a face; 0 for SIMPLE and SIMPLEC, whose outer iterations
+  // converge the momentum equations.
+  double momentum_residual = 0.0;
 };
 
 class GasPhase {
@@ -70,6 +76,9 @@ class GasPhase {
   PressureCorrectionReport correct_pressure(double dt, double relaxation, bool refactorize);
   void iterate_simple(double dt, GasStepReport& report);
   void run_piso(double dt, GasStepReport& report);
+  // MomentumEquation::largest_neighbour_share of both components after a corrector, over the
+  // largest gas speed on a face (U_ref if the gas is at rest).
+  double piso_momentum_residual();
   double largest_change(const UFaceField& u_before, const VFaceField& v_before) const;
 
   Case case_;

@@ -1,6 +1,7 @@
 #include "sim/gas/momentum_equation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <type_traits>
 
@@ -287,6 +288,20 @@ void MomentumEquation<Axis>::add_neighbour_share(typename Axis::Velocity& veloci
   for (std::size_t k = 0; k < x_.size(); ++k)
     x_[k] += share_[k];
   scatter(x_, velocity);
+}
+
+template <typename Axis>
+double MomentumEquation<Axis>::largest_neighbour_share(const typename Axis::Velocity& velocity,
+                                                       const typename Axis::Velocity& previous) {
+  gather(velocity, x_);
+  gather(previous, increment_);
+  for (std::size_t k = 0; k < x_.size(); ++k)
+    increment_[k] = x_[k] - increment_[k];
+  stencil5_neighbour_average(system_, increment_, share_);
+  double largest = 0.0;
+  for (const double share : share_)
+    largest = std::max(largest, std::fabs(share));
+  return largest;
 }
 
 template class MomentumEquation<XFaces>;

@@ -63,6 +63,11 @@ class MomentumEquation {
   // coefficients of the last assembly; previous becomes the velocity before the addition.
   void add_neighbour_share(typename Axis::Velocity& velocity, typename Axis::Velocity& previous);
 
+  // The largest share add_neighbour_share would add now (m/s): what PISO's correctors have left
+  // unsolved of the assembled momentum equations, beyond the tolerance of the predictor's solve.
+  double largest_neighbour_share(const typename Axis::Velocity& velocity,
+                                 const typename Axis::Velocity& previous);
+
   const typename Axis::Velocity& d() const { return d_; }
 
  private:

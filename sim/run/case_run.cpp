@@ -92,6 +92,9 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
       {"most_simple_iterations", totals.most_simple_iterations},
       {"worst_gas_continuity_residual", totals.worst_continuity_residual},
       {"worst_drag_momentum_imbalance", totals.worst_momentum_imbalance},
+      {"mean_piso_correctors", totals.piso_correctors_sum / steps},
+      {"most_piso_correctors", totals.most_piso_correctors},
+      {"worst_piso_momentum_residual", totals.worst_piso_momentum_residual},
       {"particles_in_riser", static_cast<double>(sim.particles().particles().size())}};
   const SeriesTable& table = diagnostics.series();
   results.series_time_s = table.time();

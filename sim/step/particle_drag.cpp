@@ -11,8 +11,8 @@ double sphere_volume(double diameter) {
   return std::numbers::pi / 6.0 * diameter * diameter * diameter;
 }
 
-// The pressure gradient on the solved faces: (p_E - p_W) / dx on u faces, (p_N - p_S) / dy on
-// v faces, wrapping through periodic sides.
+// The pressure gradient on the faces: (p_E - p_W) / dx on u faces, (p_N - p_S) / dy on v faces,
+// with the grid's neighbours (zero on faces of a non-periodic side, which no particle reads).
 struct PressureGradient {
   UFaceField x;
   VFaceField y;
@@ -20,20 +20,16 @@ struct PressureGradient {
 
 PressureGradient pressure_gradient(const StaggeredGrid& grid, const CellField& p) {
   PressureGradient g{grid.u_field(), grid.v_field()};
-  const std::int32_t nx = grid.nx();
-  const std::int32_t ny = grid.ny();
-  for (std::int32_t j = 0; j < ny; ++j) {
-    for (std::int32_t i = 0; i <= nx; ++i) {
-      const std::int32_t west = (i + nx - 1) % nx;
-      const std::int32_t east = i % nx;
-      g.x[grid.u_face(i, j)] = (p[grid.cell(east, j)] - p[grid.cell(west, j)]) / grid.dx();
+  for (std::int32_t j = 0; j < grid.ny(); ++j) {
+    for (std::int32_t i = 0; i <= grid.nx(); ++i) {
+      g.x[grid.u_face(i, j)] =
+          (p[grid.neighbour_cell(i, j)] - p[grid.neighbour_cell(i - 1, j)]) / grid.dx();
     }
   }
-  for (std::int32_t j = 0; j <= ny; ++j) {
-    for (std::int32_t i = 0; i < nx; ++i) {
-      const std::int32_t south = (j + ny - 1) % ny;
-      const std::int32_t north = j % ny;
-      g.y[grid.v_face(i, j)] = (p[grid.cell(i, north)] - p[grid.cell(i, south)]) / grid.dy();
+  for (std::int32_t j = 0; j <= grid.ny(); ++j) {
+    for (std::int32_t i = 0; i < grid.nx(); ++i) {
+      g.y[grid.v_face(i, j)] =
+          (p[grid.neighbour_cell(i, j)] - p[grid.neighbour_cell(i, j - 1)]) / grid.dy();
     }
   }
   return g;

@@ -10,27 +10,18 @@
 namespace riser {
 namespace {
 
-// The cell (i, j) of the grid that holds area at (i, j), wrapped through a periodic side; false
-// beyond any other side, where the area is outside the domain.
-bool stored_cell(std::int32_t& i, std::int32_t& j, const StaggeredGrid& grid,
-                 const PorositySettings& s) {
-  if (j < 0 || j >= grid.ny()) {
-    if (!s.periodic_y) return false;
-    j = (j + grid.ny()) % grid.ny();
-  }
-  if (i < 0 || i >= grid.nx()) {
-    if (!s.periodic_x) return false;
-    i = (i + grid.nx()) % grid.nx();
-  }
-  return true;
+// Whether area at cell (i, j) lies in the domain: inside the grid or across a periodic side
+// (the grid's neighbour_cell then names the cell that holds it).
+bool in_domain(std::int32_t i, std::int32_t j, const StaggeredGrid& grid) {
+  return (grid.periodic_x() || (i >= 0 && i < grid.nx())) &&
+         (grid.periodic_y() || (j >= 0 && j < grid.ny()));
 }
 
 // Adds the area of one disk to the cells it overlaps. Cells are at least a diameter wide (the
 // case validation checks it), so a disk touches at most 2 x 2 cells, or 3 x 3 with the images
 // of a periodic wrap. Most disks lie inside one cell, or cross one grid line, where the areas
 // are the disk and a circular segment, without the four corner terms of the general overlap.
-void add_disk(Vec2 centre, double r, const StaggeredGrid& grid, const PorositySettings& s,
-              CellField& area) {
+void add_disk(Vec2 centre, double r, const StaggeredGrid& grid, CellField& area) {
   const double dx = grid.dx();
   const double dy = grid.dy();
   const auto first_i = static_cast<std::int32_t>(std::floor((centre.x - r) / dx));
@@ -38,7 +29,7 @@ void add_disk(Vec2 centre, double r, const StaggeredGrid& grid, const PorositySe
   const auto first_j = static_cast<std::int32_t>(std::floor((centre.y - r) / dy));
   const auto last_j = static_cast<std::int32_t>(std::floor((centre.y + r) / dy));
   const auto add = [&](std::int32_t i, std::int32_t j, double value) {
-    if (stored_cell(i, j, grid, s)) area[grid.cell(i, j)] += value;
+    if (in_domain(i, j, grid)) area[grid.neighbour_cell(i, j)] += value;
   };
   const double disk = std::numbers::pi * r * r;
   if (first_i == last_i && first_j == last_j) {
@@ -69,12 +60,7 @@ void add_disk(Vec2 centre, double r, const StaggeredGrid& grid, const PorositySe
 }  // namespace
 
 PorositySettings porosity_settings(const Case& c) {
-  return {c.coupling.porosity_conversion,
-          c.coupling.porosity_floor,
-          c.boundaries.left.kind == BoundaryKind::periodic,
-          c.boundaries.bottom.kind == BoundaryKind::periodic,
-          c.domain.width_m,
-          c.domain.height_m};
+  return {c.coupling.porosity_conversion, c.coupling.porosity_floor};
 }
 
 PorosityReport compute_porosity(const ParticleStore& store, const StaggeredGrid& grid,
@@ -82,7 +68,7 @@ PorosityReport compute_porosity(const ParticleStore& store, const StaggeredGrid&
                                 CellField& porosity) {
   solids_area_fraction.values().assign(static_cast<std::size_t>(grid.cell_count()), 0.0);
   for (std::size_t p = 0; p < store.size(); ++p)
-    add_disk(store.position[p], store.radius[p], grid, settings, solids_area_fraction);
+    add_disk(store.position[p], store.radius[p], grid, solids_area_fraction);
   const double cell_area = grid.dx() * grid.dy();
   porosity.values().assign(static_cast<std::size_t>(grid.cell_count()), 1.0);
   PorosityReport report;

@@ -1,8 +1,8 @@
 #pragma once
 
 // Stage 3a: the porosity of every gas cell from the particles (paper eqs 22-23): the exact area
-// of each disk inside each cell it overlaps (wrapping through periodic sides), then the 2D to 3D
-// conversion of the case, then the case's floor.
+// of each disk inside each cell it overlaps (wrapping through the grid's periodic sides), then the
+// 2D to 3D conversion of the case, then the case's floor.
 
 #include <cstdint>
 
@@ -15,10 +15,6 @@ namespace riser {
 struct PorositySettings {
   PorosityConversion conversion = PorosityConversion::ouyang_li_3d;
   double floor = 0.0;
-  bool periodic_x = false;
-  bool periodic_y = false;
-  double width_m = 0.0;
-  double height_m = 0.0;
 };
 
 PorositySettings porosity_settings(const Case& c);

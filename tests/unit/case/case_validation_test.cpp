@@ -121,5 +121,17 @@ TEST(OutputIntervals, AnIntervalLeftAtItsDefaultBelowTheStepPointsAtTheStep) {
   EXPECT_EQ(given.errors.front().pointer, "/output/snapshot_interval_s");
 }
 
+TEST(GasSolverSettings, AtMostFewerPisoCorrectorsThanAtLeastIsRefusedByName) {
+  const CaseParseResult result = parse_case(patched_case(
+      R"({"gas": {"solver": {"algorithm": "piso", "piso_correctors": 4, "max_piso_correctors": 3}}})"));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.errors.front().pointer, "/gas/solver/max_piso_correctors");
+  EXPECT_NE(result.errors.front().message.find("allowed: 4 to 50"), std::string::npos)
+      << result.errors.front().message;
+  EXPECT_TRUE(parse_case(patched_case(R"({"gas": {"solver": {"piso_correctors": 4,
+      "max_piso_correctors": 4}}})"))
+                  .ok());
+}
+
 }  // namespace
 }  // namespace riser

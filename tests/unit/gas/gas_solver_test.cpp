@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "sim/accuracy/scenes.hpp"
+#include "sim/case/case_error.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "tests/support/scene.hpp"
 
@@ -72,13 +73,17 @@ TEST_P(GasAlgorithm, PoiseuilleProfileConvergesAtSecondOrder) {
 }
 
 TEST_P(GasAlgorithm, LidDrivenCavityAtRe100MatchesGhia) {
-  // 32 x 32 cells, first-order upwind, run 30 s (30 lid passages) to steady state.
+  // 32 x 32 cells, first-order upwind, run 30 s (30 lid passages) to steady state. PISO takes
+  // steps of 0.05 s (lid Courant number 1.6), where SIMPLE takes 0.2 s: at 0.2 s the impulsive
+  // start of the lid is more than ten correctors can follow, and PISO refuses the first step.
+  const double dt = GetParam() == "piso" ? 0.05 : 0.2;
   const Case c = test::preset_case("lid_driven_cavity", R"({"gas": {"grid": {"nx": 32, "ny": 32},
       "solver": {"max_simple_iterations": 500, )" + algorithm() +
-                                                            R"(}}, "time": {"dt_s": 0.2}})");
+                                                            R"(}}, "time": {"dt_s": )" +
+                                                            spec::format_number(dt) + "}}");
   GasPhase gas(c);
-  for (int k = 0; k < 150; ++k)
-    gas.step(c.time.dt_s);
+  for (int k = 0; k < static_cast<int>(std::lround(30.0 / dt)); ++k)
+    gas.step(dt);
   // Ghia, Ghia and Shin (1982), Re = 100 (sim/accuracy/references.hpp); the lid moves at 1 m/s.
   const GhiaDeviation deviation = ghia_deviation(gas, c, ghia_re100());
   const double worst_u = deviation.u;
@@ -156,6 +161,107 @@ TEST(GasSolver, PisoAgreesWithSimpleOnTheChannelStartUp) {
   EXPECT_GT(coarse / fine, 4.0) << coarse << " " << fine;
   RecordProperty("piso_simple_relative_difference",
                  (std::ostringstream() << coarse << " " << fine).str());
+}
+
+// The channel on 32 cells across at dt = 1 s (diffusion numbers nu dt / dy^2 up to about 150):
+// far beyond the steps PISO is made for. Two correctors a step settle on a steady state that is
+// not Poiseuille's; correctors added while the splitting residual is above the tolerance give
+// Poiseuille's. Returns the largest |u - exact| and |v| over u_max after 600 s, and the mean
+// correctors per step.
+struct GuardedChannel {
+  double u_error = 0.0;
+  double v_largest = 0.0;
+  double mean_correctors = 0.0;
+};
+GuardedChannel channel_at_large_steps(const std::string& solver_members) {
+  const Case c = test::preset_case(
+      "poiseuille_channel",
+      R"({"gas": {"grid": {"ny": 32}, "solver": {"algorithm": "piso")" + solver_members + "}}}");
+  GasPhase gas(c);
+  constexpr int kSteps = 600;
+  GuardedChannel result;
+  for (int k = 0; k < kSteps; ++k)
+    result.mean_correctors += gas.step(1.0).piso_correctors / static_cast<double>(kSteps);
+  const double h = c.domain.height_m;
+  const double nu = c.gas->viscosity_pa_s / c.gas->density_kg_m3;
+  const double g = c.gravity_m_s2.x;
+  const double u_max = g * h * h / (8.0 * nu);
+  const StaggeredGrid& grid = gas.grid();
+  for (std::int32_t j = 0; j < grid.ny(); ++j) {
+    const double y = (j + 0.5) * grid.dy();
+    const double exact = g * y * (h - y) / (2.0 * nu);
+    for (std::int32_t i = 0; i < grid.nx(); ++i) {
+      result.u_error =
+          std::max(result.u_error, std::fabs(gas.state().u[grid.u_face(i, j)] - exact) / u_max);
+      result.v_largest =
+          std::max(result.v_largest, std::fabs(gas.state().v[grid.v_face(i, j)]) / u_max);
+    }
+  }
+  return result;
+}
+
+TEST(GasSolver, PisoAddsCorrectorsWhereTwoLeaveTheMomentumEquationUnsolved) {
+  // Measured, as parts of u_max: with the default tolerance (1e-4), 2.24 correctors a step, a u
+  // error of 1.4e-3 against SIMPLE's 9.8e-4 at the same step (the discretisation's own on 32
+  // cells) and v of 1.2e-4; with the tolerance at its loosest (0.1), a u error of 0.42 and v of
+  // 0.11. Asked: u within SIMPLE's error + 1e-3 and v below 1e-3, against an error above 0.05.
+  const GuardedChannel guarded = channel_at_large_steps("");
+  const double simple_error = poiseuille_error(32, "simple");
+  EXPECT_LT(guarded.u_error, simple_error + 1e-3) << simple_error;
+  EXPECT_LT(guarded.v_largest, 1e-3);
+  EXPECT_GT(guarded.mean_correctors, 2.0);
+  const GuardedChannel loose = channel_at_large_steps(R"(, "piso_tolerance": 0.1)");
+  EXPECT_GT(std::max(loose.u_error, loose.v_largest), 0.05);
+  RecordProperty("guarded_u_error_v_correctors_simple_u_error",
+                 (std::ostringstream() << guarded.u_error << " " << guarded.v_largest << " "
+                                       << guarded.mean_correctors << " " << simple_error)
+                     .str());
+  RecordProperty("loose_u_error_v",
+                 (std::ostringstream() << loose.u_error << " " << loose.v_largest).str());
+}
+
+TEST(GasSolver, PisoStepThatCannotMeetItsToleranceFailsNamingTheSettings) {
+  const Case c = test::preset_case("poiseuille_channel", R"({"gas": {"grid": {"ny": 32},
+      "solver": {"algorithm": "piso", "max_piso_correctors": 2}}})");
+  GasPhase gas(c);
+  try {
+    for (int k = 0; k < 600; ++k)
+      gas.step(1.0);
+    FAIL() << "every step was accepted";
+  } catch (const SimulationError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("gas.solver.piso_tolerance"), std::string::npos) << message;
+    EXPECT_NE(message.find("gas.solver.max_piso_correctors (2)"), std::string::npos) << message;
+  }
+}
+
+TEST(GasSolver, PisoSplittingResidualFallsWithEachCorrectorAtSmallSteps) {
+  // The channel start-up at dt = 1 ms with Crank-Nicolson (diffusion numbers up to 0.04): each
+  // corrector removes most of what the last one left. Measured worst over the 0.2 s: 1.2e-9,
+  // 2.7e-11 and 9e-13 for 2, 3 and 4 correctors; asked: below 1e-7, then at least 10 times less
+  // with each corrector.
+  const auto largest_residual = [](int correctors) {
+    const Case c = test::preset_case(
+        "poiseuille_channel",
+        R"({"gas": {"solver": {"algorithm": "piso", "time_scheme": "crank_nicolson", "piso_correctors": )" +
+            std::to_string(correctors) + "}}}");
+    GasPhase gas(c);
+    double largest = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      const GasStepReport report = gas.step(1e-3);
+      EXPECT_EQ(report.piso_correctors, correctors);
+      largest = std::max(largest, report.momentum_residual);
+    }
+    return largest;
+  };
+  const double two = largest_residual(2);
+  const double three = largest_residual(3);
+  const double four = largest_residual(4);
+  EXPECT_LT(two, 1e-7);
+  EXPECT_LT(three, 0.1 * two);
+  EXPECT_LT(four, 0.1 * three);
+  RecordProperty("splitting_residual_2_3_4_correctors",
+                 (std::ostringstream() << two << " " << three << " " << four).str());
 }
 
 TEST_P(GasAlgorithm, UniformPorosityLeavesTheChannelFlowUnchanged) {

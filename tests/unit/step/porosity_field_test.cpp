@@ -31,10 +31,10 @@ ParticleStore random_particles(int count, double width, double height, double r,
 }
 
 TEST(PorosityField, SolidsAreaIsConservedThroughPeriodicSides) {
-  const StaggeredGrid grid(22, 44, 0.07, 0.378);
+  const StaggeredGrid grid(22, 44, 0.07, 0.378, true, false);
   const double r = 0.35e-3;
   const ParticleStore store = random_particles(3000, 0.07, 0.378, r, 1);
-  PorositySettings settings{PorosityConversion::area_2d, 0.0, true, false, 0.07, 0.378};
+  PorositySettings settings{PorosityConversion::area_2d, 0.0};
   CellField fraction;
   CellField eps;
   compute_porosity(store, grid, settings, fraction, eps);
@@ -63,9 +63,8 @@ TEST(PorosityField, FloorIsAppliedAndCounted) {
   store.add(p);
   CellField fraction;
   CellField eps;
-  const PorosityReport report = compute_porosity(
-      store, grid, {PorosityConversion::ouyang_li_3d, 0.7, false, false, 2e-3, 2e-3}, fraction,
-      eps);
+  const PorosityReport report =
+      compute_porosity(store, grid, {PorosityConversion::ouyang_li_3d, 0.7}, fraction, eps);
   EXPECT_EQ(report.floored_cells, 1);
   EXPECT_DOUBLE_EQ(eps.values()[0], 0.7);
   EXPECT_NEAR(report.lowest_before_floor, porosity_3d_from_2d(1.0 - fraction.values()[0]), 1e-15);
