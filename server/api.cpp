@@ -1,11 +1,14 @@
 #include "server/api.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "server/json_text.hpp"
 #include "server/problem.hpp"
 #include "server/request_target.hpp"
 #include "sim/case/case_json.hpp"
@@ -44,7 +47,7 @@ std::string digest(std::string_view text) {
 Response json_response(int status, const Json& body) {
   Response response;
   response.status = status;
-  response.body = body.dump(2) + "\n";
+  response.body = json_text(body, 2) + "\n";
   return response;
 }
 
@@ -53,6 +56,20 @@ bool constant_time_equal(std::string_view a, std::string_view b) {
   for (std::size_t k = 0; k < a.size(); ++k)
     difference |= static_cast<unsigned char>(a[k] ^ (k < b.size() ? b[k] : 0));
   return difference == 0;
+}
+
+// application/json, in any case, with parameters (charset) or none: RFC 9110 section 8.3.1.
+bool is_json_media_type(std::string_view type) {
+  const std::string_view essence = type.substr(0, type.find(';'));
+  const std::size_t first = essence.find_first_not_of(" \t");
+  const std::size_t last = essence.find_last_not_of(" \t");
+  if (first == std::string_view::npos) return false;
+  const std::string_view trimmed = essence.substr(first, last - first + 1);
+  constexpr std::string_view kJson = "application/json";
+  return trimmed.size() == kJson.size() &&
+         std::equal(trimmed.begin(), trimmed.end(), kJson.begin(), [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) == b;
+         });
 }
 
 bool is_mutating(const std::string& method) {
@@ -168,7 +185,7 @@ Json run_document(const RunStatus& status, bool with_case) {
 }  // namespace
 
 std::string run_json(const RunStatus& status, bool with_case) {
-  return run_document(status, with_case).dump(2) + "\n";
+  return json_text(run_document(status, with_case), 2) + "\n";
 }
 
 Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
@@ -233,12 +250,24 @@ Response Api::handle(const Request& request) {
     try {
       response = router_.route(request);
     } catch (const std::exception& error) {
-      response = problem(500, "internal", "Internal error", error.what());
+      response = internal_error(error.what());
+    } catch (...) {
+      response = internal_error("an exception that is not a std::exception");
     }
   }
   const auto status = static_cast<std::size_t>(response.status);
   if (status < metrics_.responses_by_status.size()) ++metrics_.responses_by_status[status];
   return response;
+}
+
+Response Api::internal_error(const std::string& what) {
+  // The detail says nothing of the internals; the log has them.
+  const std::uint64_t count = ++metrics_.internal_errors;
+  std::fprintf(stderr, "riserd: internal error %llu: %s\n", static_cast<unsigned long long>(count),
+               what.c_str());
+  return problem(500, "internal", "Internal error",
+                 "the request met an internal error (number " + std::to_string(count) +
+                     " since start, in the daemon's log); nothing was changed by it");
 }
 
 std::optional<RunStatus> Api::find(const std::string& id, Response& not_found) const {
@@ -252,7 +281,7 @@ Response Api::submit(const Request& request) {
     return problem(503, "shutting-down", "Shutting down", "the daemon is shutting down")
         .with_header("Retry-After", std::to_string(config_.retry_after_s));
   const std::string type = request.header("content-type").value_or("application/json");
-  if (!type.starts_with("application/json")) {
+  if (!is_json_media_type(type)) {
     return problem(
         415, "unsupported-media-type", "Unsupported media type",
         "a submission is JSON: send \"Content-Type: application/json\" (got \"" + type + "\")",
@@ -265,11 +294,19 @@ Response Api::submit(const Request& request) {
                    {{FieldProblem::Where::header, "idempotency-key",
                      "length " + std::to_string(key->size()) + " is outside [1, 255]"}});
   }
+  if (const std::size_t depth = json_nesting_depth(request.body); depth > kMaxJsonNesting) {
+    return problem(422, "too-deep", "The body nests too deeply",
+                   "the request body nests " + std::to_string(depth) +
+                       " levels of arrays and objects; allowed: at most " +
+                       std::to_string(kMaxJsonNesting),
+                   {{FieldProblem::Where::body, "", "nested too deeply"}});
+  }
   Json body;
   try {
     body = Json::parse(request.body);
-  } catch (const Json::parse_error& error) {
-    // nlohmann's message names the line and column; NaN and Infinity are not JSON either.
+  } catch (const Json::exception& error) {
+    // nlohmann's message names the line and column; NaN and Infinity are not JSON either, and
+    // a number beyond the range of a double (1e400) is refused here too.
     return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
                    {{FieldProblem::Where::body, "", error.what()}});
   }

@@ -34,6 +34,8 @@ class Api {
   void drain() { draining_ = true; }
   const Router& router() const { return router_; }
   const ApiConfig& config() const { return config_; }
+  // A 500 for a handler that threw: counted, logged with `what`, and nothing of it in the body.
+  Response internal_error(const std::string& what);
 
  private:
   Response submit(const Request& request);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "server/api.hpp"
+#include "server/json_text.hpp"
 #include "server/problem.hpp"
 #include "server/request_target.hpp"
 
@@ -171,7 +172,7 @@ Response Api::series(const Request& request, const PathParams& params) const {
   }
   body["columns"] = std::move(list);
   Response response;
-  response.body = body.dump() + "\n";
+  response.body = json_text(body) + "\n";
   return response;
 }
 
@@ -202,7 +203,7 @@ Response Api::snapshots(const PathParams& params) const {
                     {"href", "/api/v1/runs/" + status->id + "/snapshots/" + name}});
   }
   Response response;
-  response.body = Json{{"run", status->id}, {"snapshots", list}}.dump(2) + "\n";
+  response.body = json_text(Json{{"run", status->id}, {"snapshots", list}}, 2) + "\n";
   return response;
 }
 

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/api.hpp"
+#include "server/json_text.hpp"
 #include "server/problem.hpp"
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
@@ -37,7 +38,7 @@ Response Api::presets() const {
                     {"href", "/api/v1/presets/" + std::string(preset.name)}});
   }
   Response response;
-  response.body = Json{{"presets", list}}.dump(2) + "\n";
+  response.body = json_text(Json{{"presets", list}}, 2) + "\n";
   return response;
 }
 
@@ -67,9 +68,10 @@ Response Api::health() const {
             {"queue_limit", runs_.queue_limit()},
             {"runs", by_state},
             {"recovered_at_start", recovered},
-            {"unrecoverable_at_start", unrecoverable}};
+            {"unrecoverable_at_start", unrecoverable},
+            {"orphaned_directories_removed_at_start", runs_.orphans_removed()}};
   Response response;
-  response.body = body.dump(2) + "\n";
+  response.body = json_text(body, 2) + "\n";
   return response;
 }
 
@@ -110,6 +112,21 @@ Response Api::metrics() const {
   text += "# HELP riser_viewers_refused_total Viewers refused at the limit per run.\n";
   text += "# TYPE riser_viewers_refused_total counter\nriser_viewers_refused_total " +
           std::to_string(metrics_.viewers_refused.load()) + "\n";
+  const auto counter = [&text](const char* name, const char* help, std::uint64_t value) {
+    text += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " counter\n" + name +
+            " " + std::to_string(value) + "\n";
+  };
+  counter("riser_viewers_closed_for_flooding_total",
+          "Viewers closed (1008) for sending faster than their replies could be written.",
+          metrics_.viewers_closed_for_flooding.load());
+  counter("riser_internal_errors_total", "Requests answered 500 because a handler threw.",
+          metrics_.internal_errors.load());
+  counter("riser_connections_refused_total",
+          "Connections closed at once because the daemon holds as many as it allows.",
+          metrics_.connections_refused.load());
+  text += "# HELP riser_connections Open HTTP and WebSocket connections.\n";
+  text += "# TYPE riser_connections gauge\nriser_connections " +
+          std::to_string(metrics_.connections.load()) + "\n";
   text += "# HELP riser_frames_sent_total Binary frames written to viewers.\n";
   text += "# TYPE riser_frames_sent_total counter\nriser_frames_sent_total " +
           std::to_string(metrics_.frames_sent.load()) + "\n";

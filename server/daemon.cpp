@@ -1,5 +1,8 @@
 #include "server/daemon.hpp"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/signal_set.hpp>
@@ -36,6 +39,19 @@ std::optional<std::string> config_problem(const DaemonConfig& config) {
   if (config.viewer_timeout_s < 1) return "--viewer-timeout: expected at least 1 s";
   return std::nullopt;
 }
+
+namespace {
+
+// The descriptor limit less what the daemon needs besides connections, at least 16.
+std::size_t connections_the_descriptors_allow() {
+  constexpr rlim_t kReserved = 64;
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return 4096;
+  return static_cast<std::size_t>(
+      std::max<rlim_t>(16, limit.rlim_cur > kReserved ? limit.rlim_cur - kReserved : 0));
+}
+
+}  // namespace
 
 struct Daemon::Parts {
   explicit Parts(DaemonConfig c) : config(std::move(c)) {}
@@ -96,7 +112,9 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
   p.context = std::make_unique<SessionContext>(
       SessionContext{*p.api, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
-                     std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s)});
+                     std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s),
+                     p.config.max_connections > 0 ? p.config.max_connections
+                                                  : connections_the_descriptors_allow()});
   const net::ip::tcp::endpoint endpoint(net::ip::make_address(p.config.address), p.config.port);
   p.listener = std::make_shared<Listener>(p.io, endpoint, *p.context);
   p.listener->start();

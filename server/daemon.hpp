@@ -29,6 +29,9 @@ struct DaemonConfig {
   std::size_t body_limit = 1 << 20;
   std::size_t header_limit = 16 << 10;
   int viewer_timeout_s = 30;
+  // Open connections at most (HTTP and WebSocket); 0: the descriptor limit less 64 (for the
+  // registry, run files and the listener), at least 16.
+  std::size_t max_connections = 0;
 };
 
 // Why a configuration cannot start: listening beyond loopback without a token, and the like.

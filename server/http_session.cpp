@@ -1,11 +1,14 @@
 #include "server/http_session.hpp"
 
+#include <algorithm>
 #include <boost/asio/dispatch.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "server/problem.hpp"
 #include "server/request_target.hpp"
@@ -38,10 +41,37 @@ std::optional<std::string> stream_run(const std::string& path) {
   return id;
 }
 
+// What RFC 9112 section 6.3 says of a request's Transfer-Encoding: nothing to say when there is
+// none or it is exactly "chunked"; a 501 when chunked is last after other codings this server
+// does not decode; a 400 otherwise (chunked not last, or an unknown coding alone), since the
+// length of the body cannot then be known and the connection must close.
+std::optional<Response> transfer_encoding_problem(std::string_view value) {
+  std::vector<std::string> codings;
+  for (const std::string& part : split_list(value, ',')) {
+    const std::size_t first = part.find_first_not_of(" \t");
+    const std::size_t last = part.find_last_not_of(" \t");
+    codings.push_back(first == std::string::npos ? ""
+                                                 : lower(part.substr(first, last - first + 1)));
+  }
+  if (codings.size() == 1 && codings[0] == "chunked") return std::nullopt;
+  if (codings.size() > 1 && codings.back() == "chunked" &&
+      std::find(codings.begin(), codings.end() - 1, "chunked") == codings.end() - 1) {
+    return problem(
+        501, "unsupported-transfer-coding", "Transfer coding not implemented",
+        "riserd decodes only the chunked transfer coding, not \"" + std::string(value) + "\"",
+        {{FieldProblem::Where::header, "transfer-encoding", "expected chunked"}});
+  }
+  return problem(400, "bad-transfer-encoding", "Bad Transfer-Encoding",
+                 "a request's Transfer-Encoding must end in chunked (RFC 9112 section 6.3); "
+                 "got \"" +
+                     std::string(value) + "\"",
+                 {{FieldProblem::Where::header, "transfer-encoding", "expected chunked"}});
+}
+
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(tcp::socket socket, SessionContext& context)
-      : stream_(std::move(socket)), context_(context) {}
+      : stream_(std::move(socket)), context_(context), count_(context.metrics) {}
 
   void start() {
     net::dispatch(stream_.get_executor(),
@@ -54,11 +84,34 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     parser_->body_limit(context_.body_limit);
     parser_->header_limit(static_cast<std::uint32_t>(context_.header_limit));
     stream_.expires_after(context_.request_timeout);
+    http::async_read_header(stream_, buffer_, *parser_,
+                            beast::bind_front_handler(&HttpSession::on_header, shared_from_this()));
+  }
+
+  // The body is read only once the headers say how long it is.
+  void on_header(beast::error_code error, std::size_t) {
+    if (error) return on_read(error, 0);
+    const auto& header = parser_->get();
+    if (const auto coding = header.find(http::field::transfer_encoding); coding != header.end()) {
+      if (std::optional<Response> refused = transfer_encoding_problem(coding->value()))
+        return send(*refused, false);
+    }
+    if (parser_->is_done()) return on_read({}, 0);
     http::async_read(stream_, buffer_, *parser_,
                      beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
   }
 
   void on_read(beast::error_code error, std::size_t) {
+    try {
+      handle_read(error);
+    } catch (const std::exception& failure) {
+      // The API catches its own; this is the session's last line, so that no request can end
+      // the process.
+      send(context_.api.internal_error(failure.what()), false);
+    }
+  }
+
+  void handle_read(beast::error_code error) {
     if (error == http::error::end_of_stream || error == beast::error::timeout ||
         error == net::error::operation_aborted || error == net::error::connection_reset) {
       close();
@@ -83,11 +136,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     http::request<http::string_body> message = parser_->release();
-    const std::optional<RequestTarget> target = parse_target(message.target());
+    std::string why;
+    const std::optional<RequestTarget> target = parse_target(message.target(), &why);
     if (!target) {
-      send(problem(400, "bad-request", "Bad request",
-                   "the request target is not a valid origin-form path"),
-           false);
+      send(problem(400, "bad-request-target", "Bad request target", why), false);
       return;
     }
     if (beast::websocket::is_upgrade(message)) {
@@ -105,6 +157,33 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   void upgrade(http::request<http::string_body> message, const RequestTarget& target) {
+    // Beast answers a handshake it refuses with plain text; these are refused here first, as
+    // problem documents.
+    const auto key = message.find(http::field::sec_websocket_key);
+    const auto version = message.find(http::field::sec_websocket_version);
+    if (message.method() != http::verb::get) {
+      send(
+          problem(405, "method-not-allowed", "Method not allowed", "a WebSocket handshake is a GET")
+              .with_header("Allow", "GET"),
+          false);
+      return;
+    }
+    if (key == message.end() || key->value().empty() || key->value().size() > 64) {
+      send(problem(400, "bad-websocket-handshake", "Bad WebSocket handshake",
+                   "a WebSocket handshake needs a Sec-WebSocket-Key (RFC 6455 section 4.1)",
+                   {{FieldProblem::Where::header, "sec-websocket-key", "missing or empty"}}),
+           false);
+      return;
+    }
+    if (version == message.end() || version->value() != "13") {
+      send(problem(426, "upgrade-required", "WebSocket version 13 required",
+                   "riserd speaks WebSocket version 13 (RFC 6455)",
+                   {{FieldProblem::Where::header, "sec-websocket-version", "expected 13"}})
+               .with_header("Sec-WebSocket-Version", "13")
+               .with_header("Upgrade", "websocket"),
+           false);
+      return;
+    }
     const std::optional<std::string> id = stream_run(target.path);
     if (!id) {
       send(problem(404, "not-found", "Not found",
@@ -192,6 +271,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   SessionContext& context_;
   std::optional<http::request_parser<http::string_body>> parser_;
   bool keep_alive_ = true;
+  ConnectionCount count_;
 };
 
 }  // namespace

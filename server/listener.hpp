@@ -1,9 +1,12 @@
 #pragma once
 
 // Accepts TCP connections on one endpoint and gives each to an HTTP session on its own strand.
+// At the connection limit a new connection gets a 503 and is closed; when the process is out of
+// descriptors (EMFILE, ENFILE) or memory, accepting pauses for a moment instead of spinning.
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <memory>
 
 #include "server/session_context.hpp"
@@ -21,9 +24,11 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
  private:
   void accept();
+  void refuse(boost::asio::ip::tcp::socket socket);
 
   boost::asio::io_context& io_;
   boost::asio::ip::tcp::acceptor acceptor_;
+  boost::asio::steady_timer backoff_;
   SessionContext& context_;
 };
 

@@ -15,7 +15,11 @@ struct Metrics {
   std::atomic<std::uint64_t> frames_dropped{0};  // a newer frame replaced one a viewer had not sent
   std::atomic<std::uint64_t> control_messages_sent{0};
   std::atomic<std::int64_t> viewers{0};
-  std::atomic<std::uint64_t> viewers_refused{0};  // beyond the limit per run
+  std::atomic<std::uint64_t> viewers_refused{0};              // beyond the limit per run
+  std::atomic<std::uint64_t> internal_errors{0};              // handlers that threw
+  std::atomic<std::uint64_t> connections_refused{0};          // beyond the connection limit
+  std::atomic<std::int64_t> connections{0};                   // open HTTP and WebSocket connections
+  std::atomic<std::uint64_t> viewers_closed_for_flooding{0};  // control queue overrun (1008)
 };
 
 }  // namespace riser::server

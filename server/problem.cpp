@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/json_text.hpp"
+
 namespace riser::server {
 
 Response problem(int status, const std::string& kind, const std::string& title,
@@ -21,7 +23,7 @@ Response problem(int status, const std::string& kind, const std::string& title,
   Response response;
   response.status = status;
   response.content_type = "application/problem+json";
-  response.body = body.dump(2) + "\n";
+  response.body = json_text(body, 2) + "\n";
   return response;
 }
 

@@ -1,5 +1,7 @@
 #include "server/request_target.hpp"
 
+#include <cstdint>
+
 namespace riser::server {
 namespace {
 
@@ -10,18 +12,25 @@ int hex_value(char c) {
   return -1;
 }
 
-std::optional<std::string> decode(std::string_view text, bool plus_is_space) {
+enum class DecodeError { none, malformed_escape, nul, not_utf8 };
+
+std::optional<std::string> decode(std::string_view text, bool plus_is_space, DecodeError& error) {
   std::string out;
   out.reserve(text.size());
   for (std::size_t k = 0; k < text.size(); ++k) {
     const char c = text[k];
     if (c == '%') {
-      if (k + 2 >= text.size()) return std::nullopt;
-      const int high = hex_value(text[k + 1]);
-      const int low = hex_value(text[k + 2]);
-      if (high < 0 || low < 0) return std::nullopt;
+      const int high = k + 2 < text.size() ? hex_value(text[k + 1]) : -1;
+      const int low = k + 2 < text.size() ? hex_value(text[k + 2]) : -1;
+      if (high < 0 || low < 0) {
+        error = DecodeError::malformed_escape;
+        return std::nullopt;
+      }
       const char decoded = static_cast<char>(high * 16 + low);
-      if (decoded == '\0') return std::nullopt;
+      if (decoded == '\0') {
+        error = DecodeError::nul;
+        return std::nullopt;
+      }
       out.push_back(decoded);
       k += 2;
     } else if (c == '+' && plus_is_space) {
@@ -30,17 +39,75 @@ std::optional<std::string> decode(std::string_view text, bool plus_is_space) {
       out.push_back(c);
     }
   }
+  if (!is_utf8(out)) {
+    error = DecodeError::not_utf8;
+    return std::nullopt;
+  }
   return out;
+}
+
+std::string describe(DecodeError error, const std::string& part) {
+  switch (error) {
+    case DecodeError::malformed_escape:
+      return part + " holds a malformed percent escape (expected %XX with hexadecimal digits)";
+    case DecodeError::nul:
+      return part + " holds an escaped NUL (%00)";
+    case DecodeError::not_utf8:
+      return part + " does not decode to UTF-8";
+    case DecodeError::none:
+      break;
+  }
+  return part + " is not valid";
 }
 
 }  // namespace
 
-std::optional<RequestTarget> parse_target(std::string_view target) {
-  if (!target.starts_with('/')) return std::nullopt;
+bool is_utf8(std::string_view text) {
+  std::size_t k = 0;
+  while (k < text.size()) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    if (byte < 0x80) {
+      ++k;
+      continue;
+    }
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+    std::uint32_t smallest = 0;
+    if ((byte & 0xE0) == 0xC0) {
+      length = 2, code = byte & 0x1Fu, smallest = 0x80;
+    } else if ((byte & 0xF0) == 0xE0) {
+      length = 3, code = byte & 0x0Fu, smallest = 0x800;
+    } else if ((byte & 0xF8) == 0xF0) {
+      length = 4, code = byte & 0x07u, smallest = 0x10000;
+    } else {
+      return false;
+    }
+    if (k + length > text.size()) return false;
+    for (std::size_t m = 1; m < length; ++m) {
+      const auto next = static_cast<unsigned char>(text[k + m]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    k += length;
+  }
+  return true;
+}
+
+std::optional<RequestTarget> parse_target(std::string_view target, std::string* why) {
+  const auto refuse = [why](DecodeError error, const std::string& part) {
+    if (why) *why = describe(error, part);
+    return std::nullopt;
+  };
+  if (!target.starts_with('/')) {
+    if (why) *why = "the request target is not an origin-form path (\"/...\")";
+    return std::nullopt;
+  }
   RequestTarget result;
   const std::size_t question = target.find('?');
-  std::optional<std::string> path = decode(target.substr(0, question), false);
-  if (!path) return std::nullopt;
+  DecodeError error = DecodeError::none;
+  std::optional<std::string> path = decode(target.substr(0, question), false, error);
+  if (!path) return refuse(error, "the path");
   result.path = std::move(*path);
   if (question == std::string_view::npos) return result;
   std::string_view rest = target.substr(question + 1);
@@ -50,10 +117,12 @@ std::optional<RequestTarget> parse_target(std::string_view target) {
     rest = amp == std::string_view::npos ? std::string_view() : rest.substr(amp + 1);
     if (pair.empty()) continue;
     const std::size_t equals = pair.find('=');
-    std::optional<std::string> name = decode(pair.substr(0, equals), true);
-    std::optional<std::string> value =
-        equals == std::string_view::npos ? std::string() : decode(pair.substr(equals + 1), true);
-    if (!name || !value) return std::nullopt;
+    std::optional<std::string> name = decode(pair.substr(0, equals), true, error);
+    if (!name) return refuse(error, "a query parameter's name");
+    std::optional<std::string> value = equals == std::string_view::npos
+                                           ? std::string()
+                                           : decode(pair.substr(equals + 1), true, error);
+    if (!value) return refuse(error, "query parameter \"" + *name + "\"");
     result.query[std::move(*name)] = std::move(*value);
   }
   return result;

@@ -16,9 +16,14 @@ struct RequestTarget {
   std::map<std::string, std::string> query;
 };
 
-// Nothing when the target is not in origin form ("/..."), or holds a malformed escape or an
-// escaped NUL.
-std::optional<RequestTarget> parse_target(std::string_view target);
+// Nothing when the target is not in origin form ("/..."), or holds a malformed escape, an escaped
+// NUL, or bytes that do not decode to UTF-8 (every decoded string may reach a JSON document);
+// then `why`, if given, says which part and how, for the 400.
+std::optional<RequestTarget> parse_target(std::string_view target, std::string* why = nullptr);
+
+// Whether text is well-formed UTF-8 (RFC 3629: no overlong forms, surrogates or code points
+// beyond U+10FFFF).
+bool is_utf8(std::string_view text);
 
 // The parts of a separated list ("a,b" -> a, b; "" -> one empty part), e.g. of a query value.
 std::vector<std::string> split_list(std::string_view text, char separator);

@@ -30,6 +30,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --viewer-timeout S     close a viewer that answers no ping for S seconds (default 30)
   --io-threads N         threads serving connections (default 2)
   --body-limit BYTES     largest request body (default 1048576)
+  --max-connections N    open connections at most (default: the descriptor limit less 64);
+                         beyond, a new connection gets a 503 and is closed
   --max-cells N, --max-particles N, --max-end-time S, --max-steps N, --max-snapshots N
                          limits on a submitted case (defaults as `riser run`)
 )";
@@ -94,6 +96,8 @@ int main(int argc, char** argv) {
       good = parse_number(value, config.viewer_timeout_s);
     } else if (option == "--io-threads") {
       good = parse_number(value, config.io_threads);
+    } else if (option == "--max-connections") {
+      good = parse_number(value, config.max_connections) && config.max_connections >= 1;
     } else if (option == "--body-limit") {
       good = parse_number(value, config.body_limit) && config.body_limit >= 1024;
     } else if (option == "--max-cells") {

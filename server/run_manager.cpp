@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "sim/case/case_json.hpp"
 #include "sim/output/snapshot.hpp"
@@ -80,6 +81,7 @@ RunManager::RunManager(Config config)
     : config_(std::move(config)),
       registry_((fs::create_directories(config_.data_dir), config_.data_dir / "registry.sqlite")) {
   recover();
+  remove_orphaned_directories();
   for (int k = 0; k < config_.workers; ++k)
     workers_.emplace_back([this] { work(); });
 }
@@ -129,6 +131,31 @@ void RunManager::recover() {
     if (!run->idempotency_key.empty()) by_key_[run->idempotency_key] = record.id;
     next_id_ = std::max(next_id_, id_number(record.id) + 1);
     runs_.emplace(record.id, std::move(run));
+  }
+}
+
+void RunManager::remove_orphaned_directories() {
+  // A delete removes the row first, so that the run is gone for clients at once; a kill before
+  // its directory is removed leaves the directory, which nothing else would remove.
+  std::set<fs::path> owned;
+  std::error_code error;
+  for (const auto& [id, run] : runs_)
+    owned.insert(fs::weakly_canonical(run->status.directory, error));
+  std::vector<fs::path> orphans;
+  const fs::path runs = config_.data_dir / "runs";
+  for (auto entry = fs::directory_iterator(runs, error);
+       !error && entry != fs::directory_iterator(); entry.increment(error)) {
+    if (!owned.contains(fs::weakly_canonical(entry->path(), error)))
+      orphans.push_back(entry->path());
+  }
+  for (const fs::path& orphan : orphans) {
+    std::error_code ignored;
+    fs::remove_all(orphan, ignored);
+    ++orphans_removed_;
+    std::fprintf(stderr,
+                 "riserd: removed %s, a run directory without a registry row (a delete that was "
+                 "interrupted)\n",
+                 orphan.string().c_str());
   }
 }
 

@@ -121,6 +121,9 @@ class RunManager {
   std::size_t queue_limit() const { return config_.queue_limit; }
   // Runs recovered from the registry at start, and those of them marked failed.
   std::pair<int, int> recovered() const { return {recovered_, unrecoverable_}; }
+  // Run directories found at start without a registry row (a delete interrupted between removing
+  // the row and the directory), which were removed then.
+  int orphans_removed() const { return orphans_removed_; }
   // The run's frames; for a run that has ended, filled from its last snapshot on first use.
   std::shared_ptr<FrameSlot> frames(const std::string& id);
 
@@ -146,6 +149,7 @@ class RunManager {
   Run* find(const std::string& id) const;
   RunStatus status_of(const Run& run) const;
   void recover();
+  void remove_orphaned_directories();
   void record_state(Run& run);
   void work();
   void finish(Run& run, const RunOutcome& outcome);
@@ -159,7 +163,7 @@ class RunManager {
   std::deque<std::string> queue_;
   std::uint64_t next_id_ = 1;
   std::atomic<bool> stopping_ = false;
-  int recovered_ = 0, unrecoverable_ = 0;
+  int recovered_ = 0, unrecoverable_ = 0, orphans_removed_ = 0;
   std::vector<std::jthread> workers_;
 };
 

@@ -20,6 +20,19 @@ struct SessionContext {
   std::size_t header_limit = 16 << 10;
   std::chrono::seconds request_timeout{30};
   std::chrono::seconds viewer_timeout{30};  // a viewer that answers no ping for this long is closed
+  std::size_t max_connections = 1024;       // beyond, a new connection gets a 503 and is closed
+};
+
+// Counts one open connection in Metrics::connections for as long as it lives.
+class ConnectionCount {
+ public:
+  explicit ConnectionCount(Metrics& metrics) : metrics_(metrics) { ++metrics_.connections; }
+  ~ConnectionCount() { --metrics_.connections; }
+  ConnectionCount(const ConnectionCount&) = delete;
+  ConnectionCount& operator=(const ConnectionCount&) = delete;
+
+ private:
+  Metrics& metrics_;
 };
 
 }  // namespace riser::server

@@ -7,6 +7,8 @@
 #include <deque>
 #include <nlohmann/json.hpp>
 
+#include "server/json_text.hpp"
+
 namespace riser::server {
 namespace {
 
@@ -25,6 +27,12 @@ constexpr double kStatusPollS = 0.25;
 // megabytes): it bounds the memory one viewer can hold, and a viewer that falls behind then
 // gets fresh frames instead of seconds of stale ones queued in the kernel.
 constexpr int kViewerSendBufferBytes = 512 * 1024;
+// The largest message a viewer may send: a subscription naming every section is about 200 bytes.
+constexpr std::size_t kMaxViewerMessageBytes = 4096;
+// Control messages waiting to be written to one viewer at most. Each message a viewer sends
+// queues one reply; a viewer that sends faster than it reads its replies is closed (1008)
+// instead of growing the queue.
+constexpr std::size_t kMaxQueuedControl = 64;
 
 Json sections_json() {
   struct Described {
@@ -108,7 +116,8 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
         context_(context),
         id_(std::move(id)),
         slot_(std::move(slot)),
-        viewer_(viewer) {}
+        viewer_(viewer),
+        count_(context.metrics) {}
 
   ~StreamSession() { detach(); }
 
@@ -121,6 +130,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     timeout.idle_timeout = context_.viewer_timeout;
     timeout.keep_alive_pings = true;
     ws_.set_option(timeout);
+    ws_.read_message_max(kMaxViewerMessageBytes);
     ws_.set_option(websocket::stream_base::decorator(
         [](websocket::response_type& response) { response.set(http::field::server, "riserd"); }));
     ws_.async_accept(upgrade_,
@@ -155,7 +165,16 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     if (error) return detach();
     const std::string text = beast::buffers_to_string(buffer_.data());
     buffer_.consume(buffer_.size());
-    subscribe(text);
+    try {
+      subscribe(text);
+    } catch (const std::exception& failure) {
+      context_.api.internal_error(std::string("stream subscription: ") + failure.what());
+      return end_with(websocket::close_code::internal_error);
+    }
+    if (control_.size() > kMaxQueuedControl) {
+      ++context_.metrics.viewers_closed_for_flooding;
+      return end_with(websocket::close_code::policy_error);
+    }
     read();
   }
 
@@ -164,7 +183,10 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     const auto error = [&](const std::string& pointer, const std::string& detail) {
       queue_control(Json{{"type", "error"}, {"pointer", pointer}, {"detail", detail}});
     };
-    if (!message.is_object() || message.value("type", "") != "subscribe") {
+    const bool is_subscription = message.is_object() && message.contains("type") &&
+                                 message["type"].is_string() &&
+                                 message["type"].get<std::string>() == "subscribe";
+    if (!is_subscription) {
       error("/type", "expected a JSON object {\"type\": \"subscribe\", ...}");
       return pump();
     }
@@ -269,16 +291,18 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     pump();
   }
 
-  void queue_control(const Json& message) { control_.push_back(message.dump()); }
+  void queue_control(const Json& message) { control_.push_back(json_text(message)); }
 
   void pump() {
     if (writing_ || detached_) return;
     if (!control_.empty()) {
       writing_ = true;
+      writing_control_ = true;
       ws_.text(true);
       ws_.async_write(net::buffer(control_.front()),
                       [self = shared_from_this()](beast::error_code error, std::size_t) {
                         self->writing_ = false;
+                        self->writing_control_ = false;
                         if (error) return self->detach();
                         self->control_.pop_front();
                         ++self->context_.metrics.control_messages_sent;
@@ -304,10 +328,19 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
                     });
   }
 
+  // Drops what is queued and closes with `code` once the write in flight, if any, is done (a
+  // control message in flight is the queue's front, which its write still reads).
+  void end_with(websocket::close_code code) {
+    control_.erase(control_.begin() + (writing_control_ ? 1 : 0), control_.end());
+    close_code_ = code;
+    ended_ = true;
+    pump();
+  }
+
   void close() {
     if (closing_) return;
     closing_ = true;
-    ws_.async_close(websocket::close_code::normal,
+    ws_.async_close(close_code_,
                     [self = shared_from_this()](beast::error_code) { self->detach(); });
   }
 
@@ -334,8 +367,11 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   std::optional<RunState> state_;
   std::uint64_t sent_sequence_ = 0, in_flight_sequence_ = 0, dropped_sequence_ = 0;
   FrameSlot::Clock::time_point last_frame_sent_{};
+  bool writing_control_ = false;  // the write in flight is control_.front()
   bool writing_ = false, ended_ = false, closing_ = false, detached_ = false, counted_ = false;
   bool scalars_sent_ = false;
+  websocket::close_code close_code_ = websocket::close_code::normal;
+  ConnectionCount count_;
 };
 
 }  // namespace

@@ -84,9 +84,9 @@ target_include_directories(riser_daemon_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riser_daemon_client PUBLIC Boost::headers Threads::Threads
                                                  riser_compiler_options)
 target_compile_definitions(riser_daemon_client PRIVATE RISERD_PATH="$<TARGET_FILE:riserd>")
-set_source_files_properties(support/daemon_client.cpp PROPERTIES COMPILE_OPTIONS
-                            -Wno-null-dereference)
-foreach(name riserd stream crash)
+set_source_files_properties(support/daemon_client.cpp integration/hostile_test.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+foreach(name riserd stream crash hostile)
   riser_gtest(${name}_test integration integration/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_daemon_client riser_run riser_output_internals)
   add_dependencies(${name}_test riserd)

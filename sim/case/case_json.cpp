@@ -85,7 +85,16 @@ class DuplicateKeyFinder {
   std::vector<Frame> frames_;
 };
 
+std::string too_deep(std::size_t depth) {
+  return "nests " + std::to_string(depth) + " levels of arrays and objects; allowed: at most " +
+         std::to_string(kMaxJsonNesting) + " (a case needs 4)";
+}
+
 std::optional<Json> parse_json(std::string_view text, std::vector<CaseError>& errors) {
+  if (const std::size_t depth = json_nesting_depth(text); depth > kMaxJsonNesting) {
+    errors.push_back({"", "the document " + too_deep(depth)});
+    return std::nullopt;
+  }
   const spec::MarkedText marked = spec::mark_non_finite_literals(text);
   try {
     return Json::parse(marked.text, DuplicateKeyFinder(errors));
@@ -171,19 +180,41 @@ void merge_into(Json& target, const Json& patch) {
 
 }  // namespace
 
+std::size_t json_nesting_depth(std::string_view text) {
+  std::size_t depth = 0;
+  std::size_t deepest = 0;
+  bool in_string = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (in_string) {
+      if (c == '\\') {
+        ++k;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == '}' || c == ']') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 std::string merge_patch(std::string_view base_json, std::string_view patch_json) {
-  Json base;
-  Json patch;
-  try {
-    base = Json::parse(base_json);
-  } catch (const Json::parse_error& error) {
-    throw std::invalid_argument(std::string("base case is not valid JSON: ") + error.what());
-  }
-  try {
-    patch = Json::parse(patch_json);
-  } catch (const Json::parse_error& error) {
-    throw std::invalid_argument(std::string("overrides are not valid JSON: ") + error.what());
-  }
+  const auto parse = [](std::string_view text, const char* what) {
+    if (const std::size_t depth = json_nesting_depth(text); depth > kMaxJsonNesting)
+      throw std::invalid_argument(std::string(what) + " " + too_deep(depth));
+    try {
+      return Json::parse(text);
+    } catch (const Json::exception& error) {
+      throw std::invalid_argument(std::string(what) + ": not valid JSON: " + error.what());
+    }
+  };
+  Json base = parse(base_json, "the base case");
+  const Json patch = parse(patch_json, "the overrides");
   merge_into(base, patch);
   return base.dump(2) + "\n";
 }

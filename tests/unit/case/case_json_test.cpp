@@ -219,6 +219,38 @@ TEST(Schema, CheckedInSchemaMatchesTheCode) {
          "`riser schema > configs/case.schema.json`";
 }
 
+TEST(JsonNesting, CountsArraysAndObjectsButNotBracketsInStrings) {
+  EXPECT_EQ(json_nesting_depth("1"), 0u);
+  EXPECT_EQ(json_nesting_depth(R"({"a": [1, {"b": []}]})"), 4u);
+  EXPECT_EQ(json_nesting_depth(R"({"a": "[[[{{{\"]]]"})"), 1u);
+  EXPECT_EQ(json_nesting_depth(std::string(100000, '[')), 100000u);
+}
+
+TEST(JsonNesting, DeepDocumentsAreRefusedBeforeAnyRecursiveWalk) {
+  // 100 000 levels once overflowed the stack in the merge patch.
+  std::string deep;
+  for (int k = 0; k < 100000; ++k)
+    deep += R"({"a": )";
+  deep += "1" + std::string(100000, '}');
+  const CaseParseResult parsed = parse_case(deep);
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.errors[0].message.find("allowed: at most 32"), std::string::npos)
+      << parsed.errors[0].message;
+  try {
+    merge_patch("{}", deep);
+    FAIL() << "a 100 000-level patch was merged";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("the overrides nests 100000 levels"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_NO_THROW(merge_patch("{}", R"({"a": {"b": {"c": 1}}})"));
+}
+
+TEST(MergePatch, ANumberBeyondDoubleRangeIsInvalidArgumentNotAnotherException) {
+  EXPECT_THROW(merge_patch("{}", R"({"end_s": 1e400})"), std::invalid_argument);
+}
+
 TEST(MergePatch, NullDeletesAndObjectsMerge) {
   const std::string patched =
       merge_patch(R"({"a": 1, "b": {"c": 2, "d": 3}})", R"({"a": null, "b": {"c": 5}})");

@@ -36,5 +36,34 @@ TEST(RequestTarget, MalformedTargetsAreRefused) {
   EXPECT_FALSE(parse_target("/a?x=%0"));
 }
 
+TEST(RequestTarget, EscapesMustDecodeToUtf8AndTheRefusalNamesThePart) {
+  std::string why;
+  EXPECT_EQ(parse_target("/presets/%C3%A9", &why)->path, "/presets/\xC3\xA9");  // é
+  EXPECT_FALSE(parse_target("/runs/%FF/stream", &why));
+  EXPECT_EQ(why, "the path does not decode to UTF-8");
+  EXPECT_FALSE(parse_target("/a?state=%C0%80", &why));  // an overlong NUL
+  EXPECT_EQ(why, "query parameter \"state\" does not decode to UTF-8");
+  EXPECT_FALSE(parse_target("/a?%ED%A0%80=1", &why));  // a surrogate
+  EXPECT_EQ(why, "a query parameter's name does not decode to UTF-8");
+  EXPECT_FALSE(parse_target("/a%zz", &why));
+  EXPECT_NE(why.find("malformed percent escape"), std::string::npos) << why;
+}
+
+TEST(Utf8, AcceptsEveryWellFormedLengthAndRefusesTheIllFormedOnes) {
+  // RFC 3629 section 4: overlong forms, surrogates and code points beyond U+10FFFF are not UTF-8.
+  EXPECT_TRUE(is_utf8(""));
+  EXPECT_TRUE(is_utf8("ascii"));
+  EXPECT_TRUE(is_utf8("\xC2\x80"));           // U+0080
+  EXPECT_TRUE(is_utf8("\xE2\x82\xAC"));       // U+20AC
+  EXPECT_TRUE(is_utf8("\xF4\x8F\xBF\xBF"));   // U+10FFFF
+  EXPECT_FALSE(is_utf8("\x80"));              // a continuation byte alone
+  EXPECT_FALSE(is_utf8("\xC3"));              // truncated
+  EXPECT_FALSE(is_utf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(is_utf8("\xE0\x80\xAF"));      // overlong '/'
+  EXPECT_FALSE(is_utf8("\xED\xA0\x80"));      // U+D800
+  EXPECT_FALSE(is_utf8("\xF4\x90\x80\x80"));  // U+110000
+  EXPECT_FALSE(is_utf8("\xFF"));
+}
+
 }  // namespace
 }  // namespace riser::server

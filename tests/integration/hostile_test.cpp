@@ -1,0 +1,303 @@
+// riserd against hostile input on loopback: every request that once ended the process, desynced
+// a connection or cost quadratic time is answered with its status and a problem document, and
+// the daemon goes on answering. Every loop here is bounded in count and time.
+
+#include <sys/resource.h>
+
+#include <gtest/gtest.h>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "tests/support/daemon_client.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace riser::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::map<std::string, std::string> kJson = {{"Content-Type", "application/json"}};
+
+void expect_alive(unsigned short port) {
+  EXPECT_EQ(http(port, "GET", "/healthz").status, 200) << "the daemon stopped answering";
+}
+
+// The status code of a raw reply ("HTTP/1.1 400 ..."), 0 if there is none.
+int status_of(const std::string& reply) {
+  return reply.starts_with("HTTP/1.1 ") && reply.size() >= 12 ? std::stoi(reply.substr(9, 3)) : 0;
+}
+
+// User and system CPU seconds the process has used so far.
+double cpu_seconds(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int k = 3; k <= 15 && fields >> field; ++k) {
+    if (k == 14 || k == 15) ticks += std::stod(field);
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+std::string nested_overrides(int depth) {
+  std::string body = R"({"preset": "inelastic", "overrides": {"x": )";
+  for (int k = 0; k < depth; ++k)
+    body += R"({"a": )";
+  body += "1";
+  body += std::string(static_cast<std::size_t>(depth), '}');
+  return body + "}}";
+}
+
+TEST(Hostile, BytesThatAreNotUtf8InAPathAreA400AndNeverAnAbort) {
+  DaemonProcess daemon(fresh_directory("utf8"));
+  // Once: terminate() in the WebSocket upgrade, 500 with the exception text in ordinary GETs.
+  const std::string upgrade =
+      "GET /api/v1/runs/%FF/stream HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\n"
+      "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+      "Sec-WebSocket-Version: 13\r\n\r\n";
+  EXPECT_EQ(status_of(raw_http(daemon.port(), upgrade)), 400);
+  expect_alive(daemon.port());
+  for (const std::string target : {"/api/v1/presets/%21%E9%28", "/api/v1/runs/%90%AD%AE/series",
+                                   "/%CA%AE%FF", "/a?q=%C0%80", "/api/v1/runs/%ED%A0%80"}) {
+    const HttpReply reply = http(daemon.port(), "GET", target);
+    EXPECT_EQ(reply.status, 400) << target << ": " << reply.body;
+    EXPECT_EQ(reply.header("Content-Type"), "application/problem+json") << target;
+    EXPECT_NE(reply.body.find("UTF-8"), std::string::npos) << reply.body;
+  }
+  EXPECT_EQ(http(daemon.port(), "GET", "/api/v1/presets/%C3%A9").status, 404);  // valid: é
+  expect_alive(daemon.port());
+}
+
+TEST(Hostile, DeeplyNestedBodiesAreRefusedBeforeParsingAndCheaply) {
+  DaemonProcess daemon(fresh_directory("nesting"));
+  // Once: SIGSEGV at 100 000 levels; 4.4 s and 1.7 GB at 15 000.
+  for (const int depth : {100000, 15000, 40}) {
+    const auto start = std::chrono::steady_clock::now();
+    const HttpReply reply =
+        http(daemon.port(), "POST", "/api/v1/runs", nested_overrides(depth), kJson);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(reply.status, 422) << depth << ": " << reply.body;
+    EXPECT_NE(reply.body.find("at most 32"), std::string::npos) << reply.body;
+    EXPECT_LT(seconds, 1.0) << depth;
+  }
+  // Within the bound the merge patch runs and the case reader names the unknown member.
+  const HttpReply shallow =
+      http(daemon.port(), "POST", "/api/v1/runs", nested_overrides(20), kJson);
+  EXPECT_EQ(shallow.status, 422) << shallow.body;
+  EXPECT_EQ(Json::parse(shallow.body)["errors"][0]["pointer"], "/overrides/x");
+  expect_alive(daemon.port());
+}
+
+TEST(Hostile, ANumberBeyondDoubleRangeIsMalformedJsonNotA500) {
+  DaemonProcess daemon(fresh_directory("range"));
+  const HttpReply reply =
+      http(daemon.port(), "POST", "/api/v1/runs",
+           R"({"preset": "inelastic", "overrides": {"time": {"end_s": 1e400}}})", kJson);
+  EXPECT_EQ(reply.status, 400) << reply.body;
+  EXPECT_EQ(Json::parse(reply.body)["type"], "/problems/malformed-json");
+}
+
+TEST(Hostile, OnlyApplicationJsonIsTakenAsJson) {
+  DaemonProcess daemon(fresh_directory("media"));
+  const std::string body = R"({"preset": "inelastic", "overrides": {"time": {"end_s": -1}}})";
+  for (const std::string type : {"application/jsonx", "application/json-seq", "text/json"}) {
+    EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs", body, {{"Content-Type", type}}).status,
+              415)
+        << type;
+  }
+  for (const std::string type : {"application/json", "Application/JSON; charset=utf-8"}) {
+    EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs", body, {{"Content-Type", type}}).status,
+              422)
+        << type;  // parsed, then refused for its end time
+  }
+}
+
+TEST(Hostile, TransferEncodingOtherThanChunkedIsRefusedAndNothingIsSmuggled) {
+  DaemonProcess daemon(fresh_directory("smuggle"));
+  const std::string smuggled = "DELETE /api/v1/runs/run-1 HTTP/1.1\r\nHost: x\r\n\r\n";
+  for (const std::string coding : {"identity", "gzip", "foo", "chunked, identity"}) {
+    const std::string reply =
+        raw_http(daemon.port(),
+                 "POST /api/v1/runs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                 "Transfer-Encoding: " +
+                     coding + "\r\nContent-Length: " + std::to_string(smuggled.size()) +
+                     "\r\n\r\n" + smuggled);
+    EXPECT_EQ(status_of(reply), 400) << coding << ": " << reply;
+    // One response, then the close: the body was never read as a request.
+    EXPECT_EQ(reply.find("HTTP/1.1", 1), std::string::npos) << coding << ": " << reply;
+  }
+  const std::string gzip = raw_http(daemon.port(),
+                                    "POST /api/v1/runs HTTP/1.1\r\nHost: x\r\n"
+                                    "Transfer-Encoding: gzip, chunked\r\n\r\n0\r\n\r\n");
+  EXPECT_EQ(status_of(gzip), 501) << gzip;
+  EXPECT_NE(gzip.find("application/problem+json"), std::string::npos);
+  expect_alive(daemon.port());
+}
+
+TEST(Hostile, WebSocketHandshakeErrorsAreProblemDocuments) {
+  DaemonProcess daemon(fresh_directory("handshake"));
+  const std::string head =
+      "GET /api/v1/runs/run-1/stream HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\n"
+      "Connection: Upgrade\r\n";
+  const std::string empty_key =
+      raw_http(daemon.port(), head + "Sec-WebSocket-Key: \r\nSec-WebSocket-Version: 13\r\n\r\n");
+  EXPECT_EQ(status_of(empty_key), 400) << empty_key;
+  EXPECT_NE(empty_key.find("application/problem+json"), std::string::npos) << empty_key;
+  const std::string old_version = raw_http(
+      daemon.port(),
+      head + "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 8\r\n\r\n");
+  EXPECT_EQ(status_of(old_version), 426) << old_version;
+  EXPECT_NE(old_version.find("Sec-WebSocket-Version: 13"), std::string::npos) << old_version;
+  EXPECT_NE(old_version.find("application/problem+json"), std::string::npos) << old_version;
+}
+
+TEST(Hostile, AViewerMessageOfAnyShapeGetsAnErrorReply) {
+  DaemonProcess daemon(fresh_directory("viewer"), {"--workers", "1"});
+  const HttpReply created =
+      http(daemon.port(), "POST", "/api/v1/runs",
+           R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.01}}})", kJson);
+  ASSERT_EQ(created.status, 201) << created.body;
+  const std::string id = Json::parse(created.body)["id"];
+  StreamClient viewer(daemon.port(), "/api/v1/runs/" + id + "/stream");
+  ASSERT_TRUE(viewer.read());  // hello
+  // Once: type_error.302 and terminate() for each of these.
+  for (const std::string message : {R"({"type": 1})", R"({"type": null})", R"({"type": true})",
+                                    R"({"type": []})", R"({"type": {}})", "[]", "not json"}) {
+    viewer.send_text(message);
+    std::optional<StreamClient::Message> reply;
+    for (int k = 0; k < 100; ++k) {  // frames and status messages may come first
+      reply = viewer.read();
+      if (!reply || (!reply->binary && reply->data.find("\"error\"") != std::string::npos)) break;
+    }
+    ASSERT_TRUE(reply) << message;
+    EXPECT_NE(reply->data.find("\"pointer\":\"/type\""), std::string::npos)
+        << message << ": " << reply->data;
+  }
+  expect_alive(daemon.port());
+}
+
+TEST(Hostile, AViewerThatSendsButNeverReadsIsClosedAndItsQueueStaysBounded) {
+  DaemonProcess daemon(fresh_directory("flood"), {"--workers", "1"});
+  const HttpReply created =
+      http(daemon.port(), "POST", "/api/v1/runs",
+           R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.01}}})", kJson);
+  ASSERT_EQ(created.status, 201);
+  const std::string id = Json::parse(created.body)["id"];
+  ASSERT_EQ(wait_for_state(daemon.port(), id, "succeeded"), "succeeded");
+  {
+    StreamClient viewer(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
+    // Each 10-byte message queues a reply of about 100 bytes; 30 000 of them (3 MB) are more
+    // than the socket buffers between the two hold (about 1 MB), so the replies back up while
+    // the viewer sends. What the daemon no longer reads after closing (at most the 300 kB sent)
+    // fits in the kernel's buffers, so the sends cannot block.
+    for (int k = 0; k < 30000 && viewer.open(); ++k)
+      viewer.send_text(R"({"type":1})");
+    int messages = 0;
+    while (viewer.read() && messages < 40000)
+      ++messages;
+    EXPECT_LT(messages, 30000);  // closed before every reply was written
+  }
+  const std::string metrics = http(daemon.port(), "GET", "/metrics").body;
+  EXPECT_NE(metrics.find("riser_viewers_closed_for_flooding_total 1"), std::string::npos)
+      << metrics;
+  expect_alive(daemon.port());
+}
+
+TEST(Hostile, AtTheConnectionLimitNewConnectionsGetA503AndTheDaemonStaysIdle) {
+  DaemonProcess daemon(fresh_directory("connections"), {"--max-connections", "20"});
+  boost::asio::io_context io;
+  std::vector<boost::asio::ip::tcp::socket> idle;
+  const boost::asio::ip::tcp::endpoint endpoint(boost::asio::ip::make_address("127.0.0.1"),
+                                                daemon.port());
+  for (int k = 0; k < 20; ++k) {
+    idle.emplace_back(io);
+    idle.back().connect(endpoint);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const double cpu_before = cpu_seconds(daemon.pid());
+  for (int k = 0; k < 50; ++k) {
+    const std::string reply = raw_http(daemon.port(), "GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+    EXPECT_EQ(status_of(reply), 503) << reply;
+    EXPECT_NE(reply.find("too-many-connections"), std::string::npos) << reply;
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  EXPECT_LT(cpu_seconds(daemon.pid()) - cpu_before, 0.3);  // nothing spins
+  idle.clear();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  expect_alive(daemon.port());
+  const std::string metrics = http(daemon.port(), "GET", "/metrics").body;
+  EXPECT_NE(metrics.find("riser_connections_refused_total 50"), std::string::npos) << metrics;
+}
+
+TEST(Hostile, OutOfDescriptorsTheAcceptLoopWaitsInsteadOfSpinning) {
+  // The daemon inherits a limit of 64 descriptors and may hold 1000 connections: the limit is
+  // what stops it. 150 idle connections exhaust it; accepting then pauses (EMFILE), so the CPU
+  // stays idle, and once the connections close a fresh request is answered within a second.
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &saved), 0);
+  rlimit low = saved;
+  low.rlim_cur = 64;
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
+  std::unique_ptr<DaemonProcess> daemon;
+  try {
+    daemon = std::make_unique<DaemonProcess>(fresh_directory("descriptors"),
+                                             std::vector<std::string>{"--max-connections", "1000"});
+  } catch (...) {
+    setrlimit(RLIMIT_NOFILE, &saved);
+    throw;
+  }
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &saved), 0);
+  boost::asio::io_context io;
+  std::vector<boost::asio::ip::tcp::socket> idle;
+  const boost::asio::ip::tcp::endpoint endpoint(boost::asio::ip::make_address("127.0.0.1"),
+                                                daemon->port());
+  for (int k = 0; k < 150; ++k) {
+    idle.emplace_back(io);
+    idle.back().connect(endpoint);  // the backlog takes what the daemon cannot accept
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const double cpu_before = cpu_seconds(daemon->pid());
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_LT(cpu_seconds(daemon->pid()) - cpu_before, 0.3);
+  idle.clear();
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(http(daemon->port(), "GET", "/healthz").status, 200);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+}
+
+TEST(Hostile, ARunDirectoryWithoutARegistryRowIsRemovedAtStartAndReported) {
+  // A kill -9 between a DELETE's removal of the row and of the directory leaves this state.
+  const fs::path data = fresh_directory("orphans");
+  std::string kept;
+  {
+    DaemonProcess daemon(data, {"--workers", "1"});
+    const HttpReply created =
+        http(daemon.port(), "POST", "/api/v1/runs",
+             R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.002}}})", kJson);
+    ASSERT_EQ(created.status, 201);
+    kept = Json::parse(created.body)["id"];
+    ASSERT_EQ(wait_for_state(daemon.port(), kept, "succeeded"), "succeeded");
+    daemon.stop(SIGTERM);
+  }
+  fs::create_directories(data / "runs" / "run-77" / "snapshots");
+  std::ofstream(data / "runs" / "run-77" / "snapshots" / "snap_000001.h5") << "half-deleted";
+  DaemonProcess daemon(data);
+  const Json health = Json::parse(http(daemon.port(), "GET", "/healthz").body);
+  EXPECT_EQ(health["orphaned_directories_removed_at_start"], 1);
+  EXPECT_FALSE(fs::exists(data / "runs" / "run-77"));
+  EXPECT_TRUE(fs::exists(data / "runs" / kept));
+  EXPECT_EQ(http(daemon.port(), "GET", "/api/v1/runs/" + kept + "/results.h5").status, 200);
+}
+
+}  // namespace
+}  // namespace riser::test
