@@ -28,6 +28,7 @@ add_library(riser_server STATIC
   router.cpp
   run_manager.cpp
   stream_session.cpp
+  subscription.cpp
   ${openapi_source}
 )
 target_link_libraries(riser_server PUBLIC riser_run Threads::Threads Boost::headers

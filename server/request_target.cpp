@@ -33,6 +33,9 @@ std::optional<std::string> decode(std::string_view text, bool plus_is_space, Dec
       }
       out.push_back(decoded);
       k += 2;
+    } else if (c == '\0') {
+      error = DecodeError::nul;
+      return std::nullopt;
     } else if (c == '+' && plus_is_space) {
       out.push_back(' ');
     } else {
@@ -51,7 +54,7 @@ std::string describe(DecodeError error, const std::string& part) {
     case DecodeError::malformed_escape:
       return part + " holds a malformed percent escape (expected %XX with hexadecimal digits)";
     case DecodeError::nul:
-      return part + " holds an escaped NUL (%00)";
+      return part + " holds a NUL (%00)";
     case DecodeError::not_utf8:
       return part + " does not decode to UTF-8";
     case DecodeError::none:

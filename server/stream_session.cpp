@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/json_text.hpp"
+#include "server/subscription.hpp"
 
 namespace riser::server {
 namespace {
@@ -19,9 +20,6 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 using Json = nlohmann::ordered_json;
 
-constexpr double kMinRateHz = 0.1;
-constexpr double kMaxRateHz = 60.0;
-constexpr double kDefaultRateHz = 10.0;
 constexpr double kStatusPollS = 0.25;
 // The kernel's send buffer of a viewer's socket, fixed rather than autotuned (which grows to
 // megabytes): it bounds the memory one viewer can hold, and a viewer that falls behind then
@@ -179,56 +177,15 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   }
 
   void subscribe(const std::string& text) {
-    const Json message = Json::parse(text, nullptr, false);
-    const auto error = [&](const std::string& pointer, const std::string& detail) {
-      queue_control(Json{{"type", "error"}, {"pointer", pointer}, {"detail", detail}});
-    };
-    const bool is_subscription = message.is_object() && message.contains("type") &&
-                                 message["type"].is_string() &&
-                                 message["type"].get<std::string>() == "subscribe";
-    if (!is_subscription) {
-      error("/type", "expected a JSON object {\"type\": \"subscribe\", ...}");
+    const auto read = read_subscription(text, {rate_hz_, request_});
+    if (const auto* error = std::get_if<SubscriptionError>(&read)) {
+      queue_control(
+          Json{{"type", "error"}, {"pointer", error->pointer}, {"detail", error->detail}});
       return pump();
     }
-    double rate = rate_hz_;
-    if (message.contains("rate_hz")) {
-      const Json& value = message["rate_hz"];
-      if (!value.is_number() || value.get<double>() < kMinRateHz ||
-          value.get<double>() > kMaxRateHz) {
-        error("/rate_hz", "expected a number in [0.1, 60] frames per second");
-        return pump();
-      }
-      rate = value.get<double>();
-    }
-    FrameRequest request = request_;
-    if (message.contains("sections")) {
-      const Json& list = message["sections"];
-      if (!list.is_array()) {
-        error("/sections", "expected an array of section names");
-        return pump();
-      }
-      request.sections.clear();
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::optional<FrameSection> section =
-            list[k].is_string() ? section_named(list[k].get<std::string>()) : std::nullopt;
-        if (!section) {
-          error("/sections/" + std::to_string(k),
-                "expected one of position, species, speed, porosity, gas_velocity, pressure, "
-                "scalars");
-          return pump();
-        }
-        request.sections.push_back(*section);
-      }
-    }
-    if (message.contains("quantise")) {
-      if (!message["quantise"].is_boolean()) {
-        error("/quantise", "expected true or false");
-        return pump();
-      }
-      request.quantise_fields = message["quantise"].get<bool>();
-    }
-    rate_hz_ = rate;
-    request_ = std::move(request);
+    const Subscription& subscription = std::get<Subscription>(read);
+    rate_hz_ = subscription.rate_hz;
+    request_ = subscription.request;
     slot_->set_rate(viewer_, rate_hz_);
     Json names = Json::array();
     for (const FrameSection section : request_.sections)

@@ -57,7 +57,7 @@ riser_unit_test(run_manager_test unit/server/run_manager_test.cpp)
 target_link_libraries(run_manager_test PRIVATE riser_server)
 riser_unit_test(registry_test unit/server/registry_test.cpp)
 target_link_libraries(registry_test PRIVATE riser_server)
-foreach(name request_target router frame_slot api)
+foreach(name request_target router frame_slot api subscription)
   riser_unit_test(${name}_test unit/server/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_server)
 endforeach()
@@ -91,6 +91,13 @@ foreach(name riserd stream crash hostile)
   target_link_libraries(${name}_test PRIVATE riser_daemon_client riser_run riser_output_internals)
   add_dependencies(${name}_test riserd)
 endforeach()
+
+# The libFuzzer targets (fuzz/): built with clang in a project of their own and run for 15 s
+# each in CI (label fuzz), 10 minutes each on request (label long).
+add_test(NAME fuzz.short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 15 ${CMAKE_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz.short PROPERTIES LABELS fuzz TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME fuzz.long COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 600 ${CMAKE_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz.long PROPERTIES LABELS long TIMEOUT 2400 RUN_SERIAL TRUE)
 
 # Long validation runs, on request (scripts/test --long).
 riser_gtest(empty_riser_long_test long verification/empty_riser_long_test.cpp)

@@ -45,6 +45,8 @@ TEST(RequestTarget, EscapesMustDecodeToUtf8AndTheRefusalNamesThePart) {
   EXPECT_EQ(why, "query parameter \"state\" does not decode to UTF-8");
   EXPECT_FALSE(parse_target("/a?%ED%A0%80=1", &why));  // a surrogate
   EXPECT_EQ(why, "a query parameter's name does not decode to UTF-8");
+  EXPECT_FALSE(parse_target(std::string_view("/a\0b", 4), &why));  // a raw NUL
+  EXPECT_EQ(why, "the path holds a NUL (%00)");
   EXPECT_FALSE(parse_target("/a%zz", &why));
   EXPECT_NE(why.find("malformed percent escape"), std::string::npos) << why;
 }
