@@ -6,6 +6,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <condition_variable>
 #include <csignal>
 #include <mutex>
@@ -62,6 +63,7 @@ struct Daemon::Parts {
   std::unique_ptr<Api> api;
   std::unique_ptr<SessionContext> context;
   net::io_context io;
+  net::thread_pool handler_threads{2};
   net::signal_set signals{io, SIGINT, SIGTERM};
   std::shared_ptr<Listener> listener;
   std::vector<std::thread> threads;
@@ -89,6 +91,9 @@ struct Daemon::Parts {
     for (std::thread& thread : threads)
       thread.join();
     threads.clear();
+    // No request arrives once the I/O threads are stopped; the handlers running finish, and
+    // their answers are not written.
+    handler_threads.join();
     runs.reset();  // running runs stop at their next step with a checkpoint
   }
 };
@@ -110,11 +115,11 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   api.web_dir = p.config.web_dir;
   api.workers = p.config.workers;
   p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
-  p.context = std::make_unique<SessionContext>(
-      SessionContext{*p.api, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
-                     std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s),
-                     p.config.max_connections > 0 ? p.config.max_connections
-                                                  : connections_the_descriptors_allow()});
+  p.context = std::make_unique<SessionContext>(SessionContext{
+      *p.api, p.handler_threads, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
+      std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s),
+      p.config.max_connections > 0 ? p.config.max_connections
+                                   : connections_the_descriptors_allow()});
   const net::ip::tcp::endpoint endpoint(net::ip::make_address(p.config.address), p.config.port);
   p.listener = std::make_shared<Listener>(p.io, endpoint, *p.context);
   p.listener->start();

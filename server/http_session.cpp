@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
@@ -153,7 +154,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     for (const auto& field : message)
       request.headers[lower(field.name_string())] = std::string(field.value());
     request.body = std::move(message.body());
-    send(context_.api.handle(request), message.keep_alive());
+    net::post(context_.handler_threads, [self = shared_from_this(), request = std::move(request),
+                                         keep_alive = message.keep_alive()] {
+      Response response = self->context_.api.handle(request);
+      net::post(self->stream_.get_executor(), [self, response = std::move(response), keep_alive] {
+        self->send(response, keep_alive);
+      });
+    });
   }
 
   void upgrade(http::request<http::string_body> message, const RequestTarget& target) {

@@ -1,8 +1,9 @@
 #pragma once
 
-// What every connection of the daemon shares: the handlers, the run manager, the counters and
-// the limits on requests and viewers.
+// What every connection of the daemon shares: the handlers and the threads they run on, the run
+// manager, the counters and the limits on requests and viewers.
 
+#include <boost/asio/thread_pool.hpp>
 #include <chrono>
 #include <cstddef>
 
@@ -14,6 +15,9 @@ namespace riser::server {
 
 struct SessionContext {
   Api& api;
+  // The API's handlers run here, not on the I/O threads: a handler that waits for the disk (the
+  // registry's fsync, a large series) then holds up no other connection.
+  boost::asio::thread_pool& handler_threads;
   RunManager& runs;
   Metrics& metrics;
   std::size_t body_limit = 1 << 20;

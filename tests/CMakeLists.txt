@@ -92,6 +92,11 @@ foreach(name riserd stream crash hostile)
   add_dependencies(${name}_test riserd)
 endforeach()
 
+# riserd killed 24 times while a client submits and deletes (label soak, about a minute).
+riser_gtest(kill_soak_test soak integration/kill_soak_test.cpp)
+target_link_libraries(kill_soak_test PRIVATE riser_daemon_client)
+add_dependencies(kill_soak_test riserd)
+
 # The libFuzzer targets (fuzz/): built with clang in a project of their own and run for 15 s
 # each in CI (label fuzz), 10 minutes each on request (label long).
 add_test(NAME fuzz.short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 15 ${CMAKE_BINARY_DIR}/fuzz)
