@@ -121,6 +121,9 @@ Response Api::metrics() const {
           metrics_.viewers_closed_for_flooding.load());
   counter("riser_internal_errors_total", "Requests answered 500 because a handler threw.",
           metrics_.internal_errors.load());
+  counter("riser_idle_connections_closed_total",
+          "Connections waiting for a request that were closed to make room for a new one.",
+          metrics_.idle_connections_closed.load());
   counter("riser_connections_refused_total",
           "Connections closed at once because the daemon holds as many as it allows.",
           metrics_.connections_refused.load());

@@ -115,7 +115,8 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   api.web_dir = p.config.web_dir;
   api.workers = p.config.workers;
   p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
-  p.context = std::make_unique<SessionContext>(SessionContext{
+  // Built in place: the registry of idle connections holds a mutex and does not move.
+  p.context.reset(new SessionContext{
       *p.api, p.handler_threads, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
       std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s),
       p.config.max_connections > 0 ? p.config.max_connections

@@ -73,6 +73,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(tcp::socket socket, SessionContext& context)
       : stream_(std::move(socket)), context_(context), count_(context.metrics) {}
+  ~HttpSession() { context_.idle.remove(idle_id_); }
 
   void start() {
     net::dispatch(stream_.get_executor(),
@@ -81,6 +82,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
  private:
   void read() {
+    idle_id_ = context_.idle.add([weak = weak_from_this()] {
+      if (const std::shared_ptr<HttpSession> self = weak.lock())
+        net::post(self->stream_.get_executor(), [self] { self->stream_.socket().close(); });
+    });
     parser_.emplace();
     parser_->body_limit(context_.body_limit);
     parser_->header_limit(static_cast<std::uint32_t>(context_.header_limit));
@@ -91,6 +96,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   // The body is read only once the headers say how long it is.
   void on_header(beast::error_code error, std::size_t) {
+    context_.idle.remove(idle_id_);
     if (error) return on_read(error, 0);
     const auto& header = parser_->get();
     if (const auto coding = header.find(http::field::transfer_encoding); coding != header.end()) {
@@ -114,7 +120,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void handle_read(beast::error_code error) {
     if (error == http::error::end_of_stream || error == beast::error::timeout ||
-        error == net::error::operation_aborted || error == net::error::connection_reset) {
+        error == net::error::operation_aborted || error == net::error::connection_reset ||
+        error == net::error::bad_descriptor) {
       close();
       return;
     }
@@ -278,6 +285,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   SessionContext& context_;
   std::optional<http::request_parser<http::string_body>> parser_;
   bool keep_alive_ = true;
+  IdleConnections::Id idle_id_ = 0;  // while waiting for a request's header
   ConnectionCount count_;
 };
 

@@ -16,6 +16,8 @@ using tcp = net::ip::tcp;
 namespace {
 // How long accepting pauses when the process has no descriptor or memory for a connection.
 constexpr std::chrono::milliseconds kBackoff{100};
+// How long it waits after closing an idle connection for the descriptor to come free.
+constexpr std::chrono::milliseconds kRetryAfterClosing{5};
 }  // namespace
 
 Listener::Listener(net::io_context& io, const tcp::endpoint& endpoint, SessionContext& context)
@@ -53,19 +55,26 @@ void Listener::accept() {
         if (error == net::error::no_descriptors || error == net::error::no_buffer_space ||
             error == net::error::no_memory ||
             error == boost::system::errc::too_many_files_open_in_system) {
-          // The pending connection stays in the backlog until a descriptor is free.
-          self->backoff_.expires_after(kBackoff);
+          // The pending connection stays in the backlog until a descriptor is free: closing an
+          // idle connection frees one at once, else accepting waits.
+          const bool freed = self->context_.idle.close_oldest();
+          if (freed) ++self->context_.metrics.idle_connections_closed;
+          self->backoff_.expires_after(freed ? kRetryAfterClosing : kBackoff);
           self->backoff_.async_wait([self](boost::system::error_code wait_error) {
             if (!wait_error && self->acceptor_.is_open()) self->accept();
           });
           return;
         }
         if (!error) {
-          if (static_cast<std::size_t>(self->context_.metrics.connections.load()) >=
-              self->context_.max_connections) {
-            self->refuse(std::move(socket));
-          } else {
+          const bool full = static_cast<std::size_t>(self->context_.metrics.connections.load()) >=
+                            self->context_.max_connections;
+          if (!full) {
             serve_http(std::move(socket), self->context_);
+          } else if (self->context_.idle.close_oldest()) {
+            ++self->context_.metrics.idle_connections_closed;
+            serve_http(std::move(socket), self->context_);
+          } else {
+            self->refuse(std::move(socket));
           }
         }
         self->accept();

@@ -1,8 +1,9 @@
 #pragma once
 
 // Accepts TCP connections on one endpoint and gives each to an HTTP session on its own strand.
-// At the connection limit a new connection gets a 503 and is closed; when the process is out of
-// descriptors (EMFILE, ENFILE) or memory, accepting pauses for a moment instead of spinning.
+// At the connection limit, or out of descriptors, the connection idle the longest is closed to
+// make room; with none idle a new connection gets a 503 at the limit, and out of descriptors
+// (EMFILE, ENFILE) or memory accepting pauses for a moment instead of spinning.
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>

@@ -18,6 +18,7 @@ struct Metrics {
   std::atomic<std::uint64_t> viewers_refused{0};              // beyond the limit per run
   std::atomic<std::uint64_t> internal_errors{0};              // handlers that threw
   std::atomic<std::uint64_t> connections_refused{0};          // beyond the connection limit
+  std::atomic<std::uint64_t> idle_connections_closed{0};      // to make room for a new one
   std::atomic<std::int64_t> connections{0};                   // open HTTP and WebSocket connections
   std::atomic<std::uint64_t> viewers_closed_for_flooding{0};  // control queue overrun (1008)
 };

@@ -31,7 +31,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --io-threads N         threads serving connections (default 2)
   --body-limit BYTES     largest request body (default 1048576)
   --max-connections N    open connections at most (default: the descriptor limit less 64);
-                         beyond, a new connection gets a 503 and is closed
+                         beyond, the longest idle one is closed to make room, or with none
+                         idle the new one gets a 503
   --max-cells N, --max-particles N, --max-end-time S, --max-steps N, --max-snapshots N
                          limits on a submitted case (defaults as `riser run`)
 )";

@@ -9,6 +9,7 @@
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/write.hpp>
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,13 @@ double cpu_seconds(pid_t pid) {
     if (k == 14 || k == 15) ticks += std::stod(field);
   }
   return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// The value of a metric without labels, from /metrics; -1 when it is not there.
+long metric(unsigned short port, const std::string& name) {
+  const std::string text = http(port, "GET", "/metrics").body;
+  const std::size_t at = text.find("\n" + name + " ");
+  return at == std::string::npos ? -1 : std::stol(text.substr(at + name.size() + 2));
 }
 
 std::string nested_overrides(int depth) {
@@ -213,36 +221,81 @@ TEST(Hostile, AViewerThatSendsButNeverReadsIsClosedAndItsQueueStaysBounded) {
   expect_alive(daemon.port());
 }
 
-TEST(Hostile, AtTheConnectionLimitNewConnectionsGetA503AndTheDaemonStaysIdle) {
-  DaemonProcess daemon(fresh_directory("connections"), {"--max-connections", "20"});
-  boost::asio::io_context io;
-  std::vector<boost::asio::ip::tcp::socket> idle;
-  const boost::asio::ip::tcp::endpoint endpoint(boost::asio::ip::make_address("127.0.0.1"),
-                                                daemon.port());
-  for (int k = 0; k < 20; ++k) {
-    idle.emplace_back(io);
-    idle.back().connect(endpoint);
+std::vector<boost::asio::ip::tcp::socket> idle_connections(boost::asio::io_context& io,
+                                                           unsigned short port, int count) {
+  std::vector<boost::asio::ip::tcp::socket> sockets;
+  const boost::asio::ip::tcp::endpoint endpoint(boost::asio::ip::make_address("127.0.0.1"), port);
+  for (int k = 0; k < count; ++k) {
+    sockets.emplace_back(io);
+    sockets.back().connect(endpoint);  // the backlog takes what the daemon has not accepted
+    if (k % 2 == 1) {                  // every other one a slowloris: half a request line
+      const std::string_view half = "GET /healthz HT";
+      boost::asio::write(sockets.back(), boost::asio::buffer(half.data(), half.size()));
+    }
   }
+  return sockets;
+}
+
+TEST(Hostile, AtTheConnectionLimitAnIdleConnectionMakesRoomAndOnlyBusyOnesRefuse) {
+  DaemonProcess daemon(fresh_directory("connections"),
+                       {"--max-connections", "20", "--viewers-per-run", "30", "--workers", "1"});
+  boost::asio::io_context io;
+  {
+    const auto idle = idle_connections(io, daemon.port(), 20);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const double cpu_before = cpu_seconds(daemon.pid());
+    for (int k = 0; k < 30; ++k) {
+      const auto start = std::chrono::steady_clock::now();
+      EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);
+      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                1.0);
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    EXPECT_LT(cpu_seconds(daemon.pid()) - cpu_before, 0.3);  // nothing spins
+  }
+  // Viewers are not idle: twenty of them fill the daemon, and a new connection gets a 503.
+  const HttpReply created =
+      http(daemon.port(), "POST", "/api/v1/runs",
+           R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.002}}})", kJson);
+  ASSERT_EQ(created.status, 201) << created.body;
+  const std::string id = Json::parse(created.body)["id"];
+  ASSERT_EQ(wait_for_state(daemon.port(), id, "succeeded"), "succeeded");
+  // Until the idle ones and the requests above are gone: only the /metrics request is open.
+  for (int k = 0; k < 100 && metric(daemon.port(), "riser_connections") > 1; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_EQ(metric(daemon.port(), "riser_connections"), 1);
+  std::vector<std::unique_ptr<StreamClient>> viewers;
+  for (int k = 0; k < 20; ++k) {
+    // A connection that has just been answered may hold its place for a moment after the reply
+    // has arrived (its session ends when the write completes), so a refused viewer tries again.
+    for (int attempt = 0; attempt < 20 && viewers.size() == static_cast<std::size_t>(k);
+         ++attempt) {
+      try {
+        viewers.push_back(
+            std::make_unique<StreamClient>(daemon.port(), "/api/v1/runs/" + id + "/stream"));
+      } catch (const std::exception&) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
+  }
+  ASSERT_EQ(viewers.size(), 20u);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const double cpu_before = cpu_seconds(daemon.pid());
-  for (int k = 0; k < 50; ++k) {
+  for (int k = 0; k < 10; ++k) {
     const std::string reply = raw_http(daemon.port(), "GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
     EXPECT_EQ(status_of(reply), 503) << reply;
     EXPECT_NE(reply.find("too-many-connections"), std::string::npos) << reply;
   }
-  std::this_thread::sleep_for(std::chrono::seconds(1));
-  EXPECT_LT(cpu_seconds(daemon.pid()) - cpu_before, 0.3);  // nothing spins
-  idle.clear();
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  expect_alive(daemon.port());
-  const std::string metrics = http(daemon.port(), "GET", "/metrics").body;
-  EXPECT_NE(metrics.find("riser_connections_refused_total 50"), std::string::npos) << metrics;
+  viewers.clear();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_GE(metric(daemon.port(), "riser_connections_refused_total"), 10);
+  EXPECT_GE(metric(daemon.port(), "riser_idle_connections_closed_total"), 1);
 }
 
-TEST(Hostile, OutOfDescriptorsTheAcceptLoopWaitsInsteadOfSpinning) {
-  // The daemon inherits a limit of 64 descriptors and may hold 1000 connections: the limit is
-  // what stops it. 150 idle connections exhaust it; accepting then pauses (EMFILE), so the CPU
-  // stays idle, and once the connections close a fresh request is answered within a second.
+TEST(Hostile, OutOfDescriptorsIdleConnectionsMakeRoomAndNothingSpins) {
+  // The daemon inherits a limit of 64 descriptors and may hold 1000 connections, so the limit
+  // is what stops it. 150 idle and slowloris connections exhaust it while they are held. The
+  // daemon closes the idle ones to make room (EMFILE), so a fresh request is answered within a
+  // second, and its CPU stays idle.
   rlimit saved{};
   ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &saved), 0);
   rlimit low = saved;
@@ -258,21 +311,18 @@ TEST(Hostile, OutOfDescriptorsTheAcceptLoopWaitsInsteadOfSpinning) {
   }
   ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &saved), 0);
   boost::asio::io_context io;
-  std::vector<boost::asio::ip::tcp::socket> idle;
-  const boost::asio::ip::tcp::endpoint endpoint(boost::asio::ip::make_address("127.0.0.1"),
-                                                daemon->port());
-  for (int k = 0; k < 150; ++k) {
-    idle.emplace_back(io);
-    idle.back().connect(endpoint);  // the backlog takes what the daemon cannot accept
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto held = idle_connections(io, daemon->port(), 150);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   const double cpu_before = cpu_seconds(daemon->pid());
   std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_LT(cpu_seconds(daemon->pid()) - cpu_before, 0.3);
-  idle.clear();
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(http(daemon->port(), "GET", "/healthz").status, 200);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  for (int k = 0; k < 10; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(http(daemon->port(), "GET", "/healthz").status, 200);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  }
+  EXPECT_GT(metric(daemon->port(), "riser_idle_connections_closed_total"), 50)
+      << "the descriptors never ran out";
 }
 
 TEST(Hostile, ARunDirectoryWithoutARegistryRowIsRemovedAtStartAndReported) {
