@@ -1,7 +1,5 @@
 #include "server/api.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -60,16 +58,7 @@ bool constant_time_equal(std::string_view a, std::string_view b) {
 
 // application/json, in any case, with parameters (charset) or none: RFC 9110 section 8.3.1.
 bool is_json_media_type(std::string_view type) {
-  const std::string_view essence = type.substr(0, type.find(';'));
-  const std::size_t first = essence.find_first_not_of(" \t");
-  const std::size_t last = essence.find_last_not_of(" \t");
-  if (first == std::string_view::npos) return false;
-  const std::string_view trimmed = essence.substr(first, last - first + 1);
-  constexpr std::string_view kJson = "application/json";
-  return trimmed.size() == kJson.size() &&
-         std::equal(trimmed.begin(), trimmed.end(), kJson.begin(), [](char a, char b) {
-           return std::tolower(static_cast<unsigned char>(a)) == b;
-         });
+  return lower_case(trim_whitespace(type.substr(0, type.find(';')))) == "application/json";
 }
 
 bool is_mutating(const std::string& method) {

@@ -1,7 +1,7 @@
 #pragma once
 
-// The REST API of DESIGN.md section 3 as transport-free handlers: a Request in, a Response out,
-// calling the run manager. Routes, request and response bodies: docs/api.md and GET
+// The REST API (ARCHITECTURE.md, The daemon) as transport-free handlers: a Request in, a Response
+// out, calling the run manager. Routes, request and response bodies: docs/api.md and GET
 // /api/v1/openapi.json. Validation of a submitted case is the CLI's (sim/case parse_case).
 
 #include <filesystem>

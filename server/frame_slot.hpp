@@ -1,9 +1,9 @@
 #pragma once
 
-// The latest frame of one run, shared by its viewers (DESIGN.md section 3). The simulation thread
-// asks `due` after each step and publishes a frame only when some viewer wants one that soon; it
-// never waits for a viewer. Each viewer reads the latest frame at its own rate, and a frame is
-// encoded once per distinct request and shared by every viewer that asks for the same.
+// The latest frame of one run, shared by its viewers (ARCHITECTURE.md, The daemon). The simulation
+// thread asks `due` after each step and publishes a frame only when some viewer wants one that
+// soon; it never waits for a viewer. Each viewer reads the latest frame at its own rate, and a
+// frame is encoded once per distinct request and shared by every viewer that asks for the same.
 
 #include <chrono>
 #include <cstdint>

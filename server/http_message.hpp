@@ -1,7 +1,7 @@
 #pragma once
 
-// A request and a response as the transport-free handlers see them (STYLE.md 11: request in,
-// response out, no sockets). The HTTP session translates between these and Beast's messages.
+// A request and a response as the transport-free handlers see them (request in, response out,
+// no sockets). The HTTP session translates between these and Beast's messages.
 
 #include <filesystem>
 #include <map>

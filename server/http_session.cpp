@@ -26,13 +26,6 @@ using tcp = net::ip::tcp;
 constexpr std::string_view kStreamSuffix = "/stream";
 constexpr std::string_view kRunsPrefix = "/api/v1/runs/";
 
-std::string lower(std::string_view text) {
-  std::string out(text);
-  for (char& c : out)
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // The run id of a stream path /api/v1/runs/{id}/stream, if it is one.
 std::optional<std::string> stream_run(const std::string& path) {
   if (!path.starts_with(kRunsPrefix) || !path.ends_with(kStreamSuffix)) return std::nullopt;
@@ -48,12 +41,8 @@ std::optional<std::string> stream_run(const std::string& path) {
 // length of the body cannot then be known and the connection must close.
 std::optional<Response> transfer_encoding_problem(std::string_view value) {
   std::vector<std::string> codings;
-  for (const std::string& part : split_list(value, ',')) {
-    const std::size_t first = part.find_first_not_of(" \t");
-    const std::size_t last = part.find_last_not_of(" \t");
-    codings.push_back(first == std::string::npos ? ""
-                                                 : lower(part.substr(first, last - first + 1)));
-  }
+  for (const std::string& part : split_list(value, ','))
+    codings.push_back(lower_case(trim_whitespace(part)));
   if (codings.size() == 1 && codings[0] == "chunked") return std::nullopt;
   if (codings.size() > 1 && codings.back() == "chunked" &&
       std::find(codings.begin(), codings.end() - 1, "chunked") == codings.end() - 1) {
@@ -159,7 +148,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     request.path = target->path;
     request.query = target->query;
     for (const auto& field : message)
-      request.headers[lower(field.name_string())] = std::string(field.value());
+      request.headers[lower_case(field.name_string())] = std::string(field.value());
     request.body = std::move(message.body());
     net::post(context_.handler_threads, [self = shared_from_this(), request = std::move(request),
                                          keep_alive = message.keep_alive()] {

@@ -1,5 +1,6 @@
 #include "server/request_target.hpp"
 
+#include <cctype>
 #include <cstdint>
 
 namespace riser::server {
@@ -129,6 +130,19 @@ std::optional<RequestTarget> parse_target(std::string_view target, std::string* 
     result.query[std::move(*name)] = std::move(*value);
   }
   return result;
+}
+
+std::string_view trim_whitespace(std::string_view text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+std::string lower_case(std::string_view text) {
+  std::string out(text);
+  for (char& c : out)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
 }
 
 std::vector<std::string> split_list(std::string_view text, char separator) {

@@ -28,4 +28,11 @@ bool is_utf8(std::string_view text);
 // The parts of a separated list ("a,b" -> a, b; "" -> one empty part), e.g. of a query value.
 std::vector<std::string> split_list(std::string_view text, char separator);
 
+// Text without the spaces and tabs around it (HTTP's optional whitespace, RFC 9110 section 5.6.3).
+std::string_view trim_whitespace(std::string_view text);
+
+// ASCII letters in lower case, for the case-insensitive parts of HTTP (field names, codings,
+// media types).
+std::string lower_case(std::string_view text);
+
 }  // namespace riser::server

@@ -338,7 +338,7 @@ std::vector<Scene> verification_scenes() {
   std::vector<Scene> scenes;
   scenes.push_back(
       {"settling_sand", "settling_sand",
-       "terminal settling of 0.7 mm sand (results-summary.md: 6.09 m/s), the speed history by "
+       "terminal settling of 0.7 mm sand (the paper reports 6.09 m/s), the speed history by "
        "RK4 of m dv/dt = m g - F_d(v) (eqs 13-16)",
        "largest |v - v_ref(t)| over the terminal velocity",
        along("time.dt_s", {4e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4, 5e-5}),

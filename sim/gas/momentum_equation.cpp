@@ -277,13 +277,19 @@ LinearSolveReport MomentumEquation<Axis>::solve(typename Axis::Velocity& velocit
 }
 
 template <typename Axis>
-void MomentumEquation<Axis>::add_neighbour_share(typename Axis::Velocity& velocity,
-                                                 typename Axis::Velocity& previous) {
+void MomentumEquation<Axis>::share_of_change(const typename Axis::Velocity& velocity,
+                                             const typename Axis::Velocity& previous) {
   gather(velocity, x_);
   gather(previous, increment_);
   for (std::size_t k = 0; k < x_.size(); ++k)
     increment_[k] = x_[k] - increment_[k];
   stencil5_neighbour_average(system_, increment_, share_);
+}
+
+template <typename Axis>
+void MomentumEquation<Axis>::add_neighbour_share(typename Axis::Velocity& velocity,
+                                                 typename Axis::Velocity& previous) {
+  share_of_change(velocity, previous);
   scatter(x_, previous);
   for (std::size_t k = 0; k < x_.size(); ++k)
     x_[k] += share_[k];
@@ -293,11 +299,7 @@ void MomentumEquation<Axis>::add_neighbour_share(typename Axis::Velocity& veloci
 template <typename Axis>
 double MomentumEquation<Axis>::largest_neighbour_share(const typename Axis::Velocity& velocity,
                                                        const typename Axis::Velocity& previous) {
-  gather(velocity, x_);
-  gather(previous, increment_);
-  for (std::size_t k = 0; k < x_.size(); ++k)
-    increment_[k] = x_[k] - increment_[k];
-  stencil5_neighbour_average(system_, increment_, share_);
+  share_of_change(velocity, previous);
   double largest = 0.0;
   for (const double share : share_)
     largest = std::max(largest, std::fabs(share));

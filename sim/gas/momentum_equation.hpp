@@ -94,6 +94,9 @@ class MomentumEquation {
   };
 
   void gather(const typename Axis::Velocity& velocity, std::vector<double>& x) const;
+  // x_ = velocity, share_ = sum a_nb (velocity - previous)_nb / a_P, both in row order.
+  void share_of_change(const typename Axis::Velocity& velocity,
+                       const typename Axis::Velocity& previous);
   void scatter(const std::vector<double>& x, typename Axis::Velocity& velocity) const;
 
   StaggeredGrid grid_;

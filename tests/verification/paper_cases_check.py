@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Every paper preset for its full 1.2 s (results-summary.md), checked with h5py: the run
+"""Every paper preset for its full 1.2 s (the paper's cases), checked with h5py: the run
 succeeded without a value that is not finite, particle number balances, no two particles
 overlap at the end, drag and gas force cancel to round-off; and the comparisons the paper
 reports: inelastic, frictional particles (e = 0.9, mu = 0.3) form clusters where elastic ones

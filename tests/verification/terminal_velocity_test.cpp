@@ -1,5 +1,5 @@
 // A single particle released at rest in still gas (one-way coupling) reaches the terminal
-// velocity of the Schiller-Naumann drag of paper eq 15 (results-summary.md: 6.09 m/s for 0.7 mm
+// velocity of the Schiller-Naumann drag of paper eq 15 (the paper reports 6.09 m/s for 0.7 mm
 // sand and 6.80 m/s for 1.2 mm alumina in the gas of Table 1), within 1%. The reference is also
 // recomputed here by bisection on m g = F_d(v), independent of the time stepping.
 

@@ -16,7 +16,7 @@ namespace {
 constexpr SettlingSphere kSand{0.0007, 2650.0, 4.7, 9.81, {0.32, 4.552e-5}};
 
 TEST(References, TerminalVelocityOfSandIsThePapers) {
-  // results-summary.md: 6.09 m/s; 1% for the rounding of the published value.
+  // The paper reports 6.09 m/s; 1% for the rounding of the published value.
   EXPECT_NEAR(terminal_velocity(kSand), 6.09, 0.01 * 6.09);
 }
 

@@ -82,7 +82,7 @@ TEST(Presets, PaperPresetsCarryTable1) {
     ASSERT_EQ(c.initial_particles.random_beds.size(), 1U);
     EXPECT_EQ(c.initial_particles.random_beds[0].count, 748);
     ASSERT_TRUE(c.feed.has_value());
-    // More than 7000 particles over the 1.2 s run (results-summary.md).
+    // More than 7000 particles over the 1.2 s run (the paper's results).
     EXPECT_GT(748.0 + c.feed->particles_per_s.value_or(0.0) * c.time.end_s, 7000.0);
     const double inflow = c.boundaries.bottom.inflow_velocity_m_s.value_or(0.0);
     EXPECT_TRUE(inflow == 6.5 || inflow == 7.2) << inflow;

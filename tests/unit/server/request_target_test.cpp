@@ -51,6 +51,13 @@ TEST(RequestTarget, EscapesMustDecodeToUtf8AndTheRefusalNamesThePart) {
   EXPECT_NE(why.find("malformed percent escape"), std::string::npos) << why;
 }
 
+TEST(HttpText, WhitespaceTrimsAndLettersLowerAsHttpComparesThem) {
+  EXPECT_EQ(trim_whitespace(" \t chunked \t"), "chunked");
+  EXPECT_EQ(trim_whitespace(" \t "), "");
+  EXPECT_EQ(trim_whitespace("a b"), "a b");
+  EXPECT_EQ(lower_case("Application/JSON; Charset=UTF-8"), "application/json; charset=utf-8");
+}
+
 TEST(Utf8, AcceptsEveryWellFormedLengthAndRefusesTheIllFormedOnes) {
   // RFC 3629 section 4: overlong forms, surrogates and code points beyond U+10FFFF are not UTF-8.
   EXPECT_TRUE(is_utf8(""));

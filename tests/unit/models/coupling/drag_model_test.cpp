@@ -1,5 +1,5 @@
 // Drag (sim/models/coupling/drag_model.hpp, paper eqs 13-16): the Stokes limit, the Newton
-// regime, Schiller-Naumann terminal velocities of the paper's particles (results-summary.md:
+// regime, Schiller-Naumann terminal velocities of the paper's particles (as the paper reports them:
 // 6.1 m/s sand, 6.8 m/s alumina), and the exponential update against the exact solution.
 
 #include "sim/models/coupling/drag_model.hpp"
