@@ -15,6 +15,7 @@ set(RISER_SANITIZER "none" CACHE STRING "Sanitizers: none, address, undefined, a
 set_property(CACHE RISER_SANITIZER PROPERTY STRINGS none address undefined "address;undefined" thread)
 
 include(cmake/RiserCompilerOptions.cmake)
+include(cmake/RiserSourceLists.cmake)
 
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -39,7 +40,7 @@ if(RISER_CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/sim/*.hpp ${PROJECT_SOURCE_DIR}/sim/*.cpp
        ${PROJECT_SOURCE_DIR}/server/*.hpp ${PROJECT_SOURCE_DIR}/server/*.cpp
        ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.cpp
-       ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
   add_custom_target(check-format
     COMMAND ${RISER_CLANG_FORMAT} --dry-run --Werror ${riser_format_sources}
     COMMENT "Checking formatting with clang-format" VERBATIM)

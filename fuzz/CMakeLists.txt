@@ -1,5 +1,6 @@
 # libFuzzer targets for what reads untrusted text: the case reader, the merge patch, the
-# request-target decoder and a viewer's subscription messages. A project of its own, configured with clang (Debian's clang-14), built
+# request-target decoder, a viewer's subscription messages, and the router with the API's
+# handlers behind it. A project of its own, configured with clang (Debian's clang-14), built
 # with -fsanitize=fuzzer,address,undefined; fuzz/run.sh configures, builds and runs it, and the
 # CTest label fuzz runs that for a short bounded time.
 cmake_minimum_required(VERSION 3.25)
@@ -15,36 +16,36 @@ get_filename_component(RISER_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 set(sanitize -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
              -fno-omit-frame-pointer -g -O1)
 
+include(${RISER_SOURCE_DIR}/cmake/RiserSourceLists.cmake)
+find_package(SQLite3 REQUIRED)
+
 # The presets, embedded as riser embeds them (the merge patch starts from one).
-file(GLOB preset_paths RELATIVE ${RISER_SOURCE_DIR}/configs ${RISER_SOURCE_DIR}/configs/*/*.json)
 set(presets_source ${CMAKE_CURRENT_BINARY_DIR}/presets_embedded.cpp)
 add_custom_command(
   OUTPUT ${presets_source}
   COMMAND ${CMAKE_COMMAND} -DCONFIG_DIR=${RISER_SOURCE_DIR}/configs -DOUTPUT=${presets_source}
-          "-DFILES=${preset_paths}" -P ${RISER_SOURCE_DIR}/cmake/EmbedPresets.cmake
+          "-DFILES=${RISER_PRESET_FILES}" -P ${RISER_SOURCE_DIR}/cmake/EmbedPresets.cmake
+  VERBATIM)
+set(openapi_source ${CMAKE_CURRENT_BINARY_DIR}/openapi_embedded.cpp)
+add_custom_command(
+  OUTPUT ${openapi_source}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${RISER_SOURCE_DIR}/server/openapi.json -DOUTPUT=${openapi_source}
+          -DNAME=openapi_document -P ${RISER_SOURCE_DIR}/cmake/EmbedText.cmake
   VERBATIM)
 
-add_library(riser_case_fuzzed STATIC
-  ${RISER_SOURCE_DIR}/sim/case/case.cpp
-  ${RISER_SOURCE_DIR}/sim/case/case_description.cpp
-  ${RISER_SOURCE_DIR}/sim/case/case_error.cpp
-  ${RISER_SOURCE_DIR}/sim/case/case_json.cpp
-  ${RISER_SOURCE_DIR}/sim/case/case_validation.cpp
-  ${RISER_SOURCE_DIR}/sim/case/json_reader.cpp
-  ${RISER_SOURCE_DIR}/sim/case/json_writer.cpp
-  ${RISER_SOURCE_DIR}/sim/case/presets.cpp
-  ${RISER_SOURCE_DIR}/sim/models/boundary/inflow_profile.cpp
-  ${RISER_SOURCE_DIR}/sim/particles/overlap_check.cpp
-  ${RISER_SOURCE_DIR}/server/request_target.cpp
-  ${RISER_SOURCE_DIR}/server/subscription.cpp
-  ${RISER_SOURCE_DIR}/sim/run/frame.cpp
-  ${presets_source})
-target_include_directories(riser_case_fuzzed PUBLIC ${RISER_SOURCE_DIR})
-target_compile_options(riser_case_fuzzed PUBLIC ${sanitize})
-target_link_libraries(riser_case_fuzzed PUBLIC nlohmann_json::nlohmann_json)
-target_link_options(riser_case_fuzzed PUBLIC -fsanitize=fuzzer,address,undefined)
+# The case reader and the daemon's transport-free part, with the frame layout they share; the
+# simulation itself is not built (the router target's executor runs nothing).
+list(TRANSFORM RISER_CASE_SOURCES PREPEND ${RISER_SOURCE_DIR}/ OUTPUT_VARIABLE case_sources)
+list(TRANSFORM RISER_API_SOURCES PREPEND ${RISER_SOURCE_DIR}/ OUTPUT_VARIABLE api_sources)
+add_library(riser_fuzzed STATIC
+  ${case_sources} ${api_sources} ${RISER_SOURCE_DIR}/sim/run/frame.cpp
+  ${RISER_SOURCE_DIR}/sim/run/run_directory.cpp ${presets_source} ${openapi_source})
+target_include_directories(riser_fuzzed PUBLIC ${RISER_SOURCE_DIR})
+target_compile_options(riser_fuzzed PUBLIC ${sanitize})
+target_link_libraries(riser_fuzzed PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_options(riser_fuzzed PUBLIC -fsanitize=fuzzer,address,undefined)
 
-foreach(name case_reader merge_patch request_target subscription)
+foreach(name case_reader merge_patch request_target subscription api_router)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
-  target_link_libraries(${name}_fuzz PRIVATE riser_case_fuzzed)
+  target_link_libraries(${name}_fuzz PRIVATE riser_fuzzed)
 endforeach()

@@ -11,11 +11,11 @@ source_dir="$(dirname "$here")"
 build="${2:-$source_dir/build/fuzz}"
 command -v clang++ >/dev/null || { echo "fuzz/run.sh: clang++ is needed (apt-get install clang)" >&2; exit 1; }
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j2 >/dev/null
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+cmake --build "$build" -j2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; echo "FAIL: the fuzz targets do not build"; exit 1; }
 status=0
-for target in case_reader merge_patch request_target subscription; do
+for target in case_reader merge_patch request_target subscription api_router; do
   corpus="$work/$target"
   mkdir -p "$corpus"
   [ -d "$here/seeds/$target" ] && cp "$here/seeds/$target"/* "$corpus"/
@@ -26,6 +26,9 @@ for target in case_reader merge_patch request_target subscription; do
   # 100 000 levels of nesting once overflowed the stack: made here rather than stored (600 kB).
   if [ "$target" = case_reader ] || [ "$target" = merge_patch ]; then
     python3 -c 'import sys; sys.stdout.write("{\"a\": " * 100000 + "1" + "}" * 100000)' > "$corpus/nested_100000"
+  fi
+  if [ "$target" = api_router ]; then
+    python3 -c 'import sys; sys.stdout.write("POST /api/v1/runs\ncontent-type: application/json\n\n{\"preset\": \"inelastic\", \"overrides\": {\"x\": " + "{\"a\": " * 100000 + "1" + "}" * 100000 + "}}")' > "$corpus/overrides_nested_100000"
   fi
   # The regressions, once each: a crash on any of them fails the run at once.
   "$build/${target}_fuzz" -runs=1 "$here/regressions/$target"/* >"$work/$target.regressions.log" 2>&1 ||

@@ -14,21 +14,14 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the OpenAPI document")
 
+list(TRANSFORM RISER_API_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE api_sources)
 add_library(riser_server STATIC
-  api.cpp
-  api_files.cpp
-  api_service.cpp
+  ${api_sources}
   daemon.cpp
-  frame_slot.cpp
   http_session.cpp
+  in_process_executor.cpp
   listener.cpp
-  problem.cpp
-  registry.cpp
-  request_target.cpp
-  router.cpp
-  run_manager.cpp
   stream_session.cpp
-  subscription.cpp
   ${openapi_source}
 )
 target_link_libraries(riser_server PUBLIC riser_run Threads::Threads Boost::headers
@@ -39,6 +32,16 @@ target_compile_definitions(riser_server PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW)
 # (false positives in the library's headers, not in ours).
 set_source_files_properties(daemon.cpp http_session.cpp listener.cpp stream_session.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# UBSan's vptr check first probes the vtable's memory by writing it into a pipe (sanitizer_common's
+# IsAccessibleMemoryRange), and takes a failed pipe() for an invalid vptr. riserd is built to go on
+# serving when it is out of descriptors (EMFILE), and there the check would report each first
+# virtual call on a type (Asio's error categories) as undefined behaviour. The daemon is checked
+# for every other kind.
+# Set on the sources, whose options come after the sanitizer flags of riser_compiler_options.
+if("undefined" IN_LIST RISER_SANITIZER)
+  get_target_property(server_sources riser_server SOURCES)
+  set_property(SOURCE ${server_sources} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 add_executable(riserd riserd.cpp)
 target_link_libraries(riserd PRIVATE riser_server)

@@ -10,6 +10,7 @@
 #include "server/json_text.hpp"
 #include "server/problem.hpp"
 #include "server/request_target.hpp"
+#include "sim/run/run_directory.hpp"
 
 namespace riser::server {
 namespace {

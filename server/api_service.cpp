@@ -62,6 +62,7 @@ Response Api::health() const {
   for (const auto& [state, count] : counts)
     by_state[std::string(state_name(state))] = count;
   const auto [recovered, unrecoverable] = runs_.recovered();
+  const Reconciliation reconciled = runs_.reconciliation();
   Json body{{"status", draining_ ? "draining" : "ok"},
             {"workers", config_.workers},
             {"queue_depth", runs_.queue_depth()},
@@ -69,7 +70,9 @@ Response Api::health() const {
             {"runs", by_state},
             {"recovered_at_start", recovered},
             {"unrecoverable_at_start", unrecoverable},
-            {"orphaned_directories_removed_at_start", runs_.orphans_removed()}};
+            {"orphaned_directories_removed_at_start", reconciled.orphans_removed_at_start},
+            {"orphaned_directories_removed_by_delete", reconciled.orphans_removed_by_delete},
+            {"runs_without_directory_at_start", reconciled.runs_without_directory_at_start}};
   Response response;
   response.body = json_text(body, 2) + "\n";
   return response;

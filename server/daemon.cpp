@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "server/api.hpp"
+#include "server/in_process_executor.hpp"
 #include "server/listener.hpp"
 #include "server/metrics.hpp"
 #include "server/run_manager.hpp"
@@ -108,6 +109,7 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   manager.queue_limit = p.config.queue_limit;
   manager.viewers_per_run = p.config.viewers_per_run;
   manager.limits = p.config.limits;
+  manager.executor = in_process_executor();
   p.runs = std::make_unique<RunManager>(manager);
   ApiConfig api;
   api.limits = p.config.limits;

@@ -1,6 +1,5 @@
 #include "server/router.hpp"
 
-#include <ranges>
 #include <string_view>
 
 #include "server/problem.hpp"
@@ -8,10 +7,17 @@
 namespace riser::server {
 namespace {
 
+// The parts between slashes ("/a/b" -> "", "a", "b"). A plain loop: clang 14, which builds the
+// fuzz targets, cannot compile libstdc++ 12's views::split.
 std::vector<std::string_view> segments(std::string_view path) {
   std::vector<std::string_view> parts;
-  for (const auto part : std::views::split(path, '/'))
-    parts.emplace_back(part.begin(), part.end());
+  std::size_t start = 0;
+  for (std::size_t slash = path.find('/'); slash != std::string_view::npos;
+       slash = path.find('/', start)) {
+    parts.push_back(path.substr(start, slash - start));
+    start = slash + 1;
+  }
+  parts.push_back(path.substr(start));
   return parts;
 }
 

@@ -1,13 +1,14 @@
 #include "server/run_manager.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <stdexcept>
 
 #include "sim/case/case_json.hpp"
-#include "sim/output/snapshot.hpp"
 
 namespace riser::server {
 namespace {
@@ -45,6 +46,19 @@ std::uint64_t id_number(const std::string& id) {
   return number;
 }
 
+// Run ids as submit makes them ("run-000042"): nothing else may name a directory under runs/.
+bool is_run_id(std::string_view id) {
+  constexpr std::string_view prefix = "run-";
+  return id.size() > prefix.size() && id.starts_with(prefix) &&
+         std::all_of(id.begin() + prefix.size(), id.end(),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
+RunManager::Config with_executor(RunManager::Config config) {
+  if (!config.executor) throw std::invalid_argument("RunManager::Config::executor is required");
+  return config;
+}
+
 }  // namespace
 
 std::string_view state_name(RunState state) {
@@ -78,7 +92,7 @@ bool is_terminal(RunState state) {
 }
 
 RunManager::RunManager(Config config)
-    : config_(std::move(config)),
+    : config_(with_executor(std::move(config))),
       registry_((fs::create_directories(config_.data_dir), config_.data_dir / "registry.sqlite")) {
   recover();
   remove_orphaned_directories();
@@ -111,6 +125,16 @@ void RunManager::recover() {
     run->wall_before_s = run->progress.wall_s;
     run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
     RunState state = state_named(record.state).value_or(RunState::failed);
+    if ((state == RunState::succeeded || state == RunState::paused) &&
+        !fs::exists(run->status.directory)) {
+      ++reconciliation_.runs_without_directory_at_start;
+      state = RunState::failed;
+      run->status.reason =
+          "its run directory was gone when riserd started (removed outside "
+          "riserd); its results are lost";
+      std::fprintf(stderr, "riserd: %s was %s, but %s is gone: marked failed\n", record.id.c_str(),
+                   record.state.c_str(), record.directory.c_str());
+    }
     if (!is_terminal(state)) {
       ++recovered_;
       CaseParseResult parsed = parse_case(record.case_json, config_.limits);
@@ -135,8 +159,6 @@ void RunManager::recover() {
 }
 
 void RunManager::remove_orphaned_directories() {
-  // A delete removes the row first, so that the run is gone for clients at once; a kill before
-  // its directory is removed leaves the directory, which nothing else would remove.
   std::set<fs::path> owned;
   std::error_code error;
   for (const auto& [id, run] : runs_)
@@ -145,13 +167,14 @@ void RunManager::remove_orphaned_directories() {
   const fs::path runs = config_.data_dir / "runs";
   for (auto entry = fs::directory_iterator(runs, error);
        !error && entry != fs::directory_iterator(); entry.increment(error)) {
-    if (!owned.contains(fs::weakly_canonical(entry->path(), error)))
+    if (is_run_id(entry->path().filename().string()) &&
+        !owned.contains(fs::weakly_canonical(entry->path(), error)))
       orphans.push_back(entry->path());
   }
   for (const fs::path& orphan : orphans) {
     std::error_code ignored;
     fs::remove_all(orphan, ignored);
-    ++orphans_removed_;
+    ++reconciliation_.orphans_removed_at_start;
     std::fprintf(stderr,
                  "riserd: removed %s, a run directory without a registry row (a delete that was "
                  "interrupted)\n",
@@ -281,7 +304,16 @@ Control RunManager::remove(const std::string& id) {
   {
     const std::lock_guard lock(mutex_);
     const auto found = runs_.find(id);
-    if (found == runs_.end()) return Control::not_found;
+    if (found == runs_.end()) {
+      const fs::path orphan = config_.data_dir / "runs" / id;
+      if (!is_run_id(id) || !fs::exists(orphan)) return Control::not_found;
+      std::error_code ignored;
+      fs::remove_all(orphan, ignored);
+      ++reconciliation_.orphans_removed_by_delete;
+      std::fprintf(stderr, "riserd: removed %s, a run directory without a registry row\n",
+                   orphan.string().c_str());
+      return Control::ok;
+    }
     if (!is_terminal(found->second->status.state)) return Control::conflict;
     registry_.remove(id);
     if (!found->second->idempotency_key.empty()) by_key_.erase(found->second->idempotency_key);
@@ -319,6 +351,11 @@ std::vector<RunStatus> RunManager::list() const {
   return all;
 }
 
+Reconciliation RunManager::reconciliation() const {
+  const std::lock_guard lock(mutex_);
+  return reconciliation_;
+}
+
 std::size_t RunManager::queue_depth() const {
   const std::lock_guard lock(mutex_);
   return queue_.size();
@@ -335,13 +372,9 @@ std::shared_ptr<FrameSlot> RunManager::frames(const std::string& id) {
     if (!is_terminal(run->status.state) || slot->latest_sequence() != 0) return slot;
     directory = run->status.directory;
   }
-  if (const std::vector<fs::path> files = snapshot_files(directory); !files.empty()) {
-    try {
-      slot->publish(frame_of(output::read_snapshot(files.back()), {}));
-    } catch (const std::exception&) {
-      // An unreadable last snapshot leaves the stream without a frame; it still says it ended.
-    }
-  }
+  // An unreadable last snapshot leaves the stream without a frame; it still says it ended.
+  if (std::optional<Frame> last = config_.executor->last_frame(directory))
+    slot->publish(std::move(*last));
   return slot;
 }
 
@@ -394,7 +427,7 @@ void RunManager::work() {
     lock.unlock();
     RunOutcome outcome;
     try {
-      outcome = run_case(spec, options);
+      outcome = config_.executor->run(spec, options);
     } catch (const std::exception& error) {
       outcome.status = riser::RunStatus::failed;
       outcome.reason = error.what();

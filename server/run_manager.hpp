@@ -28,9 +28,9 @@
 
 #include "server/frame_slot.hpp"
 #include "server/registry.hpp"
+#include "server/run_executor.hpp"
 #include "sim/case/case.hpp"
 #include "sim/case/case_error.hpp"
-#include "sim/run/case_run.hpp"
 
 namespace riser::server {
 
@@ -79,6 +79,16 @@ struct RunStatus {
 };
 
 enum class Control { ok, not_found, conflict };
+
+// A delete removes a run's registry row before its directory, so that the run is gone for clients
+// at once; a kill between the two leaves a directory without a row. A directory can also be
+// removed outside riserd. Both are put right, and counted here for /healthz.
+struct Reconciliation {
+  int orphans_removed_at_start = 0;   // run directories without a row, removed at start
+  int orphans_removed_by_delete = 0;  // the same, removed by a DELETE of their id
+  // Succeeded or paused runs whose directory was gone at start: marked failed, saying so.
+  int runs_without_directory_at_start = 0;
+};
 enum class Submit { accepted, replayed, key_reused, queue_full };
 
 struct SubmitRequest {
@@ -99,9 +109,11 @@ class RunManager {
     std::size_t queue_limit = 16;  // runs waiting (queued), beyond which submissions are refused
     int viewers_per_run = 16;
     CaseLimits limits;  // applied again to the cases read back from the registry
+    std::shared_ptr<RunExecutor> executor;  // required: what carries the runs out
   };
 
-  // Opens the registry and queues the runs it finds interrupted; throws RegistryError.
+  // Opens the registry and queues the runs it finds interrupted; throws RegistryError, and
+  // std::invalid_argument without an executor.
   explicit RunManager(Config config);
   // Stops the workers; running runs stop at their next step with a checkpoint and are queued
   // again on the next start.
@@ -113,7 +125,8 @@ class RunManager {
   Control pause(const std::string& id);
   Control resume(const std::string& id);
   Control cancel(const std::string& id);
-  // Removes a run that has ended, with its directory.
+  // Removes a run that has ended, with its directory; for an id with no run, a directory of that
+  // name left under runs/ (an interrupted delete) is removed instead.
   Control remove(const std::string& id);
   std::optional<RunStatus> status(const std::string& id) const;
   std::vector<RunStatus> list() const;
@@ -121,9 +134,8 @@ class RunManager {
   std::size_t queue_limit() const { return config_.queue_limit; }
   // Runs recovered from the registry at start, and those of them marked failed.
   std::pair<int, int> recovered() const { return {recovered_, unrecoverable_}; }
-  // Run directories found at start without a registry row (a delete interrupted between removing
-  // the row and the directory), which were removed then.
-  int orphans_removed() const { return orphans_removed_; }
+  // What the manager found out of step between the registry and the run directories, and did.
+  Reconciliation reconciliation() const;
   // The run's frames; for a run that has ended, filled from its last snapshot on first use.
   std::shared_ptr<FrameSlot> frames(const std::string& id);
 
@@ -163,7 +175,8 @@ class RunManager {
   std::deque<std::string> queue_;
   std::uint64_t next_id_ = 1;
   std::atomic<bool> stopping_ = false;
-  int recovered_ = 0, unrecoverable_ = 0, orphans_removed_ = 0;
+  int recovered_ = 0, unrecoverable_ = 0;
+  Reconciliation reconciliation_;
   std::vector<std::jthread> workers_;
 };
 

@@ -1,28 +1,6 @@
 # The physics library. It knows no HTTP, threads or sockets: the CLI, the daemon and the tests
 # drive it the same way.
 
-# Every preset in configs/, listed (not globbed) so that adding one is a reviewed change;
-# tests/unit/case/presets_test.cpp checks that this list and the directory agree.
-set(RISER_PRESET_FILES
-  paper/elastic.json
-  paper/inelastic.json
-  paper/low_porosity_exponent.json
-  paper/binary_size.json
-  paper/binary_density.json
-  paper/binary_size_density.json
-  paper/binary_high_velocity.json
-  verify/settling_sand.json
-  verify/settling_alumina.json
-  verify/oblique_wall_impact.json
-  verify/granular_gas_cooling.json
-  verify/resting_bed.json
-  verify/bouncing_column.json
-  verify/poiseuille_channel.json
-  verify/lid_driven_cavity.json
-  verify/packed_bed_rising_gas.json
-  verify/empty_riser.json
-)
-set(RISER_PRESET_FILES ${RISER_PRESET_FILES} PARENT_SCOPE)
 list(TRANSFORM RISER_PRESET_FILES PREPEND ${PROJECT_SOURCE_DIR}/configs/ OUTPUT_VARIABLE preset_paths)
 set(presets_source ${CMAKE_CURRENT_BINARY_DIR}/presets_embedded.cpp)
 add_custom_command(
@@ -33,16 +11,10 @@ add_custom_command(
   COMMENT "Embedding the preset cases of configs/"
   VERBATIM)
 
+list(TRANSFORM RISER_CASE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE case_sources)
 add_library(riser_sim STATIC
+  ${case_sources}
   accuracy/references.cpp
-  case/case.cpp
-  case/case_description.cpp
-  case/case_error.cpp
-  case/case_json.cpp
-  case/case_validation.cpp
-  case/json_reader.cpp
-  case/json_writer.cpp
-  case/presets.cpp
   diagnostics/cluster_measure.cpp
   diagnostics/diagnostics.cpp
   diagnostics/series.cpp
@@ -51,7 +23,6 @@ add_library(riser_sim STATIC
   gas/momentum_equation.cpp
   gas/pressure_correction.cpp
   gas/linear_solvers.cpp
-  models/boundary/inflow_profile.cpp
   models/collision/collision_operator.cpp
   models/coupling/disk_cell_overlap.cpp
   models/coupling/face_weights.cpp
@@ -60,7 +31,6 @@ add_library(riser_sim STATIC
   particles/contact_table.cpp
   particles/initial_particles.cpp
   particles/neighbour_grid.cpp
-  particles/overlap_check.cpp
   particles/particle_model.cpp
   particles/particle_store.cpp
   particles/solids_feed.cpp

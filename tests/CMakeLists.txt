@@ -53,6 +53,8 @@ riser_unit_test(case_run_test unit/run/case_run_test.cpp)
 target_link_libraries(case_run_test PRIVATE riser_run)
 riser_unit_test(frame_test unit/run/frame_test.cpp)
 target_link_libraries(frame_test PRIVATE riser_run)
+riser_unit_test(run_directory_test unit/run/run_directory_test.cpp)
+target_link_libraries(run_directory_test PRIVATE riser_run)
 riser_unit_test(run_manager_test unit/server/run_manager_test.cpp)
 target_link_libraries(run_manager_test PRIVATE riser_server)
 riser_unit_test(registry_test unit/server/registry_test.cpp)
@@ -97,12 +99,12 @@ riser_gtest(kill_soak_test soak integration/kill_soak_test.cpp)
 target_link_libraries(kill_soak_test PRIVATE riser_daemon_client)
 add_dependencies(kill_soak_test riserd)
 
-# The libFuzzer targets (fuzz/): built with clang in a project of their own and run for 15 s
-# each in CI (label fuzz), 10 minutes each on request (label long).
-add_test(NAME fuzz.short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 15 ${CMAKE_BINARY_DIR}/fuzz)
+# The libFuzzer targets (fuzz/): built with clang in a project of their own and run for 12 s
+# each in CI (label fuzz, a minute in all), 10 minutes each on request (label long).
+add_test(NAME fuzz.short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 12 ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz.short PROPERTIES LABELS fuzz TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME fuzz.long COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 600 ${CMAKE_BINARY_DIR}/fuzz)
-set_tests_properties(fuzz.long PROPERTIES LABELS long TIMEOUT 2400 RUN_SERIAL TRUE)
+set_tests_properties(fuzz.long PROPERTIES LABELS long TIMEOUT 3600 RUN_SERIAL TRUE)
 
 # Long validation runs, on request (scripts/test --long).
 riser_gtest(empty_riser_long_test long verification/empty_riser_long_test.cpp)

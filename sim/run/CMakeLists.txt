@@ -4,6 +4,7 @@ add_library(riser_run STATIC
   case_run.cpp
   checkpoint_file.cpp
   frame.cpp
+  run_directory.cpp
   snapshot_of.cpp
 )
 target_link_libraries(riser_run PUBLIC riser_sim riser_output riser_compiler_options)

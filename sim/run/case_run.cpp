@@ -13,6 +13,7 @@
 #include "sim/output/results.hpp"
 #include "sim/output/xdmf_index.hpp"
 #include "sim/run/checkpoint_file.hpp"
+#include "sim/run/run_directory.hpp"
 #include "sim/run/snapshot_of.hpp"
 
 namespace riser {
@@ -227,31 +228,6 @@ class RunDriver {
 };
 
 }  // namespace
-
-std::string snapshot_name(std::size_t index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "snap_%06zu.h5", index);
-  return name;
-}
-
-bool is_snapshot_name(std::string_view name) {
-  constexpr std::string_view prefix = "snap_", suffix = ".h5";
-  if (name.size() != prefix.size() + 6 + suffix.size() || !name.starts_with(prefix) ||
-      !name.ends_with(suffix))
-    return false;
-  const std::string_view digits = name.substr(prefix.size(), 6);
-  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-std::vector<fs::path> snapshot_files(const fs::path& directory) {
-  std::vector<fs::path> files;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(directory / "snapshots", error)) {
-    if (is_snapshot_name(entry.path().filename().string())) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 std::string_view status_name(RunStatus status) {
   switch (status) {

@@ -63,12 +63,6 @@ struct RunOutcome {
 
 std::string_view status_name(RunStatus status);
 
-// The file name of snapshot number `index` in a run directory's snapshots/: snap_NNNNNN.h5.
-std::string snapshot_name(std::size_t index);
-bool is_snapshot_name(std::string_view name);
-// The snapshot files of a run directory, oldest first; none when it has no snapshots/.
-std::vector<std::filesystem::path> snapshot_files(const std::filesystem::path& directory);
-
 // Runs the case. A SimulationError ends the run as failed (results.h5 is still written, with the
 // reason); a stop request writes a checkpoint and returns stopped. Output errors throw.
 RunOutcome run_case(const Case& c, const RunOptions& options);

@@ -1,12 +1,17 @@
 // riserd survives kill -9 (DESIGN.md section 3, "Durable"): a run killed mid-way with SIGKILL is
 // resumed from its last checkpoint when the daemon starts again on the same data directory, and
-// it ends bit for bit where an uninterrupted run of the same case ends.
+// it ends bit for bit where an uninterrupted run of the same case ends. A kill in the middle of a
+// DELETE leaves no run half there: the next start removes what the DELETE left and says so.
 
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -76,6 +81,63 @@ TEST(Crash, AKilledRunResumesAndEndsAsAnUninterruptedOne) {
   const Json series_b = Json::parse(
       http(restarted.port(), "GET", "/api/v1/runs/" + straight + "/series?columns=fed_sand").body);
   EXPECT_EQ(series_a["columns"], series_b["columns"]);
+}
+
+std::size_t files_in(const fs::path& directory) {
+  std::size_t count = 0;
+  std::error_code error;
+  for (auto entry = fs::recursive_directory_iterator(directory, error);
+       !error && entry != fs::recursive_directory_iterator(); entry.increment(error))
+    ++count;
+  return count;
+}
+
+TEST(Crash, AKillDuringADeleteLeavesWhatTheNextStartRemovesAndReports) {
+  // A DELETE removes the run's registry row, then its directory. The daemon is killed with
+  // SIGKILL as the first file in the directory's snapshots/ goes (seen through inotify), with
+  // 20 000 more to remove, as a long run would have. The next start finds a directory without
+  // a row, removes it and reports it; the run is gone, and the run beside it is intact.
+  const fs::path data = fresh_directory("delete");
+  const std::string body = R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.002}}})";
+  std::string deleted, kept;
+  {
+    DaemonProcess daemon(data, {"--workers", "1"});
+    deleted = Json::parse(http(daemon.port(), "POST", "/api/v1/runs", body).body)["id"];
+    kept = Json::parse(http(daemon.port(), "POST", "/api/v1/runs", body).body)["id"];
+    ASSERT_EQ(wait_for_state(daemon.port(), deleted, "succeeded"), "succeeded");
+    ASSERT_EQ(wait_for_state(daemon.port(), kept, "succeeded"), "succeeded");
+    const fs::path snapshots = data / "runs" / deleted / "snapshots";
+    constexpr int kFiles = 20000;
+    for (int k = 0; k < kFiles; ++k)
+      std::ofstream(snapshots / ("filler_" + std::to_string(k))) << k;
+
+    const int watch = inotify_init1(IN_CLOEXEC);
+    ASSERT_GE(watch, 0);
+    ASSERT_GE(inotify_add_watch(watch, snapshots.c_str(), IN_DELETE), 0);
+    std::thread request([&] {
+      try {
+        http(daemon.port(), "DELETE", "/api/v1/runs/" + deleted);
+      } catch (const std::exception&) {
+        // The connection ends with the daemon: the client never learns whether it was deleted.
+      }
+    });
+    pollfd event{watch, POLLIN, 0};
+    const int ready = poll(&event, 1, 60'000);
+    EXPECT_EQ(daemon.stop(SIGKILL), 128 + SIGKILL);
+    request.join();
+    close(watch);
+    ASSERT_EQ(ready, 1) << "the DELETE never began to remove the directory";
+    const std::size_t left = files_in(data / "runs" / deleted);
+    EXPECT_GT(left, std::size_t{kFiles / 2}) << "the kill came after the delete, not during it";
+    RecordProperty("files_left_by_the_kill", static_cast<int>(left));
+  }
+  DaemonProcess restarted(data, {"--workers", "1"});
+  const Json health = Json::parse(http(restarted.port(), "GET", "/healthz").body);
+  EXPECT_EQ(health["orphaned_directories_removed_at_start"], 1);
+  EXPECT_FALSE(fs::exists(data / "runs" / deleted));
+  EXPECT_EQ(http(restarted.port(), "GET", "/api/v1/runs/" + deleted).status, 404);
+  EXPECT_EQ(http(restarted.port(), "DELETE", "/api/v1/runs/" + deleted).status, 404);
+  EXPECT_EQ(http(restarted.port(), "GET", "/api/v1/runs/" + kept + "/results.h5").status, 200);
 }
 
 }  // namespace

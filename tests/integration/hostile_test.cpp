@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -316,36 +317,60 @@ TEST(Hostile, OutOfDescriptorsIdleConnectionsMakeRoomAndNothingSpins) {
   const double cpu_before = cpu_seconds(daemon->pid());
   std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_LT(cpu_seconds(daemon->pid()) - cpu_before, 0.3);
+  double worst_s = 0.0;
   for (int k = 0; k < 10; ++k) {
     const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(http(daemon->port(), "GET", "/healthz").status, 200);
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    const double latency_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(latency_s, 1.0);
+    worst_s = std::max(worst_s, latency_s);
   }
-  EXPECT_GT(metric(daemon->port(), "riser_idle_connections_closed_total"), 50)
-      << "the descriptors never ran out";
+  const long closed = metric(daemon->port(), "riser_idle_connections_closed_total");
+  EXPECT_GT(closed, 50) << "the descriptors never ran out";
+  RecordProperty("worst_healthz_latency_us", static_cast<int>(worst_s * 1e6));
+  RecordProperty("idle_connections_closed", static_cast<int>(closed));
 }
 
-TEST(Hostile, ARunDirectoryWithoutARegistryRowIsRemovedAtStartAndReported) {
-  // A kill -9 between a DELETE's removal of the row and of the directory leaves this state.
-  const fs::path data = fresh_directory("orphans");
-  std::string kept;
+TEST(Hostile, RunDirectoriesAndRegistryRowsOutOfStepArePutRightAndReported) {
+  // A directory without a row (what a kill in a DELETE leaves: tests/integration/crash_test.cpp)
+  // is removed by a DELETE of its id; an id that is not a run id names no directory, whatever
+  // it decodes to, and a directory not named as a run is left alone, at start too. A succeeded run
+  // whose directory was removed outside riserd is failed at the next start, with the reason.
+  const fs::path data = fresh_directory("out_of_step");
+  const std::string body = R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.002}}})";
+  std::string kept, lost;
   {
     DaemonProcess daemon(data, {"--workers", "1"});
-    const HttpReply created =
-        http(daemon.port(), "POST", "/api/v1/runs",
-             R"({"preset": "inelastic", "overrides": {"time": {"end_s": 0.002}}})", kJson);
-    ASSERT_EQ(created.status, 201);
-    kept = Json::parse(created.body)["id"];
+    kept = Json::parse(http(daemon.port(), "POST", "/api/v1/runs", body, kJson).body)["id"];
+    lost = Json::parse(http(daemon.port(), "POST", "/api/v1/runs", body, kJson).body)["id"];
+    ASSERT_EQ(wait_for_state(daemon.port(), lost, "succeeded"), "succeeded");
     ASSERT_EQ(wait_for_state(daemon.port(), kept, "succeeded"), "succeeded");
+
+    fs::create_directories(data / "runs" / "run-000077" / "snapshots");
+    std::ofstream(data / "runs" / "run-000077" / "snapshots" / "snap_000001.h5") << "half-deleted";
+    fs::create_directories(data / "runs" / "keep");
+    for (const std::string target : {"/api/v1/runs/keep", "/api/v1/runs/..", "/api/v1/runs/%2E%2E",
+                                     "/api/v1/runs/run-000077%2F..%2F..%2Fruns"})
+      EXPECT_NE(http(daemon.port(), "DELETE", target).status, 204) << target;
+    EXPECT_TRUE(fs::exists(data / "runs" / "keep"));
+    EXPECT_TRUE(fs::exists(data / "registry.sqlite"));
+    EXPECT_EQ(http(daemon.port(), "DELETE", "/api/v1/runs/run-000077").status, 204);
+    EXPECT_FALSE(fs::exists(data / "runs" / "run-000077"));
+    EXPECT_EQ(http(daemon.port(), "DELETE", "/api/v1/runs/run-000077").status, 404);
+    const Json health = Json::parse(http(daemon.port(), "GET", "/healthz").body);
+    EXPECT_EQ(health["orphaned_directories_removed_by_delete"], 1);
     daemon.stop(SIGTERM);
   }
-  fs::create_directories(data / "runs" / "run-77" / "snapshots");
-  std::ofstream(data / "runs" / "run-77" / "snapshots" / "snap_000001.h5") << "half-deleted";
+  fs::remove_all(data / "runs" / lost);
   DaemonProcess daemon(data);
   const Json health = Json::parse(http(daemon.port(), "GET", "/healthz").body);
-  EXPECT_EQ(health["orphaned_directories_removed_at_start"], 1);
-  EXPECT_FALSE(fs::exists(data / "runs" / "run-77"));
-  EXPECT_TRUE(fs::exists(data / "runs" / kept));
+  EXPECT_EQ(health["runs_without_directory_at_start"], 1);
+  EXPECT_EQ(health["orphaned_directories_removed_at_start"], 0);
+  EXPECT_TRUE(fs::exists(data / "runs" / "keep")) << "not a run's: riserd leaves it alone";
+  const Json run = Json::parse(http(daemon.port(), "GET", "/api/v1/runs/" + lost).body);
+  EXPECT_EQ(run["state"], "failed");
+  EXPECT_NE(run["reason"].get<std::string>().find("directory was gone"), std::string::npos);
   EXPECT_EQ(http(daemon.port(), "GET", "/api/v1/runs/" + kept + "/results.h5").status, 200);
 }
 

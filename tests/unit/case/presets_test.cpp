@@ -45,7 +45,8 @@ TEST(Presets, EmbeddedListMatchesTheConfigsDirectory) {
   std::set<std::string> embedded;
   for (const Preset& preset : presets())
     embedded.insert(std::string(preset.path));
-  EXPECT_EQ(embedded, on_disk) << "list the files in RISER_PRESET_FILES (sim/CMakeLists.txt)";
+  EXPECT_EQ(embedded, on_disk)
+      << "list the files in RISER_PRESET_FILES (cmake/RiserSourceLists.cmake)";
 }
 
 TEST(Presets, NamesAreUnique) {

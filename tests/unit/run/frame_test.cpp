@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "sim/run/case_run.hpp"
+#include "sim/run/run_directory.hpp"
 #include "tests/support/scene.hpp"
 #include "tests/support/temp_dir.hpp"
 

@@ -4,6 +4,7 @@
 // errors name each offending field by its JSON pointer (RFC 9457 problem details).
 
 #include "server/api.hpp"
+#include "server/in_process_executor.hpp"
 #include "tests/support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -30,7 +31,11 @@ Request request(std::string method, std::string path, std::string body = "") {
 
 struct Fixture {
   explicit Fixture(const std::string& name, ApiConfig config = {})
-      : runs({fresh_directory(name) / "data", 1, 2}), api(runs, metrics, std::move(config)) {}
+      : runs({.data_dir = fresh_directory(name) / "data",
+              .workers = 1,
+              .queue_limit = 2,
+              .executor = in_process_executor()}),
+        api(runs, metrics, std::move(config)) {}
   RunManager runs;
   Metrics metrics;
   Api api;

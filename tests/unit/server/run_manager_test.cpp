@@ -14,6 +14,7 @@
 #include <cstring>
 #include <thread>
 
+#include "server/in_process_executor.hpp"
 #include "sim/output/snapshot.hpp"
 #include "tests/support/scene.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -31,6 +32,14 @@ Case riser_case(double end_s) {
   return c;
 }
 
+// One worker running cases in process, at most `queue_limit` runs waiting.
+RunManager::Config one_worker(const fs::path& data, std::size_t queue_limit = 4) {
+  return {.data_dir = data,
+          .workers = 1,
+          .queue_limit = queue_limit,
+          .executor = in_process_executor()};
+}
+
 // Polls until the run is in `state` (or 120 s pass).
 bool reaches(const RunManager& manager, const std::string& id, RunState state) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -42,7 +51,7 @@ bool reaches(const RunManager& manager, const std::string& id, RunState state) {
 }
 
 TEST(RunManager, RunSucceeds) {
-  RunManager manager({fresh_directory("succeeds"), 1, 4});
+  RunManager manager(one_worker(fresh_directory("succeeds")));
   const SubmitResult submitted = manager.submit(riser_case(0.002));
   ASSERT_EQ(submitted.outcome, Submit::accepted);
   ASSERT_TRUE(reaches(manager, submitted.id, RunState::succeeded));
@@ -51,9 +60,15 @@ TEST(RunManager, RunSucceeds) {
   EXPECT_EQ(manager.pause("run-none"), Control::not_found);
 }
 
+TEST(RunManager, AManagerWithoutAnExecutorIsRefusedBeforeItOpensTheRegistry) {
+  const fs::path data = fresh_directory("no_executor");
+  EXPECT_THROW(RunManager({.data_dir = data, .workers = 1}), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(data / "registry.sqlite"));
+}
+
 TEST(RunManager, PausedRunResumesBitForBit) {
   const Case c = riser_case(0.004);
-  RunManager manager({fresh_directory("pause"), 1, 4});
+  RunManager manager(one_worker(fresh_directory("pause")));
   const std::string straight = manager.submit(c).id;
   ASSERT_TRUE(reaches(manager, straight, RunState::succeeded));
   const std::string paused = manager.submit(c).id;
@@ -76,7 +91,7 @@ TEST(RunManager, PausedRunResumesBitForBit) {
 }
 
 TEST(RunManager, CancelFailureAndAFullQueue) {
-  RunManager manager({fresh_directory("cancel"), 1, 2});
+  RunManager manager(one_worker(fresh_directory("cancel"), 2));
   Case failing = riser_case(0.002);
   failing.gas->solver.algorithm = PressureVelocityAlgorithm::simple;
   failing.gas->solver.max_simple_iterations = 2;
@@ -112,7 +127,7 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
   const Case c = riser_case(0.004);
   std::string straight, interrupted, waiting;
   {
-    RunManager manager({data, 1, 4});
+    RunManager manager(one_worker(data));
     straight = manager.submit(c).id;
     ASSERT_TRUE(reaches(manager, straight, RunState::succeeded));
     interrupted = manager.submit(c).id;
@@ -120,7 +135,7 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
     while (manager.status(interrupted)->progress.steps < 30)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }  // the daemon stops: the running run checkpoints, the waiting one never started
-  RunManager restarted({data, 1, 4});
+  RunManager restarted(one_worker(data));
   EXPECT_EQ(restarted.recovered(), std::make_pair(2, 0));
   EXPECT_EQ(restarted.status(straight)->state, RunState::succeeded);
   ASSERT_TRUE(reaches(restarted, interrupted, RunState::succeeded));
@@ -134,13 +149,13 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
 
 TEST(RunManager, ARunThatCannotBeResumedIsMarkedFailedWithTheReason) {
   const fs::path data = fresh_directory("unrecoverable");
-  { RunManager manager({data, 1, 4}); }  // creates the registry
+  { RunManager manager(one_worker(data)); }  // creates the registry
   {
     Registry registry(data / "registry.sqlite");
     registry.put({"run-000007", "running", R"({"schema_version": 1})",
                   (data / "runs" / "run-000007").string(), "", "", "", 1.8e9, "{}"});
   }
-  RunManager restarted({data, 1, 4});
+  RunManager restarted(one_worker(data));
   EXPECT_EQ(restarted.recovered(), std::make_pair(1, 1));
   const RunStatus status = *restarted.status("run-000007");
   EXPECT_EQ(status.state, RunState::failed);
@@ -153,7 +168,7 @@ TEST(RunManager, AnIdempotencyKeyReplaysItsSubmission) {
   const fs::path data = fresh_directory("idempotency");
   std::string first;
   {
-    RunManager manager({data, 1, 4});
+    RunManager manager(one_worker(data));
     first = manager.submit(riser_case(0.001), {"key-a", "digest-1"}).id;
     const SubmitResult again = manager.submit(riser_case(0.001), {"key-a", "digest-1"});
     EXPECT_EQ(again.outcome, Submit::replayed);
@@ -161,7 +176,7 @@ TEST(RunManager, AnIdempotencyKeyReplaysItsSubmission) {
     EXPECT_EQ(manager.submit(riser_case(0.001), {"key-a", "digest-2"}).outcome, Submit::key_reused);
     ASSERT_TRUE(reaches(manager, first, RunState::succeeded));
   }
-  RunManager restarted({data, 1, 4});
+  RunManager restarted(one_worker(data));
   const SubmitResult after_restart = restarted.submit(riser_case(0.001), {"key-a", "digest-1"});
   EXPECT_EQ(after_restart.outcome, Submit::replayed);
   EXPECT_EQ(after_restart.id, first);
@@ -177,7 +192,7 @@ TEST(RunManager, FramesReachAnAttachedViewerAndAnEndedRunKeepsItsLast) {
   std::string id;
   std::int64_t steps = 0;
   {
-    RunManager manager({data, 1, 4});
+    RunManager manager(one_worker(data));
     id = manager.submit(riser_case(0.004)).id;
     const std::shared_ptr<FrameSlot> slot = manager.frames(id);
     ASSERT_NE(slot, nullptr);
@@ -194,7 +209,7 @@ TEST(RunManager, FramesReachAnAttachedViewerAndAnEndedRunKeepsItsLast) {
     slot->detach(*viewer);
     EXPECT_EQ(manager.frames("run-none"), nullptr);
   }
-  RunManager restarted({data, 1, 4});
+  RunManager restarted(one_worker(data));
   const std::shared_ptr<FrameSlot> slot = restarted.frames(id);
   ASSERT_NE(slot->latest(), nullptr);
   EXPECT_EQ(slot->latest()->step, steps);

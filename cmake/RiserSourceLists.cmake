@@ -1,0 +1,53 @@
+# Source lists that the main build and the fuzz project (fuzz/CMakeLists.txt) share: the fuzz
+# project compiles the parts that read untrusted text again with clang and libFuzzer. Paths are
+# relative to the source directory.
+
+# Every preset in configs/ (relative to configs/), listed (not globbed) so that adding one is a reviewed change;
+# tests/unit/case/presets_test.cpp checks that this list and the directory agree.
+set(RISER_PRESET_FILES
+  paper/elastic.json
+  paper/inelastic.json
+  paper/low_porosity_exponent.json
+  paper/binary_size.json
+  paper/binary_density.json
+  paper/binary_size_density.json
+  paper/binary_high_velocity.json
+  verify/settling_sand.json
+  verify/settling_alumina.json
+  verify/oblique_wall_impact.json
+  verify/granular_gas_cooling.json
+  verify/resting_bed.json
+  verify/bouncing_column.json
+  verify/poiseuille_channel.json
+  verify/lid_driven_cavity.json
+  verify/packed_bed_rising_gas.json
+  verify/empty_riser.json
+)
+# The case reader and its validation, the presets' table, and what validation calls.
+set(RISER_CASE_SOURCES
+  sim/case/case.cpp
+  sim/case/case_description.cpp
+  sim/case/case_error.cpp
+  sim/case/case_json.cpp
+  sim/case/case_validation.cpp
+  sim/case/json_reader.cpp
+  sim/case/json_writer.cpp
+  sim/case/presets.cpp
+  sim/models/boundary/inflow_profile.cpp
+  sim/particles/overlap_check.cpp
+)
+
+# The daemon without its transport: the API's handlers and router, the request-target decoder,
+# the run manager and its registry, the frame slots and the viewers' subscription messages.
+set(RISER_API_SOURCES
+  server/api.cpp
+  server/api_files.cpp
+  server/api_service.cpp
+  server/frame_slot.cpp
+  server/problem.cpp
+  server/registry.cpp
+  server/request_target.cpp
+  server/router.cpp
+  server/run_manager.cpp
+  server/subscription.cpp
+)

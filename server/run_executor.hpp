@@ -1,0 +1,27 @@
+#pragma once
+
+// How the run manager has a run carried out and reads back the last frame of one that has ended.
+// riserd runs cases in its own process (in_process_executor.hpp); the manager itself knows only
+// this interface, so that it and the API can be built and exercised without the simulation (the
+// router fuzz target in fuzz/ does).
+
+#include <filesystem>
+#include <optional>
+
+#include "sim/case/case.hpp"
+#include "sim/run/case_run.hpp"
+#include "sim/run/frame.hpp"
+
+namespace riser::server {
+
+class RunExecutor {
+ public:
+  virtual ~RunExecutor() = default;
+  // Runs the case into options.directory, with control and progress as RunOptions says. May be
+  // called from several worker threads at once, for different runs.
+  virtual RunOutcome run(const Case& c, const RunOptions& options) = 0;
+  // The frame of the last snapshot in a run directory; none when it has none or it is unreadable.
+  virtual std::optional<Frame> last_frame(const std::filesystem::path& directory) = 0;
+};
+
+}  // namespace riser::server
