@@ -1,17 +1,23 @@
-# riserd in a container: built on Debian 12 with the packages of scripts/deps, run as a non-root
-# user, listening on 0.0.0.0:8080. Beyond loopback riserd requires a token, so the container
-# needs one in the environment:
+# riserd in a container: built on Debian 12 with what scripts/deps --build installs, run as a
+# non-root user, listening on 0.0.0.0:8080. Beyond loopback riserd requires a token, so the
+# container needs one in the environment:
 #   docker build -f docker/Dockerfile -t riserd .
 #   docker run -e RISER_TOKEN=$(openssl rand -hex 16) -p 8080:8080 -v riser-data:/var/lib/riser riserd
-FROM debian:12 AS build
+# Where no image registry is reachable, make the base from Debian's archive and build on it with
+# podman (what tests/container/container_test.sh does; docker/README.md has the details):
+#   docker/base_image.sh
+#   podman --runtime runc build --pull=never --network=host --ulimit nofile=4096:4096 \
+#     --build-arg BASE=localhost/riser-base:bookworm -f docker/Dockerfile -t riserd .
+ARG BASE=debian:12
+FROM ${BASE} AS build
 WORKDIR /src
 COPY scripts/deps scripts/deps
-RUN scripts/deps
+RUN scripts/deps --build
 COPY . .
 RUN cmake --preset release -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_BENCHMARKS=OFF \
  && cmake --build --preset release --target riserd riser riser_web
 
-FROM debian:12-slim
+FROM ${BASE}
 # Runtime libraries of what riserd links: HDF5 (results and snapshots) and SQLite (the registry).
 # Beast, Asio and nlohmann::json are header-only.
 RUN apt-get update && apt-get install -y --no-install-recommends libhdf5-103-1 libsqlite3-0 \

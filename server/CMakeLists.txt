@@ -27,7 +27,6 @@ add_library(riser_server STATIC
 target_link_libraries(riser_server PUBLIC riser_run Threads::Threads Boost::headers
                                           riser_compiler_options
                                    PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)
-target_compile_definitions(riser_server PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW)
 # GCC 12 at -O2 reports null dereferences inside Asio's inlined scheduler and shared_ptr code
 # (false positives in the library's headers, not in ours).
 set_source_files_properties(daemon.cpp http_session.cpp listener.cpp stream_session.cpp

@@ -1,7 +1,7 @@
 #pragma once
 
 // The daemon's registry of runs in SQLite (WAL journal, full sync on commit): a submission the
-// daemon has acknowledged is on disk and survives a crash (DESIGN.md section 3). One table,
+// daemon has acknowledged is on disk and survives a crash (docs/design.md section 3.5). One table,
 // runs(id, state, case_json, directory, reason, idempotency_key, request_digest, created_s,
 // progress_json). The sqlite3 API stays in registry.cpp.
 

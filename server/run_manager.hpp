@@ -1,7 +1,7 @@
 #pragma once
 
 // The daemon's run manager, without any transport: a bounded queue of submitted cases, worker
-// threads that run them (riser_run), and the state machine of DESIGN.md section 3:
+// threads that run them (riser_run), and the state machine of docs/design.md section 3.4:
 //   queued -> running -> paused -> succeeded | failed | cancelled (the last three terminal).
 // Control takes effect at a step boundary: pause stops the run with a checkpoint, resume queues
 // it again to continue from there, cancel ends it. A failing run (solver divergence, runaway

@@ -1,7 +1,7 @@
 #pragma once
 
-// One viewer of a run over WebSocket (DESIGN.md section 3): a JSON hello, then binary frames at
-// the rate the viewer asks for, from the run's FrameSlot. One write in flight; only the latest
+// One viewer of a run over WebSocket (docs/design.md section 3.3): a JSON hello, then binary frames
+// at the rate the viewer asks for, from the run's FrameSlot. One write in flight; only the latest
 // frame is ever pending, so a slow viewer skips frames (counted as dropped) and the simulation
 // never waits for it; JSON control messages queue and are never dropped. Pings keep the
 // connection alive, and a viewer that does not answer within the idle timeout is closed.

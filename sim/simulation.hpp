@@ -1,6 +1,6 @@
 #pragma once
 
-// The coupled riser of the paper, one time step at a time (DESIGN.md section 1):
+// The coupled riser of the paper, one time step at a time (docs/design.md section 1.3):
 //   1. forces       gas -> particles: drag and gravity over dt (particle_drag)
 //   2. collisions   feed, free flight with the collision sequence, outflow (ParticleScene)
 //   3. sources      particles -> gas: porosity (porosity_field) and momentum sources

@@ -1,7 +1,8 @@
 # Tests. Labels: unit (fast, every run), verification (scenes against analytic and published
 # references), cli (the riser tool end to end), schema (the checked-in JSON Schema against an
-# independent validator), integration (riserd end to end), scripts (the API's curl examples),
-# browser (the viewer in Chromium), long (validation runs, on request only: scripts/test --long).
+# independent validator), docs (references point inside the repository), integration (riserd
+# end to end), scripts (the API's curl examples), browser (the viewer in Chromium), soak, fuzz,
+# long (validation runs, on request only: scripts/test --long), paraview, container.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -142,6 +143,18 @@ add_test(NAME cli.riser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/riser_cli_test.s
 set_tests_properties(cli.riser PROPERTIES LABELS cli)
 add_test(NAME cli.bench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_test.sh $<TARGET_FILE:riser>)
 set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 300)
+
+# The container built from docker/Dockerfile with podman and run (label container, about 10
+# minutes: the image compiles riser; on request, scripts/test --label container or --long).
+add_test(NAME container.build_and_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/container/container_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(container.build_and_run PROPERTIES LABELS container TIMEOUT 2400 RUN_SERIAL TRUE)
+
+# Every reference in code, comments and docs points inside the repository, and every repository
+# path and Markdown link names a file that exists.
+add_test(NAME docs.references
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.references PROPERTIES LABELS docs)
 
 add_test(NAME schema.independent_validator
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #pragma once
 
 // Files that appear complete or not at all: a killed run must keep every file it finished and
-// leave no half-written one under a final name (DESIGN.md section 4).
+// leave no half-written one under a final name (docs/design.md section 4.1).
 
 #include <filesystem>
 #include <functional>

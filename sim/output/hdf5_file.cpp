@@ -94,7 +94,8 @@ Handle dataset_creation_properties(const Shape& shape, const std::filesystem::pa
                                   "cannot create dataset properties");
   if (element_count(shape) <= kCompressionThreshold) return properties;
   Shape chunk = shape;
-  const hsize_t row_elements = element_count(Shape(shape.begin() + 1, shape.end()));
+  const hsize_t row_elements =
+      std::accumulate(shape.begin() + 1, shape.end(), hsize_t{1}, std::multiplies<>());
   chunk[0] = std::clamp(kChunkElements / row_elements, hsize_t{1}, shape[0]);
   check(H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()), file, object,
         "cannot set chunks");

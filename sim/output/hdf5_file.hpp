@@ -1,9 +1,9 @@
 #pragma once
 
 // Internal to riser_output: included by its .cpp files and their tests, never by a public
-// header, so that hdf5.h stays out of riser's interfaces. The HDF5 C API (DESIGN.md section 4:
-// the Debian build covers the C API only) behind handles that close themselves. Every failure
-// throws OutputError naming the file and the object, with HDF5's innermost message.
+// header, so that hdf5.h stays out of riser's interfaces. The HDF5 C API (docs/design.md
+// section 4.4: the Debian build covers the C API only) behind handles that close themselves. Every
+// failure throws OutputError naming the file and the object, with HDF5's innermost message.
 
 #include <hdf5.h>
 

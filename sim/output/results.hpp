@@ -2,7 +2,7 @@
 
 // results.h5: the consolidated results of one run, written when it ends (and rebuilt for an
 // interrupted run): the resolved case, a summary, the diagnostic time series and the list of
-// snapshot files (DESIGN.md section 4; layout in docs/output.md). Plain data in, file out.
+// snapshot files (docs/design.md section 4.2; layout in docs/output.md). Plain data in, file out.
 
 #include <filesystem>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 
 // Snapshot files: one closed, self-contained HDF5 file per snapshot, holding the grid, the gas
-// fields at cell centres and the particles (DESIGN.md section 4; layout in docs/output.md).
+// fields at cell centres and the particles (docs/design.md section 4.2; layout in docs/output.md).
 // Plain data in, files out: nothing here knows the physics classes. Call from one thread.
 
 #include <cstddef>

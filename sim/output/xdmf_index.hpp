@@ -1,7 +1,7 @@
 #pragma once
 
 // The XDMF2 index files of a run directory, which let ParaView 5.11 open a live or killed run as
-// a time series with its stock XDMF reader (DESIGN.md section 4; layout in docs/output.md).
+// a time series with its stock XDMF reader (docs/design.md section 4.2; layout in docs/output.md).
 
 #include <filesystem>
 #include <vector>

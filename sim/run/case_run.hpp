@@ -1,7 +1,7 @@
 #pragma once
 
 // One run of a case from start (or from its last checkpoint) to its end, with the files of
-// DESIGN.md section 4 in its directory:
+// docs/design.md section 4.2 in its directory:
 //   snapshots/snap_NNNNNN.h5   one closed, self-contained HDF5 file per snapshot
 //   gas.xdmf, particles.xdmf   XDMF2 indexes over the snapshots, rewritten after each one
 //   series.csv                 the scalar diagnostic series, a line per record

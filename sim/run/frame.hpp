@@ -1,7 +1,7 @@
 #pragma once
 
 // What a viewer sees of a run at one step, and its binary encoding for the WebSocket stream
-// (DESIGN.md section 3; the layout is documented in docs/api.md, "Stream frames").
+// (docs/design.md section 3.3; the layout is documented in docs/api.md, "Stream frames").
 //
 // A frame on the wire, little-endian, every section starting on an 8-byte boundary so that a
 // browser can view it as a typed array without copying:

@@ -36,19 +36,16 @@ output::ParticleData particle_data(const ParticleStore& p) {
   output::ParticleData data;
   const std::size_t n = p.size();
   data.id = p.id;
-  data.x.resize(n);
-  data.y.resize(n);
-  data.vx.resize(n);
-  data.vy.resize(n);
-  data.diameter.resize(n);
-  data.origin.resize(n);
+  for (std::vector<double>* column : {&data.x, &data.y, &data.vx, &data.vy, &data.diameter})
+    column->reserve(n);
+  data.origin.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    data.x[i] = p.position[i].x;
-    data.y[i] = p.position[i].y;
-    data.vx[i] = p.velocity[i].x;
-    data.vy[i] = p.velocity[i].y;
-    data.diameter[i] = 2.0 * p.radius[i];
-    data.origin[i] = static_cast<std::uint8_t>(p.origin[i]);
+    data.x.push_back(p.position[i].x);
+    data.y.push_back(p.position[i].y);
+    data.vx.push_back(p.velocity[i].x);
+    data.vy.push_back(p.velocity[i].y);
+    data.diameter.push_back(2.0 * p.radius[i]);
+    data.origin.push_back(static_cast<std::uint8_t>(p.origin[i]));
   }
   data.spin = p.spin;
   data.species = p.species;

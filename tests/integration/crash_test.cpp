@@ -1,4 +1,4 @@
-// riserd survives kill -9 (DESIGN.md section 3, "Durable"): a run killed mid-way with SIGKILL is
+// riserd survives kill -9 (docs/design.md section 3.6): a run killed mid-way with SIGKILL is
 // resumed from its last checkpoint when the daemon starts again on the same data directory, and
 // it ends bit for bit where an uninterrupted run of the same case ends. A kill in the middle of a
 // DELETE leaves no run half there: the next start removes what the DELETE left and says so.

@@ -1,4 +1,4 @@
-// riserd end to end (server/, DESIGN.md section 3), a real daemon process on a free loopback
+// riserd end to end (server/, docs/design.md section 3), a real daemon process on a free loopback
 // port: a submission runs to succeeded and its results and snapshots download and open; pause,
 // resume and cancel over HTTP; more than twenty bad requests, each answered with its status and
 // an application/problem+json body whose status matches; a full queue answers 503 with
@@ -6,9 +6,11 @@
 
 #include <hdf5.h>
 #include <signal.h>
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -231,6 +233,42 @@ TEST(Riserd, AFullQueueAnswers503WithRetryAfter) {
   EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs", short_run(0.001)).status, 201);
   EXPECT_NE(http(daemon.port(), "GET", "/metrics").body.find("riser_queue_depth 1"),
             std::string::npos);
+}
+
+// What a command prints on stdout and stderr, and its exit status.
+std::pair<int, std::string> command_output(const std::string& command) {
+  std::string output;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, "cannot run " + command};
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+TEST(Riserd, MetricsAreTextThatPrometheusAcceptsWithoutALintWarning) {
+  // promtool (Debian's prometheus package, installed by scripts/deps) parses the exposition
+  // format and lints it (names, suffixes, HELP and TYPE): after a run, a failure, a 404 and a 503,
+  // so that every family has samples.
+  const fs::path data = fresh_directory("promtool");
+  DaemonProcess daemon(data, {"--workers", "1", "--queue-limit", "1"});
+  const std::string done = submit(daemon.port(), short_run(0.002));
+  ASSERT_EQ(wait_for_state(daemon.port(), done, "succeeded"), "succeeded");
+  EXPECT_EQ(http(daemon.port(), "GET", "/api/v1/runs/run-999999").status, 404);
+  const std::string running = submit(daemon.port(), short_run(1.0));
+  ASSERT_EQ(wait_for_state(daemon.port(), running, "running"), "running");
+  submit(daemon.port(), short_run(1.0));
+  EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs", short_run(1.0)).status, 503);
+  const HttpReply metrics = http(daemon.port(), "GET", "/metrics");
+  ASSERT_EQ(metrics.status, 200);
+  EXPECT_EQ(metrics.header("Content-Type").substr(0, 10), "text/plain");
+  const fs::path file = data / "metrics.txt";
+  std::ofstream(file) << metrics.body;
+  const auto [status, output] = command_output("promtool check metrics < " + file.string());
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_EQ(output, "") << "promtool's lint findings";
+  EXPECT_NE(metrics.body.find("riser_runs{state=\"running\"} 1"), std::string::npos);
 }
 
 TEST(Riserd, AnIdempotencyKeyMakesARetrySafe) {

@@ -1,7 +1,7 @@
-// The WebSocket stream of riserd (server/stream_session.cpp, DESIGN.md section 3) with Beast's
-// client against a real daemon: the hello describes the run; binary frames at the subscribed
-// rate decode and agree with the run (inside the domain, known species, porosity in (0, 1],
-// time = step * dt); the stream of a run that ends sends its last frame, equal to the final
+// The WebSocket stream of riserd (server/stream_session.cpp, docs/design.md section 3.3) with
+// Beast's client against a real daemon: the hello describes the run; binary frames at the
+// subscribed rate decode and agree with the run (inside the domain, known species, porosity in (0,
+// 1], time = step * dt); the stream of a run that ends sends its last frame, equal to the final
 // snapshot, and says it ended; a viewer that reads nothing does not hold the run back (it
 // finishes, the frames the viewer could not take are counted as dropped, and the viewer is
 // closed when it answers no ping within the idle timeout); the limit of viewers per run holds.

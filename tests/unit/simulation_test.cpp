@@ -1,5 +1,5 @@
 // The coupled time step (sim/simulation.cpp): Newton's third law between particles and gas at
-// every step (paper eq 20; DESIGN.md section 2), particle number balance, a checkpoint that
+// every step (paper eq 20; docs/design.md section 2.5), particle number balance, a checkpoint that
 // continues bit for bit, and scenes that pay only for the physics they have.
 
 #include "sim/simulation.hpp"

@@ -1,4 +1,4 @@
-// Verification of the hard cases of the event-driven method (DESIGN.md section 2): beds and
+// Verification of the hard cases of the event-driven method (docs/design.md section 2.3): beds and
 // columns at rest under gravity, where inelastic collapse would need infinitely many
 // collisions. With the default remedy (the TC model) they must settle: no hang (the runaway
 // guard would stop the run), no overlap after any step, bounded collisions per step, and kinetic

@@ -1,7 +1,7 @@
 #pragma once
 
 // The hard-sphere collision operator of Wang and Mason (1992), paper section 2.1, eqs 1-10 with
-// the corrections of DESIGN.md: spheres (I = 2/5 m R^2) moving in the plane, normal restitution
+// the corrections in docs/paper.md: spheres (I = 2/5 m R^2) moving in the plane, normal restitution
 // e, Coulomb friction mu and tangential restitution beta0, with a sticking and a sliding branch.
 // A wall is a body of infinite mass (inverse mass 0) whose surface moves at its own velocity.
 

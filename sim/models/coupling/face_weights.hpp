@@ -1,9 +1,9 @@
 #pragma once
 
 // Weights that interpolate a staggered-face field to a point, and spread a point force back onto
-// the same faces (paper eqs 20-21 with DESIGN.md section 2): bilinear on the lattice of the faces
-// whose momentum the gas solves (boundary faces with prescribed velocity are left out, and the
-// weights renormalised onto the solved ones), so the force the particles take from the gas is
+// the same faces (paper eqs 20-21 with docs/design.md section 2.5): bilinear on the lattice of the
+// faces whose momentum the gas solves (boundary faces with prescribed velocity are left out, and
+// the weights renormalised onto the solved ones), so the force the particles take from the gas is
 // exactly the force the gas receives.
 
 #include <array>

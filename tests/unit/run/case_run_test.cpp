@@ -1,7 +1,7 @@
 // A run with its files (sim/run/case_run.cpp): a run stopped at a step boundary and resumed from
-// its checkpoint file ends bit for bit where an uninterrupted run ends (DESIGN.md section 4), a
-// failing run ends as failed with its reason in results.h5, and a checkpoint of another case is
-// refused.
+// its checkpoint file ends bit for bit where an uninterrupted run ends (docs/design.md
+// section 4.3), a failing run ends as failed with its reason in results.h5, and a checkpoint of
+// another case is refused.
 
 #include "sim/run/case_run.hpp"
 

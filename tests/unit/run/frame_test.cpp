@@ -1,4 +1,4 @@
-// The stream frame (sim/run/frame.cpp): the layout of DESIGN.md section 3 (little-endian,
+// The stream frame (sim/run/frame.cpp): the layout of docs/design.md section 3.3 (little-endian,
 // sections 8-byte aligned), exact round trips of float32 sections, quantised fields within half
 // a quantisation step, the requested sections only, and a frame of a real run that matches its
 // final snapshot.

@@ -1,5 +1,5 @@
-// The run manager (server/run_manager.cpp): the state machine of DESIGN.md section 3 with real
-// runs on worker threads: a run succeeds; a paused run resumes and ends bit for bit where an
+// The run manager (server/run_manager.cpp): the state machine of docs/design.md section 3.4 with
+// real runs on worker threads: a run succeeds; a paused run resumes and ends bit for bit where an
 // uninterrupted run ends; cancel ends a run; a failing run fails with its reason while another
 // run goes on; a full queue refuses submissions; impossible controls conflict. Durability: a
 // manager stopped mid-run and started again on the same data directory resumes the run from its

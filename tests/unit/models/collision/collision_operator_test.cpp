@@ -1,5 +1,5 @@
 // The collision operator (sim/models/collision/collision_operator.cpp) over 1e5 random
-// collisions: the invariants of DESIGN.md section 2 (Wang and Mason 1992) to round-off.
+// collisions: the invariants of docs/design.md section 2.1 (Wang and Mason 1992) to round-off.
 
 #include "sim/models/collision/collision_operator.hpp"
 

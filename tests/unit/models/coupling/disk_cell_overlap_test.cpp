@@ -1,6 +1,6 @@
 // Exact disk-rectangle overlap areas (sim/models/coupling/disk_cell_overlap.cpp) against closed
-// forms, a fine quadrature, and the invariant of DESIGN.md section 2: the areas of one disk over
-// all the cells of a grid sum to pi R^2.
+// forms, a fine quadrature, and the invariant of docs/design.md section 2.6: the areas of one disk
+// over all the cells of a grid sum to pi R^2.
 
 #include "sim/models/coupling/disk_cell_overlap.hpp"
 

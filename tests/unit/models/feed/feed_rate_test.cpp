@@ -24,7 +24,7 @@ TEST(FeedParticlesPerSecond, IsMassRateTimesOpeningOverParticleMass) {
 TEST(FeedParticlesPerSecond, PaperLoadingInASlabFeedsTensOfParticles) {
   // Table 1: loading 0.1 kg/kg at 6.5 m/s of gas at 0.32 kg/m^3 is a solids flux of
   // 0.208 kg/(m^2 s); in a slab one diameter deep that is 0.208 * 7e-4 kg/(s m), which over the
-  // 7 cm inlet feeds about 21 sand particles per second (DESIGN.md, solids feed).
+  // 7 cm inlet feeds about 21 sand particles per second (docs/design.md section 2.8).
   const double flux_kg_m2_s = 0.1 * 0.32 * 6.5;
   const double rate = feed_particles_per_s(flux_kg_m2_s * 7e-4, 0.07, sphere_mass(7e-4, 2650.0));
   EXPECT_NEAR(rate, 21.4, 0.1);
