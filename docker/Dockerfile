@@ -7,6 +7,7 @@
 # podman (what tests/container/container_test.sh does; docker/README.md has the details):
 #   docker/base_image.sh
 #   podman --runtime runc build --pull=never --network=host --ulimit nofile=4096:4096 \
+#     --secret id=ca_bundle,src=/etc/ssl/certs/ca-certificates.crt \
 #     --build-arg BASE=localhost/riser-base:bookworm -f docker/Dockerfile -t riserd .
 ARG BASE=debian:12
 FROM ${BASE} AS build
@@ -14,7 +15,12 @@ WORKDIR /src
 COPY scripts/deps scripts/deps
 RUN scripts/deps --build
 COPY . .
-RUN cmake --preset release -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_BENCHMARKS=OFF \
+# npm fetches the viewer's libraries over TLS. Where the network intercepts TLS, give the build
+# the CA bundle that trusts it as the secret ca_bundle (--secret id=ca_bundle,src=FILE); without
+# it, Node's own roots are used.
+RUN --mount=type=secret,id=ca_bundle \
+    if [ -s /run/secrets/ca_bundle ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/ca_bundle; fi \
+ && cmake --preset release -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_BENCHMARKS=OFF \
  && cmake --build --preset release --target riserd riser riser_web
 
 FROM ${BASE}

@@ -27,9 +27,10 @@ namespace {
 template <typename T>
 void permute(std::vector<T>& column, const std::vector<std::size_t>& order,
              std::vector<T>& scratch) {
-  scratch.resize(column.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    scratch[k] = column[order[k]];
+  scratch.clear();
+  scratch.reserve(order.size());
+  for (const std::size_t k : order)
+    scratch.push_back(column[k]);
   column.swap(scratch);
 }
 

@@ -3,8 +3,9 @@
 # a base image made from Debian's archive (docker/base_image.sh), started with a token, waited
 # for on /readyz, sent a short run with its token (and one without, refused), results.h5
 # downloaded and opened with h5py; then a longer run stopped with SIGTERM, whose checkpoint must
-# be in the volume and which the next start must resume. Prints the image's size, the build time
-# and the start-to-ready time.
+# be in the volume and which the next start must resume. The release build inside the image is a
+# clean one, and must print no warning. Prints the image's size, the build time and the
+# start-to-ready time.
 #   tests/container/container_test.sh SOURCE_DIR
 # podman runs with runc and explicit limits: the default crun cannot set RLIMIT_NOFILE here.
 set -euo pipefail
@@ -28,9 +29,15 @@ trap cleanup EXIT
 
 "$source_dir/docker/base_image.sh"
 build_start=$(date +%s.%N)
-"${podman_run[@]}" build --quiet --pull=never --network=host "${limits[@]}" \
+# The host's CA bundle, for npm behind a network that intercepts TLS (docker/Dockerfile).
+build_log=$(mktemp)
+"${podman_run[@]}" build --pull=never --network=host "${limits[@]}" \
+  --secret id=ca_bundle,src=/etc/ssl/certs/ca-certificates.crt \
   --build-arg BASE=localhost/riser-base:bookworm -f "$source_dir/docker/Dockerfile" -t "$image" \
-  "$source_dir" >/dev/null || fail "podman build failed"
+  "$source_dir" >"$build_log" 2>&1 || { tail -40 "$build_log"; fail "podman build failed"; }
+warnings=$(grep -c -E "warning:|#pragma message" "$build_log" || true)
+[[ $warnings == 0 ]] || { grep -B5 -E "warning:|#pragma message" "$build_log" | head -60; fail "the release build in the image printed $warnings warnings"; }
+rm -f "$build_log"
 build_s=$(awk "BEGIN { print $(date +%s.%N) - $build_start }")
 size=$("${podman_run[@]}" image inspect --format '{{.Size}}' "$image")
 
