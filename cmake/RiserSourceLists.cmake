@@ -33,6 +33,7 @@ set(RISER_CASE_SOURCES
   sim/case/json_reader.cpp
   sim/case/json_writer.cpp
   sim/case/presets.cpp
+  sim/case/step_count.cpp
   sim/models/boundary/inflow_profile.cpp
   sim/particles/overlap_check.cpp
 )

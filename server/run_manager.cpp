@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sim/case/case_json.hpp"
+#include "sim/case/step_count.hpp"
 
 namespace riser::server {
 namespace {
@@ -222,7 +223,7 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
   run->status.case_json = write_case_json(c);
   run->status.case_name = c.name;
   run->progress.end_s = c.time.end_s;
-  run->progress.total_steps = std::llround(c.time.end_s / c.time.dt_s);
+  run->progress.total_steps = step_count(c.time);
   run->spec = c;
   run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
   run->idempotency_key = request.idempotency_key;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/case/step_count.hpp"
 #include "sim/core/stage_timer.hpp"
 #include "sim/step/particle_forces.hpp"
 
@@ -32,7 +33,7 @@ bool Simulation::gas_sees_particles() const {
 }
 
 std::int64_t Simulation::total_steps() const {
-  return static_cast<std::int64_t>(std::llround(std::ceil(case_.time.end_s / dt() - 0.5)));
+  return step_count(case_.time);
 }
 
 bool Simulation::finished() const {

@@ -18,6 +18,7 @@ function(riser_unit_test name)
 endfunction()
 
 riser_unit_test(case_error_test unit/case/case_error_test.cpp)
+riser_unit_test(step_count_test unit/case/step_count_test.cpp)
 riser_unit_test(case_json_test unit/case/case_json_test.cpp)
 riser_unit_test(case_validation_test unit/case/case_validation_test.cpp)
 riser_unit_test(json_reader_test unit/case/json_reader_test.cpp)

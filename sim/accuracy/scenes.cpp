@@ -9,6 +9,7 @@
 #include "sim/case/case_error.hpp"
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/case/step_count.hpp"
 #include "sim/gas/gas_solver.hpp"
 #include "sim/particle_scene.hpp"
 
@@ -179,7 +180,7 @@ namespace {
 // The gas alone, stepped to the case's end.
 GasPhase run_gas(const Case& c, Measurement& m) {
   GasPhase gas(c);
-  const auto steps = static_cast<std::int64_t>(std::llround(c.time.end_s / c.time.dt_s));
+  const std::int64_t steps = step_count(c.time);
   const WallClock clock;
   double iterations = 0.0;
   for (std::int64_t k = 0; k < steps; ++k)

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "sim/case/step_count.hpp"
 #include "sim/models/boundary/inflow_profile.hpp"
 #include "sim/models/feed/feed_rate.hpp"
 #include "sim/particles/overlap_check.hpp"
@@ -510,7 +511,7 @@ class Checker {
       error("/time/dt_s", "is longer than the run (end_s = " + format_number(time.end_s) + " s)");
       return;
     }
-    const double steps = std::ceil(time.end_s / time.dt_s);
+    const double steps = step_count_as_double(time);
     if (steps > static_cast<double>(limits_.max_steps)) {
       error("/time/dt_s",
             "the run would take " + format_number(steps) + " steps; allowed: at most " +
