@@ -55,6 +55,16 @@ bool is_run_id(std::string_view id) {
                      [](char c) { return c >= '0' && c <= '9'; });
 }
 
+// Removes a run directory that has no registry row, and says so in the log.
+void remove_orphan(const fs::path& orphan) {
+  std::error_code ignored;
+  fs::remove_all(orphan, ignored);
+  std::fprintf(stderr,
+               "riserd: removed %s, a run directory without a registry row (a delete that was "
+               "interrupted)\n",
+               orphan.string().c_str());
+}
+
 RunManager::Config with_executor(RunManager::Config config) {
   if (!config.executor) throw std::invalid_argument("RunManager::Config::executor is required");
   return config;
@@ -173,13 +183,8 @@ void RunManager::remove_orphaned_directories() {
       orphans.push_back(entry->path());
   }
   for (const fs::path& orphan : orphans) {
-    std::error_code ignored;
-    fs::remove_all(orphan, ignored);
+    remove_orphan(orphan);
     ++reconciliation_.orphans_removed_at_start;
-    std::fprintf(stderr,
-                 "riserd: removed %s, a run directory without a registry row (a delete that was "
-                 "interrupted)\n",
-                 orphan.string().c_str());
   }
 }
 
@@ -308,11 +313,8 @@ Control RunManager::remove(const std::string& id) {
     if (found == runs_.end()) {
       const fs::path orphan = config_.data_dir / "runs" / id;
       if (!is_run_id(id) || !fs::exists(orphan)) return Control::not_found;
-      std::error_code ignored;
-      fs::remove_all(orphan, ignored);
+      remove_orphan(orphan);
       ++reconciliation_.orphans_removed_by_delete;
-      std::fprintf(stderr, "riserd: removed %s, a run directory without a registry row\n",
-                   orphan.string().c_str());
       return Control::ok;
     }
     if (!is_terminal(found->second->status.state)) return Control::conflict;

@@ -69,7 +69,7 @@ wait_idle() {  # sets IDLE to the last idle % seen
   [ "$IDLE" -ge "$IDLE_MIN" ] || IDLE="${IDLE}(busy!)"
 }
 
-# Scene table: name area_fraction restitution (scene 2 of riser = scene 1 here, see RESULTS.md)
+# Scene table: name area_fraction restitution (scene 2 of riser = scene 1 here, see README.md)
 SCENES=("1_elastic_phi0.30 0.30 1.0" "3_cooling_phi0.05 0.05 0.9" "4_cooling_phi0.30 0.30 0.9")
 
 params() {  # phi -> "density L tmf tend"  (reduced units sigma = m = 1, T/m = 1/3 per component)

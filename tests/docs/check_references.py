@@ -2,9 +2,9 @@
 """Every reference in the repository points inside it.
 
 Fails, naming file and line, on:
-- a path outside the repository (../shared, /work/...) or a document that only exists outside it
-  (DESIGN.md, STYLE.md, MACHINE-NOTES.md, the paper's method.md and results-summary.md: what
-  riser needs of them is in docs/design.md and docs/paper.md);
+- a relative path (../...) that climbs above the repository root (in a Markdown page, also one
+  that names nothing), or an absolute path into the directory that holds the checkout;
+- a Markdown document, named by its file name, that the repository does not have;
 - a relative Markdown link whose target does not exist;
 - a repository path named in code, comments or docs (sim/..., docs/..., tests/... with a file
   extension) that does not exist.
@@ -16,7 +16,8 @@ import re
 import subprocess
 import sys
 
-OUTSIDE = re.compile(r"\.\./shared|/work/|\bDESIGN\.md|\bSTYLE\.md|MACHINE-NOTES|\bmethod\.md|results-summary")
+CLIMBING = re.compile(r"(?<![\w./-])((?:\.\./)+[\w.-]+)")
+DOCUMENT = re.compile(r"(?<![\w.-])([\w-]+\.md)\b")
 MARKDOWN_LINK = re.compile(r"\]\(([^)\s]+)\)")
 TOP = "bench|cmake|configs|docker|docs|fuzz|scripts|server|sim|tests|web"
 REPO_PATH = re.compile(
@@ -25,7 +26,7 @@ TEXT_SUFFIXES = (".md", ".hpp", ".cpp", ".h", ".json", ".py", ".sh", ".mjs", ".j
                  ".html", ".cmake", ".txt", ".toml", ".yml", ".yaml", "Dockerfile", "run")
 SKIP_DIRS = {"build", "node_modules", ".git"}
 # Files that are data, not references: regression inputs for fuzzing, vendored lock files.
-SKIP_FILES = re.compile(r"^(fuzz/(seeds|regressions)/|web/package-lock\.json$|tests/docs/check_references\.py$)")
+SKIP_FILES = re.compile(r"^(fuzz/(seeds|regressions)/|web/package-lock\.json$)")
 
 
 def tracked_files(root):
@@ -42,9 +43,12 @@ def tracked_files(root):
 
 
 def main():
-    root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "../.."))
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(here)))
     files = [f for f in tracked_files(root)
              if f.endswith(TEXT_SUFFIXES) and not SKIP_FILES.match(f) and os.path.isfile(os.path.join(root, f))]
+    documents = {os.path.basename(f) for f in files if f.endswith(".md")}
+    above = os.path.dirname(root) + os.sep
     problems = []
     for rel in files:
         path = os.path.join(root, rel)
@@ -54,8 +58,18 @@ def main():
             continue
         for number, line in enumerate(lines, 1):
             where = f"{rel}:{number}"
-            for match in OUTSIDE.finditer(line):
-                problems.append(f"{where}: refers outside the repository: {match.group(0)!r}")
+            for climbing in CLIMBING.findall(line):
+                # Relative to the file that names it, as links and imports are.
+                resolved = os.path.normpath(os.path.join(os.path.dirname(path), climbing))
+                if not resolved.startswith(root + os.sep):
+                    problems.append(f"{where}: refers above the repository: {climbing}")
+                elif rel.endswith(".md") and not os.path.exists(resolved):
+                    problems.append(f"{where}: refers to nothing in the repository: {climbing}")
+            if above in line:
+                problems.append(f"{where}: refers to the directory that holds the checkout: {above}")
+            for document in DOCUMENT.findall(line):
+                if document not in documents:
+                    problems.append(f"{where}: names a document the repository does not have: {document}")
             if rel.endswith(".md"):
                 for target in MARKDOWN_LINK.findall(line):
                     if re.match(r"^[a-z]+:", target) or target.startswith("#"):
