@@ -54,12 +54,14 @@ commands:
                               SECTIONS: scenes,riser,scaling; with --only, the sections run
                               are merged into an existing DIR/results.json. Exit 0, 1 usage,
                               3 failed
-  study STUDY.json [--jobs N] [--dir DIR] [--quiet]
+  study STUDY.json [--jobs N] [--dir DIR] [--resume] [--quiet]
                               a study: a base case x variations x seeds, every run N at a time
                               into DIR/member-M/seed-S (default DIR runs/NAME), then
-                              DIR/summary.json and summary.csv: each statistic's mean over the
-                              seeds with its standard error. Exit 0, 1 usage, 2 invalid study,
-                              3 a run failed
+                              DIR/summary.json, summary.csv and results.h5: each statistic's and
+                              each profile's mean over the seeds with its standard error. Ctrl-C
+                              stops the runs with a checkpoint; --resume keeps the runs that
+                              succeeded and continues the others. Exit 0, 1 usage, 2 invalid
+                              study, 3 a run failed, 4 stopped
   schema                      print the JSON Schema of a case file
   presets                     list the preset cases
   help                        print this text

@@ -2,29 +2,31 @@
 
 #include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 
 #include "sim/core/text_file.hpp"
 #include "sim/output/atomic_file.hpp"
+#include "sim/output/results.hpp"
+#include "sim/output/study_results.hpp"
 #include "sim/run/case_run.hpp"
 #include "sim/study/study.hpp"
-#include "sim/study/study_summary.hpp"
+#include "sim/study/study_aggregate.hpp"
 
 namespace riser::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 1;
 constexpr int kExitInvalid = 2;
 constexpr int kExitRunFailed = 3;
+constexpr int kExitStopped = 4;
 
 // A directory name from a study or member name: letters, digits, '-', '_' and '.', the rest '_'.
 std::string directory_name(std::string_view name) {
@@ -37,19 +39,14 @@ std::string directory_name(std::string_view name) {
   return out.empty() ? "study" : out;
 }
 
-struct RunResult {
-  bool succeeded = false;
-  std::string reason;
-  std::vector<RunStatistic> statistics;
-};
+volatile std::sig_atomic_t g_stop_requested = 0;
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text)
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
+void request_stop(int /*signal*/) {
+  g_stop_requested = 1;
 }
+
+constexpr std::string_view kStudyUsage =
+    "usage: riser study STUDY.json [--jobs N] [--dir DIR] [--resume] [--quiet]\n";
 
 }  // namespace
 
@@ -58,6 +55,7 @@ int study(std::vector<std::string_view> args) {
   std::optional<fs::path> directory;
   int jobs = 1;
   bool quiet = false;
+  bool resume = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     if ((a == "--jobs" || a == "--dir") && i + 1 < args.size()) {
@@ -76,18 +74,18 @@ int study(std::vector<std::string_view> args) {
       jobs = static_cast<int>(n);
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--resume") {
+      resume = true;
     } else if (!a.starts_with("--") && !file) {
       file = fs::path(std::string(a));
     } else {
-      std::fprintf(stderr,
-                   "riser study: unknown option or missing value: %s\n"
-                   "usage: riser study STUDY.json [--jobs N] [--dir DIR] [--quiet]\n",
-                   std::string(a).c_str());
+      std::fprintf(stderr, "riser study: unknown option or missing value: %s\n%s",
+                   std::string(a).c_str(), kStudyUsage.data());
       return kExitUsage;
     }
   }
   if (!file) {
-    std::fprintf(stderr, "usage: riser study STUDY.json [--jobs N] [--dir DIR] [--quiet]\n");
+    std::fprintf(stderr, "%s", kStudyUsage.data());
     return kExitUsage;
   }
   const std::optional<std::string> text = read_text_file(*file);
@@ -105,37 +103,45 @@ int study(std::vector<std::string_view> args) {
   const Study& s = *parsed.value;
   const fs::path root = directory.value_or(fs::path("runs") / directory_name(s.name));
   const std::vector<StudyRun> runs = s.runs();
-  std::vector<RunResult> results(runs.size());
+  std::vector<StudyRunRecord> records(runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const fs::path relative = fs::path("member-" + std::to_string(runs[k].member)) /
+                              ("seed-" + std::to_string(runs[k].seed));
+    records[k] = {runs[k].member, runs[k].seed, false, "queued", "", relative.generic_string(),
+                  root / relative};
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   std::atomic<std::size_t> next = 0;
   std::atomic<std::size_t> done = 0;
   std::mutex report;
   const auto work = [&] {
-    for (std::size_t k = next++; k < runs.size(); k = next++) {
-      const StudyRun& run = runs[k];
-      const StudyMember& member = s.members[run.member];
+    for (std::size_t k = next++; k < runs.size() && g_stop_requested == 0; k = next++) {
+      StudyRunRecord& record = records[k];
       RunOptions options;
-      options.directory =
-          root / ("member-" + std::to_string(run.member)) / ("seed-" + std::to_string(run.seed));
-      RunResult& result = results[k];
+      options.directory = record.directory;
+      options.should_stop = [] { return g_stop_requested != 0; };
+      const bool earlier_succeeded =
+          resume && output::read_results_status(options.directory / "results.h5") == "succeeded";
+      options.resume = resume && fs::exists(options.directory / "checkpoint.bin");
       try {
-        const RunOutcome outcome = run_case(run.spec, options);
-        result.succeeded = outcome.status == RunStatus::succeeded;
-        result.reason = outcome.reason;
-        if (const std::optional<std::string> series =
-                read_text_file(options.directory / "series.csv")) {
-          if (const std::optional<SeriesCsv> table = read_series_csv(*series))
-            result.statistics = run_statistics(*table, member.window_from_s, member.window_to_s);
-        }
+        const RunOutcome outcome =
+            earlier_succeeded ? RunOutcome{} : run_case(runs[k].spec, options);
+        record.succeeded = outcome.status == RunStatus::succeeded;
+        record.state = std::string(status_name(outcome.status));
+        record.reason = outcome.reason;
       } catch (const std::exception& error) {
-        result.reason = error.what();
+        record.state = "failed";
+        record.reason = error.what();
       }
       const std::lock_guard lock(report);
       ++done;
       if (!quiet) {
-        std::fprintf(stderr, "riser study: [%zu/%zu] %s, seed %lld: %s%s%s\n", done.load(),
-                     runs.size(), member.name.c_str(), static_cast<long long>(run.seed),
-                     result.succeeded ? "succeeded" : "failed", result.reason.empty() ? "" : ": ",
-                     result.reason.c_str());
+        std::fprintf(stderr, "riser study: [%zu/%zu] %s, seed %lld: %s%s%s%s\n", done.load(),
+                     runs.size(), s.members[runs[k].member].name.c_str(),
+                     static_cast<long long>(runs[k].seed), record.state.c_str(),
+                     earlier_succeeded ? " (earlier)" : "", record.reason.empty() ? "" : ": ",
+                     record.reason.c_str());
       }
     }
   };
@@ -144,49 +150,24 @@ int study(std::vector<std::string_view> args) {
     for (int w = 0; w < std::min<int>(jobs, static_cast<int>(runs.size())); ++w)
       workers.emplace_back(work);
   }
-  Json members = Json::array();
-  std::string csv = "member,statistic,unit,mean,standard_error,seeds\n";
-  bool all_succeeded = true;
-  for (std::size_t m = 0; m < s.members.size(); ++m) {
-    std::vector<std::vector<RunStatistic>> succeeded;
-    Json failed = Json::array();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      if (runs[k].member != m) continue;
-      if (results[k].succeeded) {
-        succeeded.push_back(results[k].statistics);
-      } else {
-        all_succeeded = false;
-        failed.push_back({{"seed", runs[k].seed}, {"reason", results[k].reason}});
-      }
-    }
-    Json statistics = Json::array();
-    for (const StatisticEstimate& e : estimate_over_seeds(succeeded)) {
-      statistics.push_back({{"name", e.name},
-                            {"unit", e.unit},
-                            {"mean", e.mean},
-                            {"standard_error", e.standard_error},
-                            {"seeds", e.seeds}});
-      csv += csv_field(s.members[m].name) + "," + e.name + "," + e.unit + "," +
-             spec::format_number(e.mean) + "," + spec::format_number(e.standard_error) + "," +
-             std::to_string(e.seeds) + "\n";
-    }
-    members.push_back({{"name", s.members[m].name},
-                       {"directory", (fs::path("member-" + std::to_string(m))).string()},
-                       {"window_s", {s.members[m].window_from_s, s.members[m].window_to_s}},
-                       {"statistics", std::move(statistics)},
-                       {"failed_runs", std::move(failed)}});
-  }
-  const Json summary{{"study", s.name},
-                     {"description", s.description},
-                     {"seeds", s.seeds},
-                     {"first_seed", s.first_seed},
-                     {"members", std::move(members)}};
+  const output::StudyResults results = aggregate_study(s, *text, records);
   fs::create_directories(root);
-  output::write_text_atomically(root / "summary.json", summary.dump(2) + "\n");
-  output::write_text_atomically(root / "summary.csv", csv);
+  output::write_text_atomically(root / "summary.json", study_summary_json(results, records));
+  output::write_text_atomically(root / "summary.csv", study_summary_csv(results));
+  output::write_study_results(root / "results.h5", results);
+  const bool stopped = g_stop_requested != 0;
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (!quiet)
     std::fprintf(stderr, "riser study: %s: %zu runs, summary in %s\n", s.name.c_str(), runs.size(),
                  (root / "summary.json").string().c_str());
+  if (stopped) {
+    std::fprintf(stderr, "riser study: stopped; continue with: riser study %s --dir %s --resume\n",
+                 file->string().c_str(), root.string().c_str());
+    return kExitStopped;
+  }
+  const bool all_succeeded = std::all_of(records.begin(), records.end(),
+                                         [](const StudyRunRecord& r) { return r.succeeded; });
   return all_succeeded ? kExitOk : kExitRunFailed;
 }
 

@@ -7,6 +7,7 @@ add_library(riser_output STATIC
   hdf5_file.cpp
   output_error.cpp
   results.cpp
+  study_results.cpp
   snapshot.cpp
   value_checks.cpp
   xdmf_index.cpp

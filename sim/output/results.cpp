@@ -164,4 +164,41 @@ void write_results(const std::filesystem::path& file, const Results& results) {
       file, [&results](const std::filesystem::path& part) { write_contents(part, results); });
 }
 
+Results read_results_series(const std::filesystem::path& file) {
+  const hdf5::Reader reader(file);
+  Results results;
+  results.series_time_s = reader.read<double>(series_dataset("time"));
+  const std::vector<std::string> names = reader.children(kSeries);
+  std::set<std::string> axes;
+  for (const std::string& name : names) {
+    const std::string dataset = series_dataset(name);
+    if (reader.shape(dataset).size() != 2) continue;
+    const std::string axis_name = reader.string_attribute(dataset, "axis");
+    const std::string axis = series_dataset(axis_name);
+    axes.insert(axis_name);
+    results.matrices.push_back({name, reader.string_attribute(dataset, "unit"),
+                                reader.string_attribute(dataset, "description"),
+                                reader.string_attribute(axis, "description"),
+                                reader.string_attribute(axis, "unit"), reader.read<double>(axis),
+                                reader.read<double>(dataset)});
+  }
+  for (const std::string& name : names) {
+    const std::string dataset = series_dataset(name);
+    if (name == "time" || axes.contains(name) || reader.shape(dataset).size() != 1) continue;
+    results.series.push_back({name, reader.string_attribute(dataset, "unit"),
+                              reader.string_attribute(dataset, "description"),
+                              reader.read<double>(dataset)});
+  }
+  return results;
+}
+
+std::optional<std::string> read_results_status(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  try {
+    return hdf5::Reader(file).string_attribute("/", "status");
+  } catch (const OutputError&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace riser::output

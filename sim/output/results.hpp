@@ -5,6 +5,7 @@
 // snapshot files (docs/design.md section 4.2; layout in docs/output.md). Plain data in, file out.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,5 +43,13 @@ struct Results {
 // no file, if a name is not a plain name or is used twice, a size does not match the records,
 // a number is not finite, or the file cannot be written.
 void write_results(const std::filesystem::path& file, const Results& results);
+
+// The series and matrices of a results file as write_results wrote them (the snapshot list, the
+// case and the attributes are not read). Throws OutputError if the file is not such a file.
+Results read_results_series(const std::filesystem::path& file);
+
+// The status attribute of a results file (succeeded, failed or stopped); none when there is no
+// readable results file.
+std::optional<std::string> read_results_status(const std::filesystem::path& file);
 
 }  // namespace riser::output

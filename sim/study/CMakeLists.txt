@@ -2,6 +2,7 @@
 # statistics of its runs as means over seeds with their standard errors. `riser study` runs them.
 add_library(riser_study STATIC
   study.cpp
+  study_aggregate.cpp
   study_summary.cpp
 )
 target_link_libraries(riser_study

@@ -39,6 +39,18 @@ const std::vector<double>* last_row(const SeriesCsv& series, double to_s) {
 
 }  // namespace
 
+std::pair<double, double> mean_and_standard_error(const std::vector<double>& values) {
+  if (values.empty()) return {0.0, 0.0};
+  const auto n = static_cast<double>(values.size());
+  double mean = 0.0;
+  for (const double v : values)
+    mean += v / n;
+  double variance = 0.0;
+  for (const double v : values)
+    variance += (v - mean) * (v - mean);
+  return {mean, values.size() > 1 ? std::sqrt(variance / (n - 1.0) / n) : 0.0};
+}
+
 std::vector<RunStatistic> run_statistics(const SeriesCsv& series, double from_s, double to_s) {
   std::vector<RunStatistic> statistics;
   // The cluster measure is taken on the gas grid; a case without gas (no pressure drop) records
@@ -86,14 +98,7 @@ std::vector<StatisticEstimate> estimate_over_seeds(
       if (found != run.end()) values.push_back(found->value);
     }
     if (values.size() != runs.size()) continue;
-    const auto n = static_cast<double>(values.size());
-    double mean = 0.0;
-    for (const double v : values)
-      mean += v / n;
-    double variance = 0.0;
-    for (const double v : values)
-      variance += (v - mean) * (v - mean);
-    const double error = values.size() > 1 ? std::sqrt(variance / (n - 1.0) / n) : 0.0;
+    const auto [mean, error] = mean_and_standard_error(values);
     estimates.push_back({first.name, first.unit, mean, error, static_cast<int>(values.size())});
   }
   return estimates;

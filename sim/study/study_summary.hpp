@@ -12,6 +12,7 @@
 //   and left_fraction_<species>, the share of each species' initial and fed particles that have.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/run/series_csv.hpp"
@@ -31,6 +32,9 @@ struct RunStatistic {
   std::string name, unit;
   double value = 0.0;
 };
+
+// The mean of `values` and its standard error s / sqrt(n) (0 for fewer than two values).
+std::pair<double, double> mean_and_standard_error(const std::vector<double>& values);
 
 // The statistics of one run's series over [from_s, to_s].
 std::vector<RunStatistic> run_statistics(const SeriesCsv& series, double from_s, double to_s);

@@ -40,6 +40,7 @@ names = [m["name"] for m in s["members"]]
 assert names == ["restitution = 0.5", "restitution = 0.9"], names
 for m in s["members"]:
     assert m["failed_runs"] == [], m
+    assert [r["seed"] for r in m["runs"]] == [1, 2] and all(r["state"] == "succeeded" for r in m["runs"]), m["runs"]
     assert m["window_s"] == [0.02, 0.12], m
     stats = {x["name"]: x for x in m["statistics"]}
     for name in ["particles_in_riser", "solids_outflow_rate", "initial_left_fraction", "left_fraction_sand"]:
@@ -55,7 +56,43 @@ assert len(rows) == sum(len(m["statistics"]) for m in s["members"]), len(rows)
 assert rows[0]["member"] == "restitution = 0.5" and float(rows[0]["mean"]) == s["members"][0]["statistics"][0]["mean"]
 PY
 
-# The mean curves with their error bands, from the runs' series.
+# The study's results.h5: each member's curves as means over the seeds. Invariant: the particles
+# per height bin, averaged over the window's records, sum to the window's mean particle count.
+/usr/bin/python3 - "$work/out" <<'PY' || fail "results.h5"
+import h5py, numpy, sys
+f = h5py.File(f"{sys.argv[1]}/results.h5", "r")
+assert f.attrs["study"] == "drain" and f.attrs["seeds"] == 2
+for name in ["member_0", "member_1"]:
+    m = f["members"][name]
+    assert m.attrs["runs_succeeded"] == 2 and m.attrs["runs_failed"] == 0
+    p, t = m["profiles"], m["time_series"]
+    for curve in ["solids_area_fraction", "height_distribution_sand", "vertical_velocity_histogram",
+                  "kinetic_energy_histogram"]:
+        assert p[curve].attrs["seeds"] == 2 and (p[curve]["standard_error"][()] >= 0).all(), curve
+    n = t["particles_in_riser"]
+    assert n["mean"][0] == 300 and n["standard_error"][0] == 0, "every seed starts with 300"
+    window = (n["axis"][()] >= 0.02) & (n["axis"][()] <= 0.12)
+    total = p["height_distribution_sand"]["mean"][()].sum()
+    assert abs(total - n["mean"][()][window].mean()) < 1e-9 * 300, (total, n["mean"][()][window].mean())
+    assert (p["solids_area_fraction"]["mean"][()] > 0).any()
+PY
+
+# Ctrl-C stops the study: the run going on stops with a checkpoint, no other starts, the summary
+# is written and the study says how to continue; --resume keeps the runs that succeeded.
+sed 's/"end_s": 0.12/"end_s": 2.0/' "$work/drain.json" >"$work/long.json"
+"$riser" study "$work/long.json" --dir "$work/long" >"$work/stdout" 2>"$work/err" &
+pid=$!
+for _ in $(seq 600); do grep -qF "[1/4]" "$work/err" && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"
+[[ $? -eq 4 ]] || fail "a stopped study did not exit 4: $(cat "$work/err")"
+grep -qF -- "--dir $work/long --resume" "$work/err" || fail "no word on how to continue: $(cat "$work/err")"
+[[ -s $work/long/summary.json ]] || fail "a stopped study wrote no summary"
+"$riser" study "$work/long.json" --dir "$work/long" --resume >"$work/stdout" 2>"$work/err" ||
+  fail "the resumed study exited $?: $(cat "$work/err")"
+grep -qF "succeeded (earlier)" "$work/err" || fail "--resume ran the finished run again: $(cat "$work/err")"
+
+# The mean curves with their error bands, from the study's results.h5.
 "$(dirname "$0")/../../scripts/plot_study.py" "$work/out" "$work/study.png" >"$work/stdout" 2>"$work/err" ||
   { fail "plot_study.py exited $?"; cat "$work/err"; }
 [[ $(stat -c %s "$work/study.png" 2>/dev/null || echo 0) -gt 10000 ]] || fail "no plot of the study"

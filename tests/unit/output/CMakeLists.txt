@@ -9,6 +9,7 @@ riser_output_test(atomic_file_test atomic_file_test.cpp)
 riser_output_test(hdf5_file_test hdf5_file_test.cpp)
 riser_output_test(results_test results_test.cpp)
 riser_output_test(snapshot_test snapshot_test.cpp)
+riser_output_test(study_results_test study_results_test.cpp)
 riser_output_test(value_checks_test value_checks_test.cpp)
 riser_output_test(xdmf_index_test xdmf_index_test.cpp)
 

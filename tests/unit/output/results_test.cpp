@@ -163,5 +163,29 @@ TEST(Results, AMissingDirectoryThrowsNamingThePath) {
   expect_rejected(dir, [&] { write_results(file, sample_results()); }, {file.string()});
 }
 
+TEST(Results, SeriesAndMatricesReadBackAsWritten) {
+  const TempDir dir;
+  const Results written = sample_results();
+  write_results(dir / "results.h5", written);
+  const Results read = read_results_series(dir / "results.h5");
+  EXPECT_EQ(read.series_time_s, written.series_time_s);
+  ASSERT_EQ(read.series.size(), written.series.size());
+  for (std::size_t k = 0; k < read.series.size(); ++k) {
+    EXPECT_EQ(read.series[k].name, written.series[k].name);
+    EXPECT_EQ(read.series[k].unit, written.series[k].unit);
+    EXPECT_EQ(read.series[k].description, written.series[k].description);
+    EXPECT_EQ(read.series[k].values, written.series[k].values);
+  }
+  ASSERT_EQ(read.matrices.size(), 1u);
+  const SeriesMatrix& m = read.matrices[0];
+  EXPECT_EQ(m.name, "solids_fraction_profile");
+  EXPECT_EQ(m.axis_name, "height");
+  EXPECT_EQ(m.axis_unit, "m");
+  EXPECT_EQ(m.axis, written.matrices[0].axis);
+  EXPECT_EQ(m.values, written.matrices[0].values);
+  EXPECT_EQ(read_results_status(dir / "results.h5"), "finished");
+  EXPECT_EQ(read_results_status(dir / "none.h5"), std::nullopt);
+}
+
 }  // namespace
 }  // namespace riser::output
