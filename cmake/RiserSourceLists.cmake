@@ -45,7 +45,8 @@ set(RISER_CASE_SOURCES
 )
 
 # The daemon without its transport: the API's handlers and router, the request-target decoder,
-# the run manager and its registry, the frame slots and the viewers' subscription messages.
+# the run manager and its registry, the study manager, the frame slots and the viewers'
+# subscription messages.
 set(RISER_API_SOURCES
   server/api.cpp
   server/api_catalogue.cpp
@@ -53,6 +54,7 @@ set(RISER_API_SOURCES
   server/api_outputs.cpp
   server/api_runs.cpp
   server/api_static.cpp
+  server/api_studies.cpp
   server/frame_slot.cpp
   server/problem.cpp
   server/registry.cpp
@@ -61,4 +63,18 @@ set(RISER_API_SOURCES
   server/run_manager.cpp
   server/run_state.cpp
   server/stream_protocol.cpp
+  server/study_manager.cpp
+)
+# What the daemon's studies read and write: the study reader, its statistics and the HDF5 output
+# they are written with.
+set(RISER_STUDY_SOURCES
+  sim/output/atomic_file.cpp
+  sim/output/hdf5_file.cpp
+  sim/output/output_error.cpp
+  sim/output/results.cpp
+  sim/output/study_results.cpp
+  sim/output/value_checks.cpp
+  sim/study/study.cpp
+  sim/study/study_aggregate.cpp
+  sim/study/study_summary.cpp
 )

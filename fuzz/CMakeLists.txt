@@ -4,7 +4,7 @@
 # with -fsanitize=fuzzer,address,undefined; fuzz/run.sh configures, builds and runs it, and the
 # CTest label fuzz runs that for a short bounded time.
 cmake_minimum_required(VERSION 3.25)
-project(riser_fuzz LANGUAGES CXX)
+project(riser_fuzz LANGUAGES C CXX)  # C: FindHDF5 probes the HDF5 C compiler wrapper
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -18,6 +18,7 @@ set(sanitize -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=a
 
 include(${RISER_SOURCE_DIR}/cmake/RiserSourceLists.cmake)
 find_package(SQLite3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 # The presets, embedded as riser embeds them (the merge patch starts from one).
 set(presets_source ${CMAKE_CURRENT_BINARY_DIR}/presets_embedded.cpp)
@@ -37,13 +38,14 @@ add_custom_command(
 # simulation itself is not built (the router target's executor runs nothing).
 list(TRANSFORM RISER_CASE_SOURCES PREPEND ${RISER_SOURCE_DIR}/ OUTPUT_VARIABLE case_sources)
 list(TRANSFORM RISER_API_SOURCES PREPEND ${RISER_SOURCE_DIR}/ OUTPUT_VARIABLE api_sources)
+list(TRANSFORM RISER_STUDY_SOURCES PREPEND ${RISER_SOURCE_DIR}/ OUTPUT_VARIABLE study_sources)
 add_library(riser_fuzzed STATIC
-  ${case_sources} ${api_sources} ${RISER_SOURCE_DIR}/sim/run/frame.cpp
+  ${case_sources} ${api_sources} ${study_sources} ${RISER_SOURCE_DIR}/sim/run/frame.cpp
   ${RISER_SOURCE_DIR}/sim/run/run_directory.cpp ${RISER_SOURCE_DIR}/sim/run/series_csv.cpp
   ${presets_source} ${openapi_source})
 target_include_directories(riser_fuzzed PUBLIC ${RISER_SOURCE_DIR})
 target_compile_options(riser_fuzzed PUBLIC ${sanitize})
-target_link_libraries(riser_fuzzed PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(riser_fuzzed PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 hdf5::hdf5)
 target_link_options(riser_fuzzed PUBLIC -fsanitize=fuzzer,address,undefined)
 
 foreach(name case_reader merge_patch request_target subscription api_router)

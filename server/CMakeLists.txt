@@ -24,7 +24,7 @@ add_library(riser_server STATIC
   stream_session.cpp
   ${openapi_source}
 )
-target_link_libraries(riser_server PUBLIC riser_run Threads::Threads Boost::headers
+target_link_libraries(riser_server PUBLIC riser_run riser_study Threads::Threads Boost::headers
                                           riser_compiler_options
                                    PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)
 # GCC 12 at -O2 reports null dereferences inside Asio's inlined scheduler and shared_ptr code

@@ -21,7 +21,10 @@ bool is_mutating(const std::string& method) {
 }  // namespace
 
 Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
-    : runs_(runs), metrics_(metrics), config_(std::move(config)) {
+    : runs_(runs),
+      metrics_(metrics),
+      config_(std::move(config)),
+      studies_(runs, StudyLimits{.case_limits = config_.limits}) {
   const std::string runs_path = "/api/v1/runs";
   const std::string run_path = runs_path + "/{id}";
   router_.add("POST", runs_path, [this](const Request& r, const PathParams&) { return submit(r); });
@@ -33,6 +36,22 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
     router_.add("POST", run_path + "/" + action,
                 [this, action](const Request&, const PathParams& p) { return control(p, action); });
   }
+  const std::string studies_path = "/api/v1/studies";
+  const std::string study_path = studies_path + "/{id}";
+  router_.add("POST", studies_path,
+              [this](const Request& r, const PathParams&) { return submit_study(r); });
+  router_.add("GET", studies_path,
+              [this](const Request&, const PathParams&) { return list_studies(); });
+  router_.add("GET", study_path,
+              [this](const Request&, const PathParams& p) { return get_study(p); });
+  router_.add("DELETE", study_path,
+              [this](const Request&, const PathParams& p) { return remove_study(p); });
+  router_.add("POST", study_path + "/cancel",
+              [this](const Request&, const PathParams& p) { return cancel_study(p); });
+  router_.add("GET", study_path + "/summary",
+              [this](const Request& r, const PathParams& p) { return study_summary(r, p); });
+  router_.add("GET", study_path + "/results.h5",
+              [this](const Request&, const PathParams& p) { return study_results(p); });
   router_.add("GET", run_path + "/series",
               [this](const Request& r, const PathParams& p) { return series(r, p); });
   router_.add("GET", run_path + "/results.h5",

@@ -4,8 +4,9 @@
 // out, calling the run manager. Routes, request and response bodies: docs/api.md and GET
 // /api/v1/openapi.json. Validation of a submitted case is the CLI's (sim/case parse_case).
 // The routes are set up and dispatched in api.cpp; the handlers live in a file per resource:
-// api_runs.cpp, api_outputs.cpp (series, results, snapshots), api_catalogue.cpp (presets, schema,
-// OpenAPI), api_health.cpp (health, readiness, metrics) and api_static.cpp (the viewer's files).
+// api_runs.cpp, api_studies.cpp, api_outputs.cpp (series, results, snapshots), api_catalogue.cpp
+// (presets, schema, OpenAPI), api_health.cpp (health, readiness, metrics) and api_static.cpp (the
+// viewer's files).
 
 #include <filesystem>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "server/metrics.hpp"
 #include "server/router.hpp"
 #include "server/run_manager.hpp"
+#include "server/study_manager.hpp"
 #include "sim/case/case_error.hpp"
 
 namespace riser::server {
@@ -46,6 +48,13 @@ class Api {
   Response get(const PathParams& params) const;
   Response control(const PathParams& params, const std::string& action);
   Response remove(const PathParams& params);
+  Response submit_study(const Request& request);
+  Response list_studies() const;
+  Response get_study(const PathParams& params) const;
+  Response cancel_study(const PathParams& params);
+  Response remove_study(const PathParams& params);
+  Response study_summary(const Request& request, const PathParams& params);
+  Response study_results(const PathParams& params);
   Response series(const Request& request, const PathParams& params) const;
   Response results(const PathParams& params) const;
   Response snapshots(const PathParams& params) const;
@@ -65,6 +74,7 @@ class Api {
   RunManager& runs_;
   Metrics& metrics_;
   ApiConfig config_;
+  StudyManager studies_;  // its members are runs of runs_
   Router router_;
   std::atomic<bool> draining_ = false;
 };

@@ -20,35 +20,8 @@ namespace {
 
 using Json = ApiJson;
 
-constexpr std::size_t kMaxIdempotencyKey = 255;
 constexpr std::int64_t kDefaultPageSize = 20;
 constexpr std::int64_t kMaxPageSize = 100;
-
-std::string iso_time(double unix_s) {
-  const auto seconds = static_cast<std::time_t>(unix_s);
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
-// FNV-1a, 64 bits: stable across builds and restarts, which std::hash is not.
-std::string digest(std::string_view text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  return hex;
-}
-
-// application/json, in any case, with parameters (charset) or none: RFC 9110 section 8.3.1.
-bool is_json_media_type(std::string_view type) {
-  return lower_case(trim_whitespace(type.substr(0, type.find(';')))) == "application/json";
-}
 
 Response invalid_body(const std::string& detail, std::vector<FieldProblem> errors) {
   return problem(422, "invalid-case", "The case is not valid", detail, errors);
@@ -139,6 +112,7 @@ Json run_document(const RunRecord& run, bool with_case) {
             {"created", iso_time(run.created_s)},
             {"progress", progress_document(run.progress)}};
   json["reason"] = run.reason.empty() ? Json(nullptr) : Json(run.reason);
+  json["study"] = run.study_id.empty() ? Json(nullptr) : Json(run.study_id);
   Json diagnostics = Json::object();
   for (const SeriesValue& latest : run.latest)
     diagnostics[latest.name] = std::isfinite(latest.value) ? Json(latest.value) : Json(nullptr);
@@ -154,16 +128,36 @@ Json run_document(const RunRecord& run, bool with_case) {
 
 }  // namespace
 
-std::string run_json(const RunRecord& run, bool with_case) {
-  return json_text(run_document(run, with_case), 2) + "\n";
+std::string iso_time(double unix_s) {
+  const auto seconds = static_cast<std::time_t>(unix_s);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
 }
 
-Response Api::submit(const Request& request) {
-  if (draining_)
+std::string digest(std::string_view text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+std::optional<Response> refuse_submission(const Request& request, bool draining, int retry_after_s,
+                                          ApiJson& body) {
+  constexpr std::size_t kMaxIdempotencyKey = 255;
+  if (draining)
     return problem(503, "shutting-down", "Shutting down", "the daemon is shutting down")
-        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+        .with_header("Retry-After", std::to_string(retry_after_s));
   const std::string type = request.header("content-type").value_or("application/json");
-  if (!is_json_media_type(type)) {
+  // application/json, in any case, with parameters (charset) or none: RFC 9110 section 8.3.1.
+  if (lower_case(trim_whitespace(std::string_view(type).substr(0, type.find(';')))) !=
+      "application/json") {
     return problem(
         415, "unsupported-media-type", "Unsupported media type",
         "a submission is JSON: send \"Content-Type: application/json\" (got \"" + type + "\")",
@@ -183,15 +177,45 @@ Response Api::submit(const Request& request) {
                        std::to_string(kMaxJsonNesting),
                    {{FieldProblem::Where::body, "", "nested too deeply"}});
   }
-  Json body;
   try {
-    body = Json::parse(request.body);
-  } catch (const Json::exception& error) {
+    body = ApiJson::parse(request.body);
+  } catch (const ApiJson::exception& error) {
     // nlohmann's message names the line and column; NaN and Infinity are not JSON either, and
     // a number beyond the range of a double (1e400) is refused here too.
     return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
                    {{FieldProblem::Where::body, "", error.what()}});
   }
+  return std::nullopt;
+}
+
+std::optional<Response> submission_not_accepted(Submit outcome, const std::string& what,
+                                                const std::string& queue_detail,
+                                                int retry_after_s) {
+  switch (outcome) {
+    case Submit::queue_full:
+      return problem(503, "queue-full", "The queue is full", queue_detail)
+          .with_header("Retry-After", std::to_string(retry_after_s));
+    case Submit::key_reused:
+      return problem(422, "idempotency-key-reused", "Idempotency-Key reused",
+                     "this Idempotency-Key was used for another request body (" + what + ")",
+                     {{FieldProblem::Where::header, "idempotency-key", "already used"}});
+    case Submit::accepted:
+    case Submit::replayed:
+      break;
+  }
+  return std::nullopt;
+}
+
+std::string run_json(const RunRecord& run, bool with_case) {
+  return json_text(run_document(run, with_case), 2) + "\n";
+}
+
+Response Api::submit(const Request& request) {
+  Json body;
+  if (std::optional<Response> refused =
+          refuse_submission(request, draining_, config_.retry_after_s, body))
+    return *refused;
+  const std::optional<std::string> key = request.header("idempotency-key");
   if (!body.is_object()) {
     return invalid_body("a submission is a JSON object",
                         {{FieldProblem::Where::body, "", "expected an object"}});
@@ -219,21 +243,11 @@ Response Api::submit(const Request& request) {
     return problem(503, "registry-unavailable", "Cannot store the run", error.what())
         .with_header("Retry-After", std::to_string(config_.retry_after_s));
   }
-  switch (result.outcome) {
-    case Submit::queue_full:
-      return problem(
-                 503, "queue-full", "The queue is full",
-                 std::to_string(runs_.queue_limit()) + " runs are waiting already; try again later")
-          .with_header("Retry-After", std::to_string(config_.retry_after_s));
-    case Submit::key_reused:
-      return problem(
-          422, "idempotency-key-reused", "Idempotency-Key reused",
-          "this Idempotency-Key was used for another request body (run " + result.id + ")",
-          {{FieldProblem::Where::header, "idempotency-key", "already used"}});
-    case Submit::accepted:
-    case Submit::replayed:
-      break;
-  }
+  if (std::optional<Response> refused = submission_not_accepted(
+          result.outcome, "run " + result.id,
+          std::to_string(runs_.queue_limit()) + " runs are waiting already; try again later",
+          config_.retry_after_s))
+    return *refused;
   Response response;
   response.status = 201;
   response.body = run_json(*runs_.status(result.id), true);
@@ -269,6 +283,9 @@ Response Api::list(const Request& request) const {
       }
     }
   }
+  std::string study;
+  if (const auto found = request.query.find("study"); found != request.query.end())
+    study = found->second;
   std::string after;
   if (const auto found = request.query.find("page_token"); found != request.query.end()) {
     after = found->second;
@@ -285,6 +302,7 @@ Response Api::list(const Request& request) const {
     if (!after.empty() && run.id <= after) continue;
     if (!states.empty() && std::find(states.begin(), states.end(), run.state) == states.end())
       continue;
+    if (!study.empty() && run.study_id != study) continue;
     if (static_cast<std::int64_t>(page.size()) == limit) {
       next = page.back()["id"].get<std::string>();
       break;
@@ -327,12 +345,8 @@ Response Api::control(const PathParams& params, const std::string& action) {
 Response Api::remove(const PathParams& params) {
   const std::string& id = params.at("id");
   switch (runs_.remove(id)) {
-    case Control::ok: {
-      Response response;
-      response.status = 204;
-      response.content_type.clear();
-      return response;
-    }
+    case Control::ok:
+      return no_content();
     case Control::not_found:
       return problem(404, "run-not-found", "No such run", "there is no run " + id);
     case Control::conflict:

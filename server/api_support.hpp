@@ -4,10 +4,13 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "server/http_message.hpp"
 #include "server/json_text.hpp"
+#include "server/run_manager.hpp"
 
 namespace riser::server {
 
@@ -25,6 +28,34 @@ inline Response file_response(const std::filesystem::path& file, std::string con
   Response response;
   response.file = file;
   response.content_type = std::move(content_type);
+  return response;
+}
+
+// An ISO 8601 UTC time ("2026-12-18T17:30:00Z") of a Unix time.
+std::string iso_time(double unix_s);
+
+// FNV-1a, 64 bits, in hex: stable across builds and restarts, which std::hash is not; what an
+// Idempotency-Key was first used with.
+std::string digest(std::string_view text);
+
+// The checks every submission (a run, a study) passes before its body is read as what it
+// submits: the daemon not draining (503), a JSON content type (415), an Idempotency-Key of 1 to
+// 255 characters (400), nesting within bounds (422) and valid JSON (400). A problem to answer
+// with, or none, with the parsed body in `body`.
+std::optional<Response> refuse_submission(const Request& request, bool draining, int retry_after_s,
+                                          ApiJson& body);
+
+// The problem for a submission that was not accepted: a full queue (503, `queue_detail` saying
+// why, with Retry-After) or an Idempotency-Key used with another body (422, naming `what` it was
+// used for); none for one accepted or replayed.
+std::optional<Response> submission_not_accepted(Submit outcome, const std::string& what,
+                                                const std::string& queue_detail, int retry_after_s);
+
+// 204 No Content, as a delete answers.
+inline Response no_content() {
+  Response response;
+  response.status = 204;
+  response.content_type.clear();
   return response;
 }
 

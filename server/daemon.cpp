@@ -37,6 +37,7 @@ std::optional<std::string> config_problem(const DaemonConfig& config) {
   if (config.workers < 1 || config.workers > 256) return "--workers: expected 1 to 256";
   if (config.io_threads < 1 || config.io_threads > 64) return "--io-threads: expected 1 to 64";
   if (config.queue_limit < 1) return "--queue-limit: expected at least 1";
+  if (config.study_queue_limit < 1) return "--study-queue-limit: expected at least 1";
   if (config.viewers_per_run < 1) return "--viewers-per-run: expected at least 1";
   if (config.viewer_timeout_s < 1) return "--viewer-timeout: expected at least 1 s";
   return std::nullopt;
@@ -107,6 +108,7 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   manager.data_dir = p.config.data_dir;
   manager.workers = p.config.workers;
   manager.queue_limit = p.config.queue_limit;
+  manager.study_queue_limit = p.config.study_queue_limit;
   manager.viewers_per_run = p.config.viewers_per_run;
   manager.limits = p.config.limits;
   manager.executor = in_process_executor();

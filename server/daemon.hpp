@@ -25,6 +25,7 @@ struct DaemonConfig {
   std::filesystem::path web_dir;
   CaseLimits limits;
   std::size_t queue_limit = 16;
+  std::size_t study_queue_limit = 1000;
   int viewers_per_run = 16;
   std::size_t body_limit = 1 << 20;
   std::size_t header_limit = 16 << 10;

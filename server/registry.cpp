@@ -35,6 +35,12 @@ Registry::Registry(const std::filesystem::path& file) : file_(file) {
         "TEXT NOT NULL, directory TEXT NOT NULL, reason TEXT NOT NULL DEFAULT '', "
         "idempotency_key TEXT NOT NULL DEFAULT '', request_digest TEXT NOT NULL DEFAULT '', "
         "created_s REAL NOT NULL DEFAULT 0, progress_json TEXT NOT NULL DEFAULT '{}')");
+    if (!has_column("runs", "study_id"))
+      execute("ALTER TABLE runs ADD COLUMN study_id TEXT NOT NULL DEFAULT ''");
+    execute(
+        "CREATE TABLE IF NOT EXISTS studies (id TEXT PRIMARY KEY, study_json TEXT NOT NULL, "
+        "created_s REAL NOT NULL DEFAULT 0, idempotency_key TEXT NOT NULL DEFAULT '', "
+        "request_digest TEXT NOT NULL DEFAULT '', run_ids_json TEXT NOT NULL DEFAULT '[]')");
   } catch (const RegistryError&) {
     sqlite3_close(db_);  // the destructor does not run for a constructor that throws
     throw;
@@ -59,12 +65,23 @@ void Registry::execute(const std::string& sql) const {
   }
 }
 
+bool Registry::has_column(const std::string& table, const std::string& column) const {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, ("PRAGMA table_info(" + table + ")").c_str(), -1, &raw, nullptr) !=
+      SQLITE_OK)
+    fail("cannot prepare a query");
+  const Statement statement(raw);
+  while (sqlite3_step(raw) == SQLITE_ROW)
+    if (column_text(raw, 1) == column) return true;
+  return false;
+}
+
 void Registry::put(const RegistryRecord& r) {
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(db_,
                          "INSERT OR REPLACE INTO runs (id, state, case_json, directory, reason, "
-                         "idempotency_key, request_digest, created_s, progress_json) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
+                         "idempotency_key, request_digest, created_s, progress_json, study_id) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
                          -1, &raw, nullptr) != SQLITE_OK) {
     fail("cannot prepare an insert");
   }
@@ -75,6 +92,7 @@ void Registry::put(const RegistryRecord& r) {
     bind(raw, k + 1, *values[k]);
   sqlite3_bind_double(raw, 8, r.created_s);
   bind(raw, 9, r.progress_json);
+  bind(raw, 10, r.study_id);
   if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot store run " + r.id);
 }
 
@@ -109,7 +127,7 @@ std::vector<RegistryRecord> Registry::all() const {
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(db_,
                          "SELECT id, state, case_json, directory, reason, idempotency_key, "
-                         "request_digest, created_s, progress_json FROM runs ORDER BY id",
+                         "request_digest, created_s, progress_json, study_id FROM runs ORDER BY id",
                          -1, &raw, nullptr) != SQLITE_OK) {
     fail("cannot prepare a query");
   }
@@ -119,9 +137,57 @@ std::vector<RegistryRecord> Registry::all() const {
   while ((status = sqlite3_step(raw)) == SQLITE_ROW) {
     records.push_back({column_text(raw, 0), column_text(raw, 1), column_text(raw, 2),
                        column_text(raw, 3), column_text(raw, 4), column_text(raw, 5),
-                       column_text(raw, 6), sqlite3_column_double(raw, 7), column_text(raw, 8)});
+                       column_text(raw, 6), sqlite3_column_double(raw, 7), column_text(raw, 8),
+                       column_text(raw, 9)});
   }
   if (status != SQLITE_DONE) fail("cannot read the runs");
+  return records;
+}
+
+void Registry::put_study(const StudyRegistryRecord& r) {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "INSERT OR REPLACE INTO studies (id, study_json, created_s, "
+                         "idempotency_key, request_digest, run_ids_json) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+                         -1, &raw, nullptr) != SQLITE_OK) {
+    fail("cannot prepare an insert");
+  }
+  const Statement statement(raw);
+  bind(raw, 1, r.id);
+  bind(raw, 2, r.study_json);
+  sqlite3_bind_double(raw, 3, r.created_s);
+  bind(raw, 4, r.idempotency_key);
+  bind(raw, 5, r.request_digest);
+  bind(raw, 6, r.run_ids_json);
+  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot store study " + r.id);
+}
+
+void Registry::remove_study(const std::string& id) {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, "DELETE FROM studies WHERE id = ?1", -1, &raw, nullptr) != SQLITE_OK)
+    fail("cannot prepare a delete");
+  const Statement statement(raw);
+  bind(raw, 1, id);
+  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot delete study " + id);
+}
+
+std::vector<StudyRegistryRecord> Registry::all_studies() const {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT id, study_json, created_s, idempotency_key, request_digest, "
+                         "run_ids_json FROM studies ORDER BY id",
+                         -1, &raw, nullptr) != SQLITE_OK) {
+    fail("cannot prepare a query");
+  }
+  const Statement statement(raw);
+  std::vector<StudyRegistryRecord> records;
+  int status = SQLITE_ROW;
+  while ((status = sqlite3_step(raw)) == SQLITE_ROW) {
+    records.push_back({column_text(raw, 0), column_text(raw, 1), sqlite3_column_double(raw, 2),
+                       column_text(raw, 3), column_text(raw, 4), column_text(raw, 5)});
+  }
+  if (status != SQLITE_DONE) fail("cannot read the studies");
   return records;
 }
 

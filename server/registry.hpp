@@ -29,8 +29,19 @@ struct RegistryRecord {
   std::string request_digest;   // of the submitted body, to tell a retry from a reused key
   double created_s = 0.0;       // Unix time of the submission
   std::string progress_json;    // the progress at the last change of state
+  std::string study_id;         // the study the run belongs to; empty for a run of its own
 
   friend bool operator==(const RegistryRecord&, const RegistryRecord&) = default;
+};
+
+struct StudyRegistryRecord {
+  std::string id;
+  std::string study_json;  // as submitted
+  double created_s = 0.0;
+  std::string idempotency_key, request_digest;
+  std::string run_ids_json;  // the runs' ids, in the order of Study::runs()
+
+  friend bool operator==(const StudyRegistryRecord&, const StudyRegistryRecord&) = default;
 };
 
 class Registry {
@@ -48,11 +59,17 @@ class Registry {
   void remove(const std::string& id);
   // Every run, in id order.
   std::vector<RegistryRecord> all() const;
+  // Inserts or replaces a study; on disk when it returns.
+  void put_study(const StudyRegistryRecord& record);
+  void remove_study(const std::string& id);
+  // Every study, in id order.
+  std::vector<StudyRegistryRecord> all_studies() const;
   // The journal mode SQLite reports ("wal").
   std::string journal_mode() const;
 
  private:
   void execute(const std::string& sql) const;
+  bool has_column(const std::string& table, const std::string& column) const;
   [[noreturn]] void fail(const std::string& what) const;
 
   std::filesystem::path file_;

@@ -26,6 +26,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --web DIR              static files served at / (default: the viewer the build assembled,
                          ../viewer from riserd's directory, when it is there)
   --queue-limit N        runs that may wait for a worker (default 16); beyond, 503
+  --study-queue-limit N  runs of studies that may wait (default 1000), apart from the above;
+                         a study that would go beyond is refused whole with a 503
   --viewers-per-run N    WebSocket viewers of one run (default 16)
   --viewer-timeout S     close a viewer that answers no ping for S seconds (default 30)
   --io-threads N         threads serving connections (default 2)
@@ -91,6 +93,8 @@ int main(int argc, char** argv) {
       good = std::filesystem::is_directory(config.web_dir);
     } else if (option == "--queue-limit") {
       good = parse_number(value, config.queue_limit);
+    } else if (option == "--study-queue-limit") {
+      good = parse_number(value, config.study_queue_limit);
     } else if (option == "--viewers-per-run") {
       good = parse_number(value, config.viewers_per_run);
     } else if (option == "--viewer-timeout") {

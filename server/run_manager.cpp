@@ -98,6 +98,7 @@ void RunManager::recover() {
     run->status.reason = record.reason;
     run->status.created_s = record.created_s;
     run->status.case_json = record.case_json;
+    run->status.study_id = record.study_id;
     const nlohmann::json stored = nlohmann::json::parse(record.case_json, nullptr, false);
     if (stored.is_object()) run->status.case_name = stored.value("name", "");
     run->idempotency_key = record.idempotency_key;
@@ -179,6 +180,38 @@ RunManager::Run* RunManager::find(const std::string& id) const {
   return found == runs_.end() ? nullptr : found->second.get();
 }
 
+std::size_t RunManager::queued(bool of_studies) const {
+  return static_cast<std::size_t>(std::count_if(queue_.begin(), queue_.end(), [&](const auto& id) {
+    return runs_.at(id)->status.study_id.empty() != of_studies;
+  }));
+}
+
+std::string RunManager::add_run(const Case& c, const SubmitRequest& request,
+                                const std::string& study_id) {
+  char id[24];
+  std::snprintf(id, sizeof id, "run-%06llu", static_cast<unsigned long long>(next_id_++));
+  auto run = std::make_unique<Run>();
+  run->status.id = id;
+  run->status.directory = config_.data_dir / "runs" / id;
+  run->status.created_s = unix_now();
+  run->status.case_json = write_case_json(c);
+  run->status.case_name = c.name;
+  run->status.study_id = study_id;
+  run->progress.end_s = c.time.end_s;
+  run->progress.total_steps = step_count(c.time);
+  run->spec = c;
+  run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
+  run->idempotency_key = request.idempotency_key;
+  run->request_digest = request.request_digest;
+  registry_.put({id, "queued", run->status.case_json, run->status.directory.string(), "",
+                 request.idempotency_key, request.request_digest, run->status.created_s,
+                 progress_for_registry(run->progress), study_id});
+  if (!request.idempotency_key.empty()) by_key_[request.idempotency_key] = id;
+  runs_.emplace(id, std::move(run));
+  queue_.push_back(id);
+  return id;
+}
+
 SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
   std::unique_lock lock(mutex_);
   if (!request.idempotency_key.empty()) {
@@ -189,30 +222,23 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
           found->second};
     }
   }
-  if (queue_.size() >= config_.queue_limit) return {Submit::queue_full, ""};
-  char id[24];
-  std::snprintf(id, sizeof id, "run-%06llu", static_cast<unsigned long long>(next_id_++));
-  auto run = std::make_unique<Run>();
-  run->status.id = id;
-  run->status.directory = config_.data_dir / "runs" / id;
-  run->status.created_s = unix_now();
-  run->status.case_json = write_case_json(c);
-  run->status.case_name = c.name;
-  run->progress.end_s = c.time.end_s;
-  run->progress.total_steps = step_count(c.time);
-  run->spec = c;
-  run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
-  run->idempotency_key = request.idempotency_key;
-  run->request_digest = request.request_digest;
-  registry_.put({id, "queued", run->status.case_json, run->status.directory.string(), "",
-                 request.idempotency_key, request.request_digest, run->status.created_s,
-                 progress_for_registry(run->progress)});
-  if (!request.idempotency_key.empty()) by_key_[request.idempotency_key] = id;
-  runs_.emplace(id, std::move(run));
-  queue_.push_back(id);
+  if (queued(false) >= config_.queue_limit) return {Submit::queue_full, ""};
+  const std::string id = add_run(c, request, "");
   lock.unlock();
   wake_.notify_one();
   return {Submit::accepted, id};
+}
+
+std::optional<std::vector<std::string>> RunManager::submit_study_runs(
+    const std::vector<Case>& cases, const std::string& study_id) {
+  std::unique_lock lock(mutex_);
+  if (queued(true) + cases.size() > config_.study_queue_limit) return std::nullopt;
+  std::vector<std::string> ids;
+  for (const Case& c : cases)
+    ids.push_back(add_run(c, {}, study_id));
+  lock.unlock();
+  wake_.notify_all();
+  return ids;
 }
 
 Control RunManager::apply(Run& run, RunEvent event) {

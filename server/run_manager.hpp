@@ -71,6 +71,7 @@ struct RunRecord {
   std::filesystem::path directory;
   double created_s = 0.0;  // Unix time
   std::string case_json;   // the resolved case
+  std::string study_id;    // the study the run belongs to; empty for a run of its own
 };
 
 enum class Control { ok, not_found, conflict };
@@ -102,6 +103,9 @@ class RunManager {
     std::filesystem::path data_dir;  // registry.sqlite and runs/<id>/
     int workers = 1;
     std::size_t queue_limit = 16;  // runs waiting (queued), beyond which submissions are refused
+    // Runs of studies waiting, beyond which a study is refused; they do not count against
+    // queue_limit, so a study does not shut single runs out, but they queue behind it.
+    std::size_t study_queue_limit = 1000;
     int viewers_per_run = 16;
     CaseLimits limits;  // applied again to the cases read back from the registry
     std::shared_ptr<RunExecutor> executor;  // required: what carries the runs out
@@ -117,6 +121,12 @@ class RunManager {
   RunManager& operator=(const RunManager&) = delete;
 
   SubmitResult submit(const Case& c, const SubmitRequest& request = {});
+  // Queues every case as a run of study `study_id`, all or none: none when they would take the
+  // study runs waiting beyond study_queue_limit. The ids are in the order of `cases`.
+  std::optional<std::vector<std::string>> submit_study_runs(const std::vector<Case>& cases,
+                                                            const std::string& study_id);
+  std::size_t study_queue_limit() const { return config_.study_queue_limit; }
+  const std::filesystem::path& data_dir() const { return config_.data_dir; }
   Control pause(const std::string& id);
   Control resume(const std::string& id);
   Control cancel(const std::string& id);
@@ -154,6 +164,10 @@ class RunManager {
 
   // The run with this id, or null; the caller holds mutex_.
   Run* find(const std::string& id) const;
+  // Makes, records and queues a run (the caller holds mutex_).
+  std::string add_run(const Case& c, const SubmitRequest& request, const std::string& study_id);
+  // The runs waiting that belong to a study, or to none (the caller holds mutex_).
+  std::size_t queued(bool of_studies) const;
   RunRecord status_of(const Run& run) const;
   // Looks `event` up in the transition table and carries it out (the caller holds mutex_):
   // Control::conflict when the table has no such transition, and nothing changes.

@@ -9,9 +9,9 @@
 #       SLURM_CONF at that file for sbatch, squeue, scontrol and scancel. Idempotent: on a DIR
 #       whose cluster is up it only prints the line; on a stopped DIR it starts again, keeping the
 #       controller's state (job ids continue).
-#   tests/support/slurm_cluster.sh stop DIR    cancels the cluster's jobs, stops slurmd and
+#   tests/support/slurm_cluster.sh stop DIR    kills the cluster's jobs, stops slurmd and
 #       slurmctld (TERM, at most 15 s, then KILL) and any job step left behind, and stops munged
-#       only if start launched it.
+#       only if start launched it and no other cluster's daemons are running.
 # The node has this machine's CPUs (nproc) and memory; memory is not a consumable resource
 # (CR_Core), so jobs without --mem run side by side, one per CPU. No cgroups, no accounting (no
 # sacct): job state is in squeue and, for MinJobAge (300 s) after the end, in scontrol show job.
@@ -123,8 +123,11 @@ CommunicationParameters=NoCtldInAddrAny,NoInAddrAny
 # whole node's memory, so jobs would run one at a time).
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
-# A job is started when it is submitted (sched/builtin is FIFO, without backfill's cycles).
+# A batch job starts at the controller's next one-second tick after sbatch (0.5 s median, 1.1 s
+# at most, measured here): batch_sched_delay's default 3 s would make that 2.5 s. sched/builtin is
+# plain FIFO (sched/backfill measured the same).
 SchedulerType=sched/builtin
+SchedulerParameters=batch_sched_delay=0
 ReturnToService=2
 # Finished jobs stay in scontrol show job for MinJobAge seconds; time limits: TERM, KillWait
 # seconds, then KILL (OverTimeLimit 0).
@@ -225,7 +228,7 @@ stop() {
 
   # Job steps of this cluster still running (slurmstepd carries slurmd's SLURM_CONF).
   local steps=()
-  for pid in $(pgrep -x slurmstepd || true); do
+  for pid in $(ps -C slurmstepd -o pid= || true); do
     if tr '\0' '\n' <"/proc/$pid/environ" 2>/dev/null | grep -qxF "SLURM_CONF=$conf"; then
       steps+=("$pid")
     fi
@@ -236,8 +239,14 @@ stop() {
     kill -KILL "${steps[@]}" $(descendants "${steps[@]}") 2>/dev/null || true
   fi
 
+  # munged only if start launched it, and no other cluster's daemons still use it.
   if [[ -f "$dir/pids/munged.ours" ]]; then
-    if pid=$(live_pid munged); then stop_pid "$pid" munged; fi
+    # shellcheck disable=SC2009  # pgrep would count zombies, which linger here
+    if ps -C slurmctld,slurmd -o stat= | grep -qv '^Z'; then
+      say "munged left running: another cluster's slurmctld or slurmd uses it"
+    elif pid=$(live_pid munged); then
+      stop_pid "$pid" munged
+    fi
     rm -f "$dir/pids/munged.ours"
   fi
 }

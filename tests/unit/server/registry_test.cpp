@@ -1,15 +1,60 @@
-// The registry (server/registry.cpp): runs stored in SQLite with a WAL journal read back after
-// the database is closed and opened again (every column), state updates, removal, and clear errors
-// for a run that is not there or a file that cannot be opened.
+// The registry (server/registry.cpp): runs and studies stored in SQLite with a WAL journal read
+// back after the database is closed and opened again (every column), state updates, removal, a
+// registry of the layout before studies opened with its runs kept, and clear errors for a run
+// that is not there or a file that cannot be opened.
 
 #include "server/registry.hpp"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 namespace riser::server {
 namespace {
 
 namespace fs = std::filesystem;
+
+TEST(Registry, StudiesSurviveReopeningAndRunsKnowTheirStudy) {
+  const fs::path file = fs::temp_directory_path() / "riser_registry_studies_test.sqlite";
+  fs::remove(file);
+  const StudyRegistryRecord study{"study-000001", R"({"name": "sweep"})",           1.8e9, "key-s",
+                                  "digest-s",     R"(["run-000001", "run-000002"])"};
+  const RegistryRecord member{"run-000001", "queued", "{}", "runs/run-000001", "", "",
+                              "",           1.8e9,    "{}", "study-000001"};
+  {
+    Registry registry(file);
+    registry.put_study(study);
+    registry.put_study({"study-000002", "{}", 1.8e9, "", "", "[]"});
+    registry.remove_study("study-000002");
+    registry.put(member);
+  }
+  const Registry reopened(file);
+  EXPECT_EQ(reopened.all_studies(), std::vector<StudyRegistryRecord>{study});
+  EXPECT_EQ(reopened.all(), std::vector<RegistryRecord>{member});
+}
+
+TEST(Registry, ARegistryFromBeforeStudiesKeepsItsRuns) {
+  const fs::path file = fs::temp_directory_path() / "riser_registry_old_layout_test.sqlite";
+  fs::remove(file);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE runs (id TEXT PRIMARY KEY, state TEXT NOT NULL, case_json "
+                         "TEXT NOT NULL, directory TEXT NOT NULL, reason TEXT NOT NULL DEFAULT '', "
+                         "idempotency_key TEXT NOT NULL DEFAULT '', request_digest TEXT NOT NULL "
+                         "DEFAULT '', created_s REAL NOT NULL DEFAULT 0, progress_json TEXT NOT "
+                         "NULL DEFAULT '{}'); INSERT INTO runs (id, state, case_json, directory) "
+                         "VALUES ('run-000007', 'succeeded', '{}', 'runs/run-000007')",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  const Registry registry(file);
+  const std::vector<RegistryRecord> runs = registry.all();
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].id, "run-000007");
+  EXPECT_EQ(runs[0].state, "succeeded");
+  EXPECT_EQ(runs[0].study_id, "");
+  EXPECT_TRUE(registry.all_studies().empty());
+}
 
 TEST(Registry, RunsSurviveReopeningAndStateUpdates) {
   const fs::path file = fs::temp_directory_path() / "riser_registry_test.sqlite";

@@ -1,0 +1,185 @@
+#include "server/study_manager.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "sim/output/output_error.hpp"
+
+namespace riser::server {
+namespace {
+
+namespace fs = std::filesystem;
+
+double unix_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::uint64_t id_number(const std::string& id) {
+  std::uint64_t number = 0;
+  std::sscanf(id.c_str(), "study-%llu", reinterpret_cast<unsigned long long*>(&number));
+  return number;
+}
+
+std::string ids_json(const std::vector<std::string>& ids) {
+  return nlohmann::json(ids).dump();
+}
+
+std::vector<std::string> ids_from_json(const std::string& text) {
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  std::vector<std::string> ids;
+  if (!json.is_array()) return ids;
+  for (const nlohmann::json& id : json)
+    if (id.is_string()) ids.push_back(id.get<std::string>());
+  return ids;
+}
+
+}  // namespace
+
+StudyManager::StudyManager(RunManager& runs, StudyLimits limits)
+    : runs_(runs), limits_(std::move(limits)), registry_(runs.data_dir() / "registry.sqlite") {
+  recover();
+}
+
+void StudyManager::recover() {
+  const std::vector<RunRecord> all_runs = runs_.list();
+  for (const StudyRegistryRecord& record : registry_.all_studies()) {
+    next_id_ = std::max(next_id_, id_number(record.id) + 1);
+    StudyParseResult parsed = parse_study(record.study_json, limits_);
+    if (!parsed.ok()) {
+      std::fprintf(stderr,
+                   "riserd: study %s no longer validates (%s); its runs stay, as runs of their "
+                   "own\n",
+                   record.id.c_str(), parsed.errors.front().to_string().c_str());
+      continue;
+    }
+    Entry entry{record.id,
+                std::move(*parsed.value),
+                record.study_json,
+                record.created_s,
+                record.idempotency_key,
+                record.request_digest,
+                ids_from_json(record.run_ids_json)};
+    // A crash between queueing the runs and recording their ids: they are the study's runs, in
+    // id order, which is the order they were queued in.
+    if (entry.run_ids.empty())
+      for (const RunRecord& run : all_runs)
+        if (run.study_id == record.id) entry.run_ids.push_back(run.id);
+    if (!entry.idempotency_key.empty()) by_key_[entry.idempotency_key] = record.id;
+    studies_.emplace(record.id, std::move(entry));
+  }
+}
+
+SubmitResult StudyManager::submit(const Study& study, const std::string& study_json,
+                                  const SubmitRequest& request) {
+  const std::lock_guard lock(mutex_);
+  if (!request.idempotency_key.empty()) {
+    if (const auto found = by_key_.find(request.idempotency_key); found != by_key_.end()) {
+      const Entry& earlier = studies_.at(found->second);
+      return {
+          earlier.request_digest == request.request_digest ? Submit::replayed : Submit::key_reused,
+          found->second};
+    }
+  }
+  char id[24];
+  std::snprintf(id, sizeof id, "study-%06llu", static_cast<unsigned long long>(next_id_));
+  Entry entry{id, study, study_json, unix_now(), request.idempotency_key, request.request_digest,
+              {}};
+  std::vector<Case> cases;
+  for (const StudyRun& run : study.runs())
+    cases.push_back(run.spec);
+  // The row first, so that a crash while the runs are queued leaves them a study to belong to.
+  registry_.put_study(
+      {entry.id, study_json, entry.created_s, entry.idempotency_key, entry.request_digest, "[]"});
+  std::optional<std::vector<std::string>> ids = runs_.submit_study_runs(cases, entry.id);
+  if (!ids) {
+    registry_.remove_study(entry.id);
+    return {Submit::queue_full, ""};
+  }
+  ++next_id_;
+  entry.run_ids = std::move(*ids);
+  registry_.put_study({entry.id, study_json, entry.created_s, entry.idempotency_key,
+                       entry.request_digest, ids_json(entry.run_ids)});
+  if (!entry.idempotency_key.empty()) by_key_[entry.idempotency_key] = entry.id;
+  studies_.emplace(entry.id, std::move(entry));
+  return {Submit::accepted, id};
+}
+
+StudyView StudyManager::view_of(const Entry& entry) const {
+  StudyView view{entry.id, entry.study, entry.study_json, entry.created_s, {}};
+  const std::vector<StudyRun> runs = entry.study.runs();
+  for (std::size_t k = 0; k < runs.size() && k < entry.run_ids.size(); ++k)
+    view.runs.push_back(
+        {runs[k].member, runs[k].seed, entry.run_ids[k], runs_.status(entry.run_ids[k])});
+  return view;
+}
+
+std::vector<StudyView> StudyManager::list() const {
+  const std::lock_guard lock(mutex_);
+  std::vector<StudyView> views;
+  for (const auto& [id, entry] : studies_)
+    views.push_back(view_of(entry));
+  return views;
+}
+
+std::optional<StudyView> StudyManager::get(const std::string& id) const {
+  const std::lock_guard lock(mutex_);
+  const auto found = studies_.find(id);
+  if (found == studies_.end()) return std::nullopt;
+  return view_of(found->second);
+}
+
+Control StudyManager::cancel(const std::string& id) {
+  const std::lock_guard lock(mutex_);
+  const auto found = studies_.find(id);
+  if (found == studies_.end()) return Control::not_found;
+  bool any = false;
+  for (const std::string& run : found->second.run_ids) {
+    const std::optional<RunRecord> status = runs_.status(run);
+    if (status && !is_terminal(status->state) && runs_.cancel(run) == Control::ok) any = true;
+  }
+  return any ? Control::ok : Control::conflict;
+}
+
+Control StudyManager::remove(const std::string& id) {
+  const std::lock_guard lock(mutex_);
+  const auto found = studies_.find(id);
+  if (found == studies_.end()) return Control::not_found;
+  for (const std::string& run : found->second.run_ids) {
+    const std::optional<RunRecord> status = runs_.status(run);
+    if (status && !is_terminal(status->state)) return Control::conflict;
+  }
+  for (const std::string& run : found->second.run_ids)
+    runs_.remove(run);
+  registry_.remove_study(id);
+  if (!found->second.idempotency_key.empty()) by_key_.erase(found->second.idempotency_key);
+  studies_.erase(found);
+  std::error_code ignored;
+  fs::remove_all(runs_.data_dir() / "studies" / id, ignored);
+  return Control::ok;
+}
+
+std::optional<StudyReport> StudyManager::report(const std::string& id) {
+  const std::optional<StudyView> view = get(id);
+  if (!view) return std::nullopt;
+  StudyReport report;
+  for (const StudyRunView& run : view->runs) {
+    StudyRunRecord record{run.member, run.seed, false, "deleted", "", run.run_id, {}};
+    if (run.run) {
+      record.succeeded = run.run->state == RunState::succeeded;
+      record.state = std::string(state_name(run.run->state));
+      record.reason = run.run->reason;
+      record.directory = run.run->directory;
+    }
+    report.runs.push_back(std::move(record));
+  }
+  report.results = aggregate_study(view->study, view->study_json, report.runs);
+  const fs::path directory = runs_.data_dir() / "studies" / id;
+  report.results_file = directory / "results.h5";
+  const std::lock_guard lock(report_mutex_);
+  fs::create_directories(directory);
+  output::write_study_results(report.results_file, report.results);
+  return report;
+}
+
+}  // namespace riser::server
