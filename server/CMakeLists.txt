@@ -21,6 +21,9 @@ add_library(riser_server STATIC
   http_session.cpp
   in_process_executor.cpp
   listener.cpp
+  slurm_executor.cpp
+  slurm_job.cpp
+  subprocess.cpp
   stream_session.cpp
   ${openapi_source}
 )

@@ -37,6 +37,10 @@ std::optional<std::string> config_problem(const DaemonConfig& config) {
   if (config.workers < 1 || config.workers > 256) return "--workers: expected 1 to 256";
   if (config.io_threads < 1 || config.io_threads > 64) return "--io-threads: expected 1 to 64";
   if (config.queue_limit < 1) return "--queue-limit: expected at least 1";
+  if (config.executor != "local" && config.executor != "slurm")
+    return "--executor: expected local or slurm";
+  if (config.executor == "slurm" && config.slurm.riser.empty())
+    return "--executor slurm: no riser binary beside riserd; give --slurm-riser PATH";
   if (config.study_queue_limit < 1) return "--study-queue-limit: expected at least 1";
   if (config.viewers_per_run < 1) return "--viewers-per-run: expected at least 1";
   if (config.viewer_timeout_s < 1) return "--viewer-timeout: expected at least 1 s";
@@ -111,7 +115,11 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   manager.study_queue_limit = p.config.study_queue_limit;
   manager.viewers_per_run = p.config.viewers_per_run;
   manager.limits = p.config.limits;
-  manager.executor = in_process_executor();
+  if (p.config.executor == "slurm") {
+    manager.executor = std::make_shared<SlurmExecutor>(p.config.slurm);
+  } else {
+    manager.executor = in_process_executor();
+  }
   p.runs = std::make_unique<RunManager>(manager);
   ApiConfig api;
   api.limits = p.config.limits;

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "server/slurm_executor.hpp"
 #include "sim/case/case_error.hpp"
 
 namespace riser::server {
@@ -20,6 +21,8 @@ struct DaemonConfig {
   unsigned short port = 8080;  // 0: any free port (see Daemon::port)
   std::filesystem::path data_dir = "riserd-data";
   int workers = 1;
+  std::string executor = "local";  // or "slurm": each run a Slurm job (slurm_executor.hpp)
+  SlurmSettings slurm;             // with executor "slurm"
   int io_threads = 2;
   std::optional<std::string> token;
   std::filesystem::path web_dir;

@@ -12,6 +12,10 @@ RunOutcome InProcessExecutor::run(const Case& c, const RunOptions& options) {
 }
 
 std::optional<Frame> InProcessExecutor::last_frame(const std::filesystem::path& directory) {
+  return last_snapshot_frame(directory);
+}
+
+std::optional<Frame> last_snapshot_frame(const std::filesystem::path& directory) {
   const std::vector<std::filesystem::path> files = snapshot_files(directory);
   if (files.empty()) return std::nullopt;
   try {

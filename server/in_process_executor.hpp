@@ -15,6 +15,9 @@ class InProcessExecutor final : public RunExecutor {
   std::optional<Frame> last_frame(const std::filesystem::path& directory) override;
 };
 
+// The frame of the last snapshot in a run directory; none when it has none or it is unreadable.
+std::optional<Frame> last_snapshot_frame(const std::filesystem::path& directory);
+
 inline std::shared_ptr<RunExecutor> in_process_executor() {
   return std::make_shared<InProcessExecutor>();
 }

@@ -21,7 +21,15 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --listen ADDR:PORT     where to listen (default 127.0.0.1:8080; port 0 picks a free one).
                          Beyond loopback a token is required.
   --data DIR             registry and run directories (default ./riserd-data)
-  --workers N            runs computed at once (default: the number of cores)
+  --workers N            runs computed at once (default: the number of cores; with
+                         --executor slurm, the jobs followed at once, default 32)
+  --executor local|slurm where runs are computed: in riserd's worker threads (local, the
+                         default), or each as a Slurm batch job that runs `riser run` into the
+                         run's directory, which the cluster's nodes must see at the same path
+  --slurm-riser PATH     the riser binary the jobs run (default: riser beside riserd, or the
+                         build's sim/riser)
+  --sbatch-option OPT    an option for every sbatch, e.g. --sbatch-option --partition=debug
+                         (repeatable)
   --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
   --web DIR              static files served at / (default: the viewer the build assembled,
                          ../viewer from riserd's directory, when it is there)
@@ -68,6 +76,7 @@ int main(int argc, char** argv) {
       "viewer";
   if (std::filesystem::is_regular_file(beside / "index.html", ignored)) config.web_dir = beside;
   const std::vector<std::string_view> args(argv + 1, argv + argc);
+  bool workers_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view option = args[i];
     if (option == "--help" || option == "-h") {
@@ -86,11 +95,20 @@ int main(int argc, char** argv) {
       config.data_dir = std::string(value);
     } else if (option == "--workers") {
       good = parse_number(value, config.workers);
+      workers_given = true;
     } else if (option == "--token") {
       config.token = std::string(value);
     } else if (option == "--web") {
       config.web_dir = std::string(value);
       good = std::filesystem::is_directory(config.web_dir);
+    } else if (option == "--executor") {
+      good = value == "local" || value == "slurm";
+      config.executor = std::string(value);
+    } else if (option == "--slurm-riser") {
+      config.slurm.riser = std::filesystem::absolute(std::string(value));
+      good = std::filesystem::is_regular_file(config.slurm.riser);
+    } else if (option == "--sbatch-option") {
+      config.slurm.sbatch_options.emplace_back(value);
     } else if (option == "--queue-limit") {
       good = parse_number(value, config.queue_limit);
     } else if (option == "--study-queue-limit") {
@@ -124,20 +142,33 @@ int main(int argc, char** argv) {
       return kExitUsage;
     }
   }
+  if (config.executor == "slurm") {
+    if (!workers_given) config.workers = 32;
+    const std::filesystem::path here =
+        std::filesystem::read_symlink("/proc/self/exe", ignored).parent_path();
+    for (const std::filesystem::path& candidate :
+         {here / "riser", here.parent_path() / "sim/riser"})
+      if (config.slurm.riser.empty() && std::filesystem::is_regular_file(candidate, ignored))
+        config.slurm.riser = candidate;
+  }
   if (const std::optional<std::string> problem = riser::server::config_problem(config)) {
     std::cerr << "riserd: " << *problem << "\n";
     return kExitUsage;
   }
   try {
     riser::server::Daemon daemon(config);
-    std::printf("riserd: listening on http://%s:%u (data %s, %d workers%s)\n",
+    std::printf("riserd: listening on http://%s:%u (data %s, %d workers, %s executor%s)\n",
                 config.address.find(':') != std::string::npos ? ("[" + config.address + "]").c_str()
                                                               : config.address.c_str(),
-                daemon.port(), config.data_dir.c_str(), config.workers,
+                daemon.port(), config.data_dir.c_str(), config.workers, config.executor.c_str(),
                 config.token ? ", token required" : "");
     std::fflush(stdout);
     daemon.wait();
-    std::printf("riserd: stopped; running runs were checkpointed and resume on the next start\n");
+    std::printf(config.executor == "slurm"
+                    ? "riserd: stopped; the Slurm jobs go on, and are followed again on the next "
+                      "start\n"
+                    : "riserd: stopped; running runs were checkpointed and resume on the next "
+                      "start\n");
   } catch (const std::exception& error) {
     std::cerr << "riserd: " << error.what() << "\n";
     return 1;

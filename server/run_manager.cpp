@@ -86,6 +86,7 @@ RunManager::~RunManager() {
     const std::lock_guard lock(mutex_);
     stopping_ = true;
   }
+  config_.executor->detach();
   wake_.notify_all();
   workers_.clear();  // joins
 }
@@ -404,8 +405,10 @@ void RunManager::work() {
         }
       }
     };
-    options.should_stop = [this, &run] {
-      return run.pause_requested || run.cancel_requested || stopping_;
+    // A run that outlives the daemon is left to go on when the daemon stops (detach).
+    const bool stop_with_daemon = !config_.executor->outlives_daemon();
+    options.should_stop = [this, &run, stop_with_daemon] {
+      return run.pause_requested || run.cancel_requested || (stop_with_daemon && stopping_);
     };
     const std::shared_ptr<FrameSlot> frames = run.frames;
     options.frame_due = [frames] { return frames->due(FrameSlot::Clock::now()); };

@@ -114,8 +114,8 @@ class RunManager {
   // Opens the registry and queues the runs it finds interrupted; throws RegistryError, and
   // std::invalid_argument without an executor.
   explicit RunManager(Config config);
-  // Stops the workers; running runs stop at their next step with a checkpoint and are queued
-  // again on the next start.
+  // Stops the workers; running runs stop at their next step with a checkpoint (runs that
+  // outlive the daemon, Slurm jobs, are left running) and are queued again on the next start.
   ~RunManager();
   RunManager(const RunManager&) = delete;
   RunManager& operator=(const RunManager&) = delete;

@@ -53,7 +53,7 @@ add_subdirectory(run)
 add_subdirectory(accuracy)
 add_subdirectory(study)
 
-add_executable(riser cli/riser.cpp cli/progress_bar.cpp cli/bench_command.cpp cli/study_command.cpp)
+add_executable(riser cli/riser.cpp cli/progress_bar.cpp cli/progress_file_writer.cpp cli/bench_command.cpp cli/study_command.cpp)
 target_link_libraries(riser PRIVATE riser_run riser_accuracy riser_study nlohmann_json::nlohmann_json)
 # `riser bench` runs the report script from beside its executable.
 configure_file(${PROJECT_SOURCE_DIR}/bench/speed_vs_error_report.py

@@ -68,13 +68,15 @@ riser_unit_test(frame_test unit/run/frame_test.cpp)
 target_link_libraries(frame_test PRIVATE riser_run)
 riser_unit_test(run_directory_test unit/run/run_directory_test.cpp)
 target_link_libraries(run_directory_test PRIVATE riser_run)
+riser_unit_test(progress_file_test unit/run/progress_file_test.cpp)
+target_link_libraries(progress_file_test PRIVATE riser_run)
 riser_unit_test(run_manager_test unit/server/run_manager_test.cpp)
 target_link_libraries(run_manager_test PRIVATE riser_server)
 find_package(SQLite3 REQUIRED)
 riser_unit_test(registry_test unit/server/registry_test.cpp)
 target_link_libraries(registry_test PRIVATE riser_server SQLite::SQLite3)
 foreach(name request_target router frame_slot api api_outputs api_studies stream_protocol run_state
-        study_manager)
+        study_manager slurm_job subprocess)
   riser_unit_test(${name}_test unit/server/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_server)
 endforeach()
@@ -130,6 +132,13 @@ add_test(NAME paper.cases_full_runs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/paper_cases_check.py
                  $<TARGET_FILE:riser> ${CMAKE_BINARY_DIR}/paper_runs)
 set_tests_properties(paper.cases_full_runs PROPERTIES LABELS long TIMEOUT 14400)
+
+# riserd --executor slurm against a real single-node Slurm that the test starts (label slurm;
+# scripts/deps installs slurm-wlm and munge, and scripts/test runs it with the rest).
+add_test(NAME slurm.executor
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:riserd>
+                 $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.executor PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)
 
 add_test(NAME scripts.api_walkthrough
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/api_walkthrough.sh $<TARGET_FILE:riserd>

@@ -16,6 +16,7 @@
 #include "sim/case/presets.hpp"
 #include "sim/cli/bench_command.hpp"
 #include "sim/cli/progress_bar.hpp"
+#include "sim/cli/progress_file_writer.hpp"
 #include "sim/cli/study_command.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "sim/core/text_file.hpp"
@@ -33,9 +34,12 @@ constexpr std::string_view kUsage = R"(usage: riser COMMAND [OPTIONS]
 
 commands:
   run [LIMITS] CASE [--set JSON] [--dir DIR] [--out FILE] [--resume] [--quiet]
+      [--progress-file FILE]
                               run the case: snapshots, XDMF indexes, series.csv and checkpoints
                               in DIR (default runs/NAME), the consolidated results in FILE
-                              (default DIR/results.h5); --resume continues from DIR's checkpoint.
+                              (default DIR/results.h5); --resume continues from DIR's checkpoint;
+                              --progress-file keeps FILE's JSON of the run's progress up to date
+                              (twice a second and at the end).
                               Ctrl-C stops at the next step with a checkpoint. Exit 0 when the
                               run succeeds, 3 when it fails (the reason is printed and kept in
                               the results), 4 when stopped
@@ -294,6 +298,7 @@ int run(std::vector<std::string_view> args) {
   std::optional<std::string_view> patch;
   std::optional<std::string_view> dir;
   std::optional<std::string_view> out;
+  std::optional<std::string_view> progress_file;
   bool resume = false;
   bool quiet = false;
   std::vector<std::string_view> cases;
@@ -306,6 +311,8 @@ int run(std::vector<std::string_view> args) {
       good = take_value(args, i, dir);
     } else if (a == "--out") {
       good = take_value(args, i, out);
+    } else if (a == "--progress-file") {
+      good = take_value(args, i, progress_file);
     } else if (a == "--resume") {
       resume = true;
     } else if (a == "--quiet") {
@@ -335,13 +342,19 @@ int run(std::vector<std::string_view> args) {
     return kExitUsage;
   }
   riser::cli::ProgressBar bar(stderr);
-  if (!quiet) options.on_progress = [&bar](const riser::RunProgress& p) { bar.update(p); };
+  riser::cli::ProgressFile progress(progress_file ? std::filesystem::path(*progress_file)
+                                                  : std::filesystem::path());
+  options.on_progress = [&bar, &progress, quiet](const riser::RunProgress& p) {
+    if (!quiet) bar.update(p);
+    progress.update(p);
+  };
   options.should_stop = [] { return g_stop_requested != 0; };
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
     const riser::RunOutcome outcome = riser::run_case(*c, options);
     bar.finish();
+    progress.finish();
     print_summary(outcome, *c, options.directory);
     if (outcome.status == riser::RunStatus::failed) return kExitRunFailed;
     if (outcome.status == riser::RunStatus::stopped) return kExitStopped;

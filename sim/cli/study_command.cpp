@@ -122,7 +122,8 @@ int study(std::vector<std::string_view> args) {
       options.directory = record.directory;
       options.should_stop = [] { return g_stop_requested != 0; };
       const bool earlier_succeeded =
-          resume && output::read_results_status(options.directory / "results.h5") == "succeeded";
+          resume &&
+          output::read_results_attribute(options.directory / "results.h5", "status") == "succeeded";
       options.resume = resume && fs::exists(options.directory / "checkpoint.bin");
       try {
         const RunOutcome outcome =

@@ -192,10 +192,11 @@ Results read_results_series(const std::filesystem::path& file) {
   return results;
 }
 
-std::optional<std::string> read_results_status(const std::filesystem::path& file) {
+std::optional<std::string> read_results_attribute(const std::filesystem::path& file,
+                                                  const std::string& name) {
   if (!std::filesystem::exists(file)) return std::nullopt;
   try {
-    return hdf5::Reader(file).string_attribute("/", "status");
+    return hdf5::Reader(file).string_attribute("/", name);
   } catch (const OutputError&) {
     return std::nullopt;
   }

@@ -48,8 +48,9 @@ void write_results(const std::filesystem::path& file, const Results& results);
 // case and the attributes are not read). Throws OutputError if the file is not such a file.
 Results read_results_series(const std::filesystem::path& file);
 
-// The status attribute of a results file (succeeded, failed or stopped); none when there is no
-// readable results file.
-std::optional<std::string> read_results_status(const std::filesystem::path& file);
+// A text attribute of a results file's root, e.g. "status" (succeeded, failed or stopped) or
+// "reason"; none when there is no readable results file or it has no such attribute.
+std::optional<std::string> read_results_attribute(const std::filesystem::path& file,
+                                                  const std::string& name);
 
 }  // namespace riser::output

@@ -4,8 +4,10 @@ add_library(riser_run STATIC
   case_run.cpp
   checkpoint_file.cpp
   frame.cpp
+  progress_file.cpp
   run_directory.cpp
   series_csv.cpp
   snapshot_of.cpp
 )
-target_link_libraries(riser_run PUBLIC riser_sim riser_output riser_compiler_options)
+target_link_libraries(riser_run PUBLIC riser_sim riser_output riser_compiler_options
+                          PRIVATE nlohmann_json::nlohmann_json)

@@ -5,17 +5,20 @@
 # munge (scripts/deps installs them).
 #   tests/support/slurm_cluster.sh start DIR   creates DIR, writes DIR/slurm.conf (two free ports
 #       on 127.0.0.1), starts munged if none answers, then slurmctld and slurmd, waits (at most
-#       60 s) until the node is idle and prints SLURM_CONF=DIR/slurm.conf on stdout. Point
+#       60 s in all) until the node is idle and a probe job (named slurm_cluster-probe) has run
+#       to COMPLETED, and prints SLURM_CONF=DIR/slurm.conf on stdout (about 3 s). Point
 #       SLURM_CONF at that file for sbatch, squeue, scontrol and scancel. Idempotent: on a DIR
 #       whose cluster is up it only prints the line; on a stopped DIR it starts again, keeping the
 #       controller's state (job ids continue).
 #   tests/support/slurm_cluster.sh stop DIR    kills the cluster's jobs, stops slurmd and
 #       slurmctld (TERM, at most 15 s, then KILL) and any job step left behind, and stops munged
-#       only if start launched it and no other cluster's daemons are running.
+#       if a start launched it (a munged that was running before is left alone) and no other
+#       cluster's slurmctld or slurmd still runs.
 # The node has this machine's CPUs (nproc) and memory; memory is not a consumable resource
 # (CR_Core), so jobs without --mem run side by side, one per CPU. No cgroups, no accounting (no
 # sacct): job state is in squeue and, for MinJobAge (300 s) after the end, in scontrol show job.
-# Diagnostics go to stderr; a failed start prints the tails of the daemons' logs.
+# Diagnostics go to stderr; a failed start prints the tails of the daemons' logs and stops what it
+# started.
 set -euo pipefail
 
 usage() { echo "usage: slurm_cluster.sh start|stop DIR" >&2; exit 2; }
@@ -30,9 +33,12 @@ export SLURM_CONF=$conf
 
 say() { echo "slurm_cluster: $*" >&2; }
 
-# The pid in DIR/pids/NAME.pid if that process is alive and is NAME (not a reused pid).
+# A munged that start launched (for any DIR) writes this pid file; stop stops only that one.
+munged_pid_file=/run/munge/slurm_cluster-munged.pid
+
+# The pid in DIR/pids/NAME.pid (or FILE) if that process is alive and is NAME (not a reused pid).
 live_pid() {
-  local name=$1 file=$dir/pids/$1.pid pid
+  local name=$1 file=${2:-$dir/pids/$1.pid} pid
   [[ -s "$file" ]] || return 1
   pid=$(<"$file")
   [[ "$pid" =~ ^[0-9]+$ ]] || return 1
@@ -52,8 +58,12 @@ wait_for() {
 }
 
 munge_works() { munge -n 2>/dev/null | unmunge >/dev/null 2>&1; }
-node_idle() { [[ "$(sinfo -h -N -n localhost -o %T 2>/dev/null)" == idle ]]; }
+# The node answers and takes jobs: idle, or mixed or allocated when jobs run (a trailing * or ~
+# would mean not responding or powered down; drained, down are not taken).
+node_up() { [[ "$(sinfo -h -N -n localhost -o %T 2>/dev/null)" =~ ^(idle|mixed|allocated)$ ]]; }
 no_jobs() { [[ -z "$(squeue -h -o %A 2>/dev/null)" ]]; }
+job_gone() { [[ -z "$(squeue -h -j "$1" -o %T 2>/dev/null)" ]]; }
+job_state() { scontrol show job "$1" 2>&1 | sed -n 's/^ *JobState=\([^ ]*\).*/\1/p'; }
 # Gone, or a zombie nobody has reaped yet (kill -0 succeeds on those).
 not_alive() { [[ "$(ps -o stat= -p "$1" 2>/dev/null)" != [^Z]* ]]; }
 
@@ -64,6 +74,15 @@ log_tails() {
     echo "--- tail of $log" >&2
     tail -n 25 "$log" >&2
   done
+}
+
+# A start that failed: the reason and the logs' tails on stderr; what it started is stopped (the
+# logs stay in DIR/log).
+fail() {
+  say "$*"
+  log_tails
+  stop >/dev/null 2>&1 || true
+  exit 1
 }
 
 # Two TCP ports free on 127.0.0.1 at this moment (for SlurmctldPort and SlurmdPort).
@@ -147,16 +166,13 @@ start_daemon() {
   rm -f "$dir/pids/$name.pid"
   setsid "$name" -D -f "$conf" "$@" </dev/null >>"$dir/log/$name.out" 2>&1 &
   pid=$!
-  if ! wait_for 15 live_pid "$name" >/dev/null; then
-    say "$name did not start (pid $pid)"
-    log_tails
-    exit 1
-  fi
+  wait_for 15 live_pid "$name" >/dev/null || fail "$name did not start (pid $pid)"
 }
 
 start() {
+  local started=$SECONDS probe
   if [[ -f "$conf" ]] && live_pid slurmctld >/dev/null && live_pid slurmd >/dev/null \
-    && node_idle; then
+    && node_up; then
     echo "SLURM_CONF=$conf"
     return
   fi
@@ -165,15 +181,10 @@ start() {
   if ! munge_works; then
     mkdir -p /run/munge
     # --force: the key and /var/lib/munge belong to the munge user, not to root.
-    munged --force --pid-file="$dir/pids/munged.pid" --log-file="$dir/log/munged.log" \
+    munged --force --pid-file="$munged_pid_file" --log-file="$dir/log/munged.log" \
       --seed-file="$dir/state/munged.seed" </dev/null >>"$dir/log/munged.out" 2>&1 \
-      || { say "munged failed"; log_tails; exit 1; }
-    if ! wait_for 10 munge_works; then
-      say "munge -n | unmunge does not work"
-      log_tails
-      exit 1
-    fi
-    echo yes >"$dir/pids/munged.ours"
+      || fail "munged failed"
+    wait_for 10 munge_works || fail "munge -n | unmunge does not work"
   fi
 
   # The ports are chosen afresh unless a daemon of this DIR still runs on the old ones.
@@ -183,10 +194,15 @@ start() {
   live_pid slurmctld >/dev/null || start_daemon slurmctld
   live_pid slurmd >/dev/null || start_daemon slurmd -N localhost
 
-  if ! wait_for 60 node_idle; then
-    say "the node is not idle after 60 s: $(sinfo -N -o '%N %T %E' 2>&1 | tr '\n' ' ')"
-    log_tails
-    exit 1
+  wait_for $(( 60 - (SECONDS - started) )) node_up \
+    || fail "the node is not up within 60 s: $(sinfo -N -o '%N %T %E' 2>&1 | tr '\n' ' ')"
+  # The controller's scheduler first runs about 3 s after slurmctld starts: a job submitted
+  # before then waits for it. A probe job, run to COMPLETED, covers that and job launch.
+  probe=$(sbatch --parsable --job-name=slurm_cluster-probe --chdir="$dir" --output=/dev/null \
+    --wrap true 2>&1) || fail "sbatch of the probe job failed: $probe"
+  if ! wait_for $(( 60 - (SECONDS - started) )) job_gone "$probe" \
+    || [[ "$(job_state "$probe")" != COMPLETED ]]; then
+    fail "the probe job $probe did not complete within 60 s: $(job_state "$probe")"
   fi
   echo "SLURM_CONF=$conf"
 }
@@ -212,42 +228,54 @@ descendants() {
   done
 }
 
+# The slurmstepd processes of this cluster (they carry slurmd's SLURM_CONF in their environment).
+job_steps() {
+  local pid
+  for pid in $(ps -C slurmstepd -o pid= || true); do
+    if tr '\0' '\n' 2>/dev/null <"/proc/$pid/environ" | grep -qxF "SLURM_CONF=$conf"; then
+      echo "$pid"
+    fi
+  done
+}
+
 stop() {
-  local pid ids=()
+  local pid ids=() steps=()
+  # Jobs would outlive slurmd (their slurmstepd keeps running), and a cancelled job's processes
+  # get KillWait (30 s) between TERM and KILL: the jobs are cancelled, so that the controller's
+  # state has them ended, and their processes are killed at once. Each slurmstepd then reports
+  # its job's end and exits by itself.
   if [[ -f "$conf" ]] && live_pid slurmctld >/dev/null; then
-    # Jobs would outlive slurmd (their slurmstepd keeps running): cancel them first.
     mapfile -t ids < <(squeue -h -o %A 2>/dev/null || true)
     if [[ ${#ids[@]} -gt 0 ]]; then
-      scancel --full --signal=KILL "${ids[@]}" 2>/dev/null || true
       scancel "${ids[@]}" 2>/dev/null || true
-      wait_for 10 no_jobs || say "jobs still listed after 10 s: $(squeue -h -o '%A %T' | tr '\n' ' ')"
     fi
+  fi
+  mapfile -t steps < <(job_steps)
+  if [[ ${#steps[@]} -gt 0 ]]; then
+    # shellcheck disable=SC2046
+    kill -KILL $(descendants "${steps[@]}") 2>/dev/null || true
+  fi
+  if [[ ${#ids[@]} -gt 0 ]]; then
+    wait_for 10 no_jobs || say "jobs still listed after 10 s: $(squeue -h -o '%A %T' | tr '\n' ' ')"
   fi
   if pid=$(live_pid slurmd); then stop_pid "$pid" slurmd; fi
   if pid=$(live_pid slurmctld); then stop_pid "$pid" slurmctld; fi
 
-  # Job steps of this cluster still running (slurmstepd carries slurmd's SLURM_CONF).
-  local steps=()
-  for pid in $(ps -C slurmstepd -o pid= || true); do
-    if tr '\0' '\n' <"/proc/$pid/environ" 2>/dev/null | grep -qxF "SLURM_CONF=$conf"; then
-      steps+=("$pid")
-    fi
-  done
+  mapfile -t steps < <(job_steps)
   if [[ ${#steps[@]} -gt 0 ]]; then
     say "killing job steps left behind: ${steps[*]}"
     # shellcheck disable=SC2046
     kill -KILL "${steps[@]}" $(descendants "${steps[@]}") 2>/dev/null || true
   fi
 
-  # munged only if start launched it, and no other cluster's daemons still use it.
-  if [[ -f "$dir/pids/munged.ours" ]]; then
+  # munged only if a start launched it, and when no other cluster's daemons use it (the last
+  # cluster's stop stops it).
+  if pid=$(live_pid munged "$munged_pid_file"); then
     # shellcheck disable=SC2009  # pgrep would count zombies, which linger here
-    if ps -C slurmctld,slurmd -o stat= | grep -qv '^Z'; then
-      say "munged left running: another cluster's slurmctld or slurmd uses it"
-    elif pid=$(live_pid munged); then
+    if ! ps -C slurmctld,slurmd -o stat= | grep -qv '^Z'; then
       stop_pid "$pid" munged
+      rm -f "$munged_pid_file"
     fi
-    rm -f "$dir/pids/munged.ours"
   fi
 }
 

@@ -183,8 +183,8 @@ TEST(Results, SeriesAndMatricesReadBackAsWritten) {
   EXPECT_EQ(m.axis_unit, "m");
   EXPECT_EQ(m.axis, written.matrices[0].axis);
   EXPECT_EQ(m.values, written.matrices[0].values);
-  EXPECT_EQ(read_results_status(dir / "results.h5"), "finished");
-  EXPECT_EQ(read_results_status(dir / "none.h5"), std::nullopt);
+  EXPECT_EQ(read_results_attribute(dir / "results.h5", "status"), "finished");
+  EXPECT_EQ(read_results_attribute(dir / "none.h5", "status"), std::nullopt);
 }
 
 }  // namespace

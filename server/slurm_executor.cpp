@@ -1,0 +1,151 @@
+#include "server/slurm_executor.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+
+#include "server/in_process_executor.hpp"
+#include "server/subprocess.hpp"
+#include "sim/case/case_json.hpp"
+#include "sim/core/text_file.hpp"
+#include "sim/output/atomic_file.hpp"
+#include "sim/output/results.hpp"
+#include "sim/run/progress_file.hpp"
+#include "sim/run/run_directory.hpp"
+
+namespace riser::server {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '\r'))
+    text.pop_back();
+  return text;
+}
+
+std::optional<int> exit_code_in(const fs::path& directory) {
+  const std::optional<std::string> text = read_text_file(directory / "exit-code");
+  if (!text) return std::nullopt;
+  try {
+    return std::stoi(*text);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::string SlurmExecutor::submit(const Case& c, const fs::path& directory, bool resume) const {
+  output::write_text_atomically(directory / "case.json", write_case_json(c));
+  output::write_text_atomically(directory / "job.sh",
+                                slurm_job_script(settings_.riser, directory, resume));
+  fs::remove(directory / "exit-code");
+  fs::remove(directory / "progress.json");
+  std::vector<std::string> argv = {"sbatch",
+                                   "--parsable",
+                                   "--job-name=riser-" + directory.filename().string(),
+                                   "--chdir=" + directory.string(),
+                                   "--output=" + (directory / "slurm.out").string(),
+                                   "--ntasks=1"};
+  argv.insert(argv.end(), settings_.sbatch_options.begin(), settings_.sbatch_options.end());
+  argv.push_back((directory / "job.sh").string());
+  const CommandResult result = run_command(argv, settings_.command_timeout);
+  const std::optional<std::string> job = job_id_from_sbatch(result.out);
+  if (result.exit_status != 0 || !job)
+    throw std::runtime_error("sbatch refused the run's job: " +
+                             trimmed(result.err.empty() ? result.out : result.err));
+  output::write_text_atomically(directory / "slurm-job", *job + "\n");
+  return *job;
+}
+
+std::string SlurmExecutor::queue_state(const std::string& job) const {
+  const CommandResult result = run_command({"squeue", "--noheader", "--jobs=" + job, "--format=%T"},
+                                           settings_.command_timeout);
+  // An unknown job is an error; a timeout or a controller that does not answer is taken as the
+  // job going on, and asked again at the next poll.
+  if (result.timed_out ||
+      (result.exit_status != 0 && result.err.find("Invalid job id") == std::string::npos))
+    return "RUNNING";
+  return trimmed(result.out);
+}
+
+void SlurmExecutor::signal_stop(const std::string& job) const {
+  // A job still pending is cancelled (its run has not started); a running one is signalled, every
+  // process of it (--full: the batch script's child too), and riser run stops at its next step
+  // with a checkpoint. A signal to a pending job is refused, and scancel retries it for half a
+  // minute, so each call names the state it acts in and does nothing in another.
+  run_command({"scancel", "--state=PENDING", job}, settings_.command_timeout);
+  run_command({"scancel", "--state=RUNNING", "--full", "--signal=TERM", job},
+              settings_.command_timeout);
+}
+
+SlurmJobInfo SlurmExecutor::job_info(const std::string& job) const {
+  return parse_scontrol_job(
+      run_command({"scontrol", "--oneliner", "show", "job", job}, settings_.command_timeout).out);
+}
+
+RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
+  const fs::path& directory = options.directory;
+  fs::create_directories(directory);
+  std::string job = trimmed(read_text_file(directory / "slurm-job").value_or(""));
+  std::string state = job.empty() ? "" : queue_state(job);
+  // No job followed, or one that ended with no word of how (its exit-code file) : a new job.
+  if (job.empty() || (!is_live_job_state(state) && !exit_code_in(directory))) {
+    const bool resume = options.resume && fs::exists(directory / "checkpoint.bin");
+    job = submit(c, directory, resume);
+    state = "PENDING";
+  }
+  std::fprintf(stderr, "riserd: %s is Slurm job %s\n", directory.filename().c_str(), job.c_str());
+  bool stop_requested = false;
+  std::size_t snapshots = snapshot_files(directory).size();
+  RunProgress progress;
+  const auto report_progress = [&] {
+    if (const std::optional<std::string> text = read_text_file(directory / "progress.json"))
+      if (const std::optional<RunProgress> read = read_progress_file(*text)) progress = *read;
+    if (options.on_progress && progress.total_steps > 0) options.on_progress(progress);
+  };
+  while (is_live_job_state(state)) {
+    if (detached_) {
+      RunOutcome left;
+      left.status = RunStatus::stopped;
+      return left;
+    }
+    if (!stop_requested && options.should_stop && options.should_stop()) {
+      signal_stop(job);
+      stop_requested = true;
+    }
+    report_progress();
+    if (options.on_frame) {
+      const std::size_t now = snapshot_files(directory).size();
+      if (now != snapshots && (!options.frame_due || options.frame_due())) {
+        snapshots = now;
+        if (std::optional<Frame> frame = last_snapshot_frame(directory))
+          options.on_frame(std::move(*frame));
+      }
+    }
+    std::this_thread::sleep_for(settings_.poll);
+    state = queue_state(job);
+  }
+  report_progress();
+  const std::optional<int> exit_code = exit_code_in(directory);
+  const std::string reason =
+      output::read_results_attribute(directory / "results.h5", "reason").value_or("");
+  RunOutcome outcome = job_outcome(exit_code, stop_requested, job, job_info(job), reason);
+  outcome.steps = progress.steps;
+  outcome.time_s = progress.time_s;
+  outcome.wall_s = progress.wall_s;
+  if (options.on_frame)
+    if (std::optional<Frame> frame = last_snapshot_frame(directory))
+      options.on_frame(std::move(*frame));
+  // Its end is read: a later call for this directory submits a new job.
+  fs::remove(directory / "slurm-job");
+  fs::remove(directory / "exit-code");
+  return outcome;
+}
+
+std::optional<Frame> SlurmExecutor::last_frame(const fs::path& directory) {
+  return last_snapshot_frame(directory);
+}
+
+}  // namespace riser::server

@@ -1,0 +1,53 @@
+#pragma once
+
+// riserd --executor slurm: each run is a Slurm batch job that runs `riser run` into the run's
+// directory, on storage the daemon and the cluster's nodes share (the files: slurm_job.hpp). A
+// worker thread of the run manager submits the job (sbatch) and follows it: its state from
+// squeue, its progress from progress.json, a frame for viewers from each new snapshot. Pause and
+// cancel signal the job (scancel --full --signal=TERM), and riser run stops at its next step with a
+// checkpoint; resume submits a new job that continues from it. When the daemon stops, the jobs go
+// on; after a restart (or a kill -9) a run's worker finds its job by the id in slurm-job and
+// follows it again, or reads how it ended. A job that Slurm ends (time limit, node failure, an
+// scancel riserd did not send) fails its run with Slurm's state and reason (scontrol show job).
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "server/run_executor.hpp"
+#include "server/slurm_job.hpp"
+
+namespace riser::server {
+
+struct SlurmSettings {
+  std::filesystem::path riser;                       // the riser binary the jobs run, absolute
+  std::vector<std::string> sbatch_options;           // e.g. --partition=debug, --time=60
+  std::chrono::milliseconds poll{500};               // how often a job is looked at
+  std::chrono::milliseconds command_timeout{30000};  // for each sbatch, squeue, ... call
+};
+
+class SlurmExecutor final : public RunExecutor {
+ public:
+  explicit SlurmExecutor(SlurmSettings settings) : settings_(std::move(settings)) {}
+  RunOutcome run(const Case& c, const RunOptions& options) override;
+  std::optional<Frame> last_frame(const std::filesystem::path& directory) override;
+  bool outlives_daemon() const override { return true; }
+  void detach() override { detached_ = true; }
+
+ private:
+  // The job's id, submitted for the run in `directory`; throws std::runtime_error with sbatch's
+  // words if it refuses.
+  std::string submit(const Case& c, const std::filesystem::path& directory, bool resume) const;
+  // squeue's state of the job ("" when it no longer lists it).
+  std::string queue_state(const std::string& job) const;
+  void signal_stop(const std::string& job) const;
+  SlurmJobInfo job_info(const std::string& job) const;
+
+  SlurmSettings settings_;
+  std::atomic<bool> detached_ = false;
+};
+
+}  // namespace riser::server
