@@ -30,6 +30,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
                          build's sim/riser)
   --sbatch-option OPT    an option for every sbatch, e.g. --sbatch-option --partition=debug
                          (repeatable)
+  --slurm-poll S         how often each job is looked at, in seconds (default 0.5): one squeue
+                         call per job followed; raise it on a busy cluster
   --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
   --web DIR              static files served at / (default: the viewer the build assembled,
                          ../viewer from riserd's directory, when it is there)
@@ -109,6 +111,10 @@ int main(int argc, char** argv) {
       good = std::filesystem::is_regular_file(config.slurm.riser);
     } else if (option == "--sbatch-option") {
       config.slurm.sbatch_options.emplace_back(value);
+    } else if (option == "--slurm-poll") {
+      double seconds = 0.0;
+      good = parse_number(value, seconds) && seconds >= 0.1 && seconds <= 600.0;
+      config.slurm.poll = std::chrono::milliseconds(static_cast<long>(seconds * 1000.0));
     } else if (option == "--queue-limit") {
       good = parse_number(value, config.queue_limit);
     } else if (option == "--study-queue-limit") {

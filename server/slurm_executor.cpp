@@ -12,6 +12,7 @@
 #include "sim/output/results.hpp"
 #include "sim/run/progress_file.hpp"
 #include "sim/run/run_directory.hpp"
+#include "sim/run/series_csv.hpp"
 
 namespace riser::server {
 namespace {
@@ -32,6 +33,20 @@ std::optional<int> exit_code_in(const fs::path& directory) {
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+// The scalar series of a series.csv as a SeriesTable, so that the run manager keeps a Slurm run's
+// latest values as it does a local run's.
+SeriesTable table_of(const SeriesCsv& csv) {
+  SeriesTable table;
+  for (std::size_t c = 1; c < csv.columns.size(); ++c)
+    table.add_column(csv.columns[c].name, csv.columns[c].unit, "");
+  for (const std::vector<double>& row : csv.rows) {
+    table.begin_record(row[0]);
+    for (std::size_t c = 1; c < row.size(); ++c)
+      table.set(c - 1, row[c]);
+  }
+  return table;
 }
 
 }  // namespace
@@ -103,7 +118,14 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
   const auto report_progress = [&] {
     if (const std::optional<std::string> text = read_text_file(directory / "progress.json"))
       if (const std::optional<RunProgress> read = read_progress_file(*text)) progress = *read;
-    if (options.on_progress && progress.total_steps > 0) options.on_progress(progress);
+    if (!options.on_progress || progress.total_steps <= 0) return;
+    std::optional<SeriesTable> series;
+    if (const std::optional<std::string> text = read_text_file(directory / "series.csv"))
+      if (const std::optional<SeriesCsv> csv = read_series_csv(*text); csv && !csv->rows.empty())
+        series = table_of(*csv);
+    progress.series = series ? &*series : nullptr;
+    options.on_progress(progress);
+    progress.series = nullptr;
   };
   while (is_live_job_state(state)) {
     if (detached_) {

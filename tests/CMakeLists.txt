@@ -1,8 +1,9 @@
 # Tests. Labels: unit (fast, every run), verification (scenes against analytic and published
 # references), cli (the riser tool end to end), schema (the checked-in JSON Schema against an
 # independent validator), docs (references point inside the repository), integration (riserd
-# end to end), scripts (the API's curl examples), browser (the viewer in Chromium), soak, fuzz,
-# long (validation runs, on request only: scripts/test --long), paraview, container.
+# end to end), scripts (the API's curl examples), slurm (riserd's Slurm executor against a real
+# single-node Slurm), browser (the viewer in Chromium), soak, fuzz, long (validation runs, on
+# request only: scripts/test --long), paraview, container.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

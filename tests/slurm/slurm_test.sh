@@ -2,7 +2,7 @@
 # riserd --executor slurm against a real single-node Slurm (tests/support/slurm_cluster.sh starts
 # slurmctld and slurmd on this machine), end to end:
 #   1. a study of 2 members x 2 seeds runs as 4 Slurm jobs (one per run, each COMPLETED in
-#      scontrol), streams progress, and summarises over its seeds;
+#      scontrol), reports progress and the latest diagnostics, and summarises over its seeds;
 #   2. riserd killed with -9 while a job runs, and started again, follows the same job (no second
 #      job for the run) to the run's success;
 #   3. pause signals the job, which stops with a checkpoint (the run paused), and resume submits
@@ -81,6 +81,8 @@ for run in $(jq -r '.members[].runs[].run' <<<"$body"); do
   scontrol --oneliner show job "$job" | grep -q "JobState=COMPLETED" || fail "job $job of $run did not complete"
   [[ -s $work/data/runs/$run/slurm.out || -f $work/data/runs/$run/slurm.out ]] || fail "$run has no slurm.out"
   [[ $(get "/api/v1/runs/$run" | jq -r .progress.steps) -gt 0 ]] || fail "$run reported no progress"
+  [[ $(get "/api/v1/runs/$run" | jq -r .diagnostics.particles_in_riser) != null ]] ||
+    fail "$run has no latest diagnostics"
 done
 summary=$(get "/api/v1/studies/$id/summary")
 [[ $(jq '[.members[].statistics[] | select(.name == "particles_in_riser") | .seeds] | min' <<<"$summary") == 2 ]] ||
