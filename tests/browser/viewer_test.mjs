@@ -2,7 +2,8 @@
 // Chromium by playwright-core (label browser). Each check asserts what a user would see.
 //   node viewer_test.mjs RISERD VIEWER_ROOT NODE_MODULES ARTIFACT_DIR
 // Screenshots are written to ARTIFACT_DIR (viewer_submit_error.png, viewer_live.png,
-// viewer_final.png, viewer_speed_arrows.png, viewer_failed.png, viewer_runs.png).
+// viewer_final.png, viewer_speed_arrows.png, viewer_failed.png, viewer_runs.png, study.png,
+// studies.png).
 
 import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -251,6 +252,93 @@ await check("the run list shows states, progress and controls", async () => {
   await row.locator('button[data-action="delete"]').click();
   await row.waitFor({ state: "detached", timeout: 15000 });
   assert.equal((await api("GET", `/runs/${queued.body.id}`)).status, 404);
+});
+
+// A fast study: 60 particles draining out of the bottom for 0.1 s, two restitutions x three
+// seeds (about a second of work each).
+const drainStudy = (name, endS) => ({
+  name,
+  base: {
+    preset: "resting_bed",
+    overrides: {
+      boundaries: { bottom: { kind: "outlet" } },
+      initial_particles: { random_beds: [{ count: 60, region: { x_min_m: 0, x_max_m: 0.07,
+                                                                 y_min_m: 0.02, y_max_m: 0.07 } }] },
+      time: { end_s: endS },
+      diagnostics: { interval_s: 0.01 },
+    },
+  },
+  axes: [{ pointer: "/collisions/particle_particle/restitution", values: [0.5, 0.9] }],
+  seeds: 3,
+});
+
+await check("a study shows its members, runs, summary and mean curves", async () => {
+  const submitted = await api("POST", "/studies", drainStudy("drain", 0.1));
+  assert.equal(submitted.status, 201);
+  const study = submitted.body;
+  await page.goto(`${base()}/#/studies`);
+  const row = page.locator(`tr[data-study="${study.id}"]`);
+  await row.waitFor({ timeout: 10000 });
+  assert.match(await row.textContent(), /drain/);
+  await row.locator(`a[href="#/studies/${study.id}"]`).click();
+  await page.waitForURL(new RegExp(`#/studies/${study.id}$`), { timeout: 10000 });
+  await page.getByTestId("study-state").filter({ hasText: "succeeded" }).waitFor({ timeout: 120000 });
+  assert.match(await page.getByTestId("counts").textContent(), /^6 succeeded$/);
+  // Every member, with a mean ± error in every statistic the daemon's summary has for it.
+  const summary = (await api("GET", `/studies/${study.id}/summary`)).body;
+  assert.equal(await page.locator("[data-testid=summary] tbody tr").count(), summary.members.length);
+  for (const member of summary.members) {
+    const cells = page.locator(`[data-testid=summary] tr[data-member="${member.name}"] .mean-error`);
+    await page.waitForFunction(([name, n]) => document.querySelectorAll(
+      `[data-testid=summary] tr[data-member="${name}"] .mean-error`).length === n,
+      [member.name, member.statistics.length], { timeout: 10000 });
+    for (const text of await cells.allTextContents()) assert.match(text, /^\(?-?\d[\d.]* ± \d[\d.]*/);
+    const particles = member.statistics.find((s) => s.name === "particles_in_riser");
+    const shown = await page.locator(`[data-testid=summary] tr[data-member="${member.name}"] ` +
+                                     'td[data-statistic="particles_in_riser"] .mean-error').textContent();
+    assert.ok(Math.abs(parseFloat(shown) - particles.mean) <= 0.01 * particles.mean,
+              `${member.name}: shown ${shown}, mean ${particles.mean}`);
+  }
+  // Each member's runs, with their states; the two Fig. 8 plots from all six runs' series,
+  // every record of which (0 to 0.1 s every 0.01 s) is a point.
+  assert.equal(await page.locator("[data-testid=members] li[data-run] .state-succeeded").count(), 6);
+  await page.waitForFunction(() => document.querySelector("[data-testid=study-plots]").dataset.runs === "6",
+                             null, { timeout: 10000 });
+  assert.equal(await page.locator("[data-testid=study-plots] .uplot canvas").count(), 2);
+  const firstRun = study.members[0].runs[0].run;
+  const records = (await api("GET", `/runs/${firstRun}/series?columns=particles_in_riser`))
+    .body.columns[0].values.length;
+  assert.deepEqual(await page.locator("[data-testid=study-plots] .plot").evaluateAll(
+    (plots) => plots.map((p) => Number(p.dataset.points))), [records, records]);
+  assert.deepEqual(await page.locator("[data-testid=study-plots] .u-title").allTextContents(),
+                   ["Particles in the riser", "Share of the initial bed in the riser"]);
+  assert.equal(await page.locator(`a[href="/api/v1/studies/${study.id}/results.h5"]`).count(), 1);
+  assert.equal(await page.locator(`a[href="/api/v1/studies/${study.id}/summary?format=csv"]`).count(), 1);
+  await page.screenshot({ path: path.join(artifactDir, "study.png"), fullPage: true });
+  // A member's run opens the run page, which leads back to the study.
+  await page.locator(`[data-testid=members] li[data-run="${firstRun}"] a`).click();
+  await page.waitForURL(new RegExp(`#/runs/${firstRun}$`), { timeout: 10000 });
+  await page.getByTestId("state").filter({ hasText: "succeeded" }).waitFor({ timeout: 10000 });
+  await page.getByTestId("run-study").filter({ hasText: study.id }).waitFor({ timeout: 10000 });
+});
+
+await check("the study list cancels a study, then deletes it", async () => {
+  // Long enough (some 30 s of work per run) to be going on still when Cancel is clicked.
+  const submitted = await api("POST", "/studies", drainStudy("long", 20));
+  assert.equal(submitted.status, 201);
+  const id = submitted.body.id;
+  await page.goto(`${base()}/#/studies`);
+  const row = page.locator(`tr[data-study="${id}"]`);
+  await row.waitFor({ timeout: 10000 });
+  assert.equal(await row.locator('button[data-action="delete"]').count(), 0, "no Delete before the end");
+  await row.locator('button[data-action="cancel"]:not([disabled])').click();
+  await row.getByTestId("state").filter({ hasText: "cancelled" }).waitFor({ timeout: 30000 });
+  assert.match(await row.getByTestId("counts").textContent(), /6 cancelled/);
+  await page.screenshot({ path: path.join(artifactDir, "studies.png") });
+  page.once("dialog", (dialog) => dialog.accept());
+  await row.locator('button[data-action="delete"]').click();
+  await row.waitFor({ state: "detached", timeout: 15000 });
+  assert.equal((await api("GET", `/studies/${id}`)).status, 404);
 });
 
 await check("the page raised no script errors", async () => {

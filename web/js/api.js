@@ -69,3 +69,17 @@ export const streamUrl = (id) => {
 export const resultsUrl = (id) => `${apiBase}/runs/${encodeURIComponent(id)}/results.h5`;
 
 export const terminalStates = new Set(["succeeded", "failed", "cancelled"]);
+
+// Studies: a base case x variations x seeds, each member x seed an ordinary run.
+export const listStudies = () => request("GET", "/studies");
+export const getStudy = (id) => request("GET", `/studies/${encodeURIComponent(id)}`);
+export const getStudySummary = (id) => request("GET", `/studies/${encodeURIComponent(id)}/summary`);
+export const cancelStudy = (id) => request("POST", `/studies/${encodeURIComponent(id)}/cancel`);
+export const deleteStudy = (id) => request("DELETE", `/studies/${encodeURIComponent(id)}`);
+export const studyResultsUrl = (id) => `${apiBase}/studies/${encodeURIComponent(id)}/results.h5`;
+export const studySummaryCsvUrl = (id) => `${apiBase}/studies/${encodeURIComponent(id)}/summary?format=csv`;
+
+// The whole series answer of a run ({"columns": [{name, unit, values}]}, time_s first), for the
+// named columns only.
+export const getSeriesColumns = (id, names) =>
+  request("GET", `/runs/${encodeURIComponent(id)}/series?columns=${names.map(encodeURIComponent).join(",")}`);

@@ -149,3 +149,42 @@ export class ProfilePlot extends FittedPlot {
     this.plot.setScale("x", { min: low, max: high });
   }
 }
+
+// Mean curves over simulated time, each in a band of one standard error either side (a study's
+// members over their seeds). members: [{label, colour}] with six-digit hex colours; set() takes
+// one table per member, [time, lower, upper, mean] (study_stats.js bandColumns), on time axes
+// that may differ (each member is cut to its shortest run).
+export class BandPlot extends FittedPlot {
+  constructor(container, { title, members, yLabel, yRange = null, yWhole = false, height = 260 }) {
+    const series = [{ label: "t (s)" }];
+    const bands = [];
+    members.forEach((member, k) => {
+      // The edges are faint lines whose legend rows the stylesheet hides (class band-edge):
+      // the legend names each member once, by its mean.
+      const edge = { stroke: member.colour + "66", width: 0.5, points: { show: false },
+                     class: "band-edge" };
+      series.push({ ...edge, label: `${member.label} − one standard error` },
+                  { ...edge, label: `${member.label} + one standard error` },
+                  { label: member.label, stroke: member.colour, width: 2, points: { show: false } });
+      const lower = 1 + 3 * k;
+      bands.push({ series: [lower + 1, lower], fill: member.colour + "33" });
+    });
+    const scales = { x: { time: false } };
+    if (yRange) scales.y = { range: () => yRange };
+    super({
+      title, scales, series, bands,
+      axes: [{ label: "simulated time (s)", values: tickValues, space: 70 },
+             { label: yLabel, values: tickValues, ...(yWhole ? { incrs: wholeIncrements } : {}) }],
+    }, [[], ...series.slice(1).map(() => [])], container, height);
+    this.container = container;
+  }
+
+  set(tables) {
+    const data = uPlot.join(tables);
+    this.plot.setData(data);
+    const times = data[0];
+    // One record has no extent: uPlot would span 0 to 100 s.
+    if (times.length === 1) this.plot.setScale("x", { min: times[0], max: times[0] + 1e-3 });
+    this.container.dataset.points = String(times.length);
+  }
+}

@@ -35,7 +35,8 @@ export class RunList {
       const speed = run.state === "running" && p.steps_per_s ? `${p.steps_per_s.toFixed(0)}` : "";
       return element("tr", { "data-run": run.id }, [
         element("td", {}, element("a", { href: `#/runs/${run.id}` }, run.id)),
-        element("td", {}, run.name ?? ""),
+        element("td", {}, [run.name ?? "", run.study ? " · " : "",
+                           run.study ? element("a", { href: `#/studies/${run.study}` }, run.study) : ""]),
         element("td", {}, [stateBadge(run.state),
                            run.reason ? element("div", { class: "reason" }, run.reason) : ""]),
         element("td", {}, progressBar(run)),

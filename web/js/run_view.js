@@ -354,12 +354,15 @@ export class RunView {
     this.run = { ...this.run, ...run };
     const r = this.run;
     // The header is rebuilt only when what it shows changes, so that a focused button keeps focus.
-    const headerKey = `${r.id} ${r.state}`;
+    const headerKey = `${r.id} ${r.state} ${r.study ?? ""}`;
     if (headerKey !== this.headerKey) {
       this.headerKey = headerKey;
       this.header.replaceChildren(
         element("h2", {}, [r.id, " ", stateBadge(r.state)]),
         runControls(r, () => this.poller.now()),
+        // A study's run leads back to its study (the poll brings the id; the stream does not).
+        r.study ? element("a", { href: `#/studies/${r.study}`, "data-testid": "run-study" },
+                          `of ${r.study}`) : "",
         this.connection,
       );
     }

@@ -2,6 +2,7 @@
 
 import * as api from "./api.js";
 import { formatNumber } from "./colour.js";
+import { countsText, studyProgressText } from "./study_stats.js";
 
 // element("a", {href: "#"}, ["text", child]): attributes set as given; `false` and null
 // attributes are left out, so boolean attributes read naturally.
@@ -70,6 +71,54 @@ export function runControls(run, after, { deletable = false } = {}) {
         alert(`Delete ${run.id}: ${error.message}`);
       }
       after();
+    });
+    controls.append(remove);
+  }
+  return controls;
+}
+
+// The progress of a study: a bar of the steps done over all its runs, and its runs by state.
+export function studyProgress(study) {
+  const fraction = Math.max(0, Math.min(1, study.progress?.fraction ?? 0));
+  return element("div", { class: "study-progress" }, [
+    element("div", { class: "progress", title: `${(100 * fraction).toFixed(1)} %` }, [
+      element("div", { class: `progress-fill state-${study.state}`, style: `width:${100 * fraction}%` }),
+      element("span", { class: "progress-text" }, studyProgressText(study.progress)),
+    ]),
+    element("div", { class: "counts", "data-testid": "counts" }, countsText(study.counts)),
+  ]);
+}
+
+// Cancel while a study has runs that have not ended; Delete once all have (after a
+// confirmation: it removes every run of the study and their files). after(deleted) runs when a
+// request has been answered.
+export function studyControls(study, after) {
+  const controls = element("div", { class: "controls" });
+  const cancel = element("button", { type: "button", "data-action": "cancel", disabled: study.terminal },
+                         "Cancel");
+  cancel.addEventListener("click", async () => {
+    cancel.disabled = true;
+    try {
+      await api.cancelStudy(study.id);
+    } catch (error) {
+      alert(`Cancel ${study.id}: ${error.message}`);
+    }
+    after(false);
+  });
+  controls.append(cancel);
+  if (study.terminal) {
+    const remove = element("button", { type: "button", "data-action": "delete" }, "Delete");
+    remove.addEventListener("click", async () => {
+      if (!confirm(`Delete ${study.id} with its ${study.run_count} runs and all their files?`)) return;
+      remove.disabled = true;
+      let deleted = false;
+      try {
+        await api.deleteStudy(study.id);
+        deleted = true;
+      } catch (error) {
+        alert(`Delete ${study.id}: ${error.message}`);
+      }
+      after(deleted);
     });
     controls.append(remove);
   }
