@@ -53,6 +53,7 @@ def main(argv):
         figure, axes = plt.subplots(2, 3, figsize=(16, 9))
         time_axes = list(axes[0][:2])
         members = [f["members"][name] for name in f["members"]]
+        occupied = [[], []]  # the histograms' bins that hold particles, to zoom on them
         for m, member in enumerate(members):
             colour = plt.cm.tab10(m % 10)
             name = member.attrs["name"]
@@ -74,10 +75,12 @@ def main(argv):
                 band(axes[1][0], profiles[profile], colour,
                      f"{name}: {profile.removeprefix('height_distribution_')}",
                      linestyle=LINESTYLES[k % len(LINESTYLES)])
-            for axis, histogram in zip(axes[1][1:], ["vertical_velocity_histogram",
-                                                     "kinetic_energy_histogram"]):
+            for k, histogram in enumerate(["vertical_velocity_histogram",
+                                           "kinetic_energy_histogram"]):
                 if histogram in profiles:
-                    band(axis, profiles[histogram], colour, name)
+                    band(axes[1][1 + k], profiles[histogram], colour, name)
+                    occupied[k].extend(profiles[histogram]["axis"][()][
+                        profiles[histogram]["mean"][()] > 0])
         for axis, column in zip(time_axes, time_panels):
             ylabel = column.replace("_", " ")
             if column == "initial_particles_in_riser" and not columns:
@@ -87,7 +90,13 @@ def main(argv):
         label_axis(axes[1][0], "height (m)", "particles per height bin, window mean")
         label_axis(axes[1][1], "vertical velocity (m/s)", "particles per bin, window mean")
         label_axis(axes[1][2], "kinetic energy per mass (J/kg)", "particles per bin, window mean")
+        for k, bins in enumerate(occupied):
+            if bins:
+                lo, hi = min(bins), max(bins)
+                margin = 0.1 * (hi - lo) if hi > lo else 0.5
+                axes[1][1 + k].set_xlim(lo - margin, hi + margin)
         axes[1][2].set_yscale("symlog", linthresh=1.0)
+        axes[1][2].set_ylim(bottom=0)
         axes[0][0].legend(fontsize=8)
         axes[1][0].legend(fontsize=7)
         figure.suptitle(f"study {f.attrs['study']}: mean over seeds, band one standard error")
