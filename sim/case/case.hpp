@@ -165,7 +165,7 @@ struct Collisions {
 
 enum class CouplingMode { two_way, one_way, none };
 enum class DragLaw { wen_yu };
-enum class PorosityConversion { ouyang_li_3d, area_2d };
+enum class PorosityConversion { ouyang_li_3d, area_2d, hoomans_fcc };
 
 struct Coupling {
   CouplingMode mode = CouplingMode::two_way;

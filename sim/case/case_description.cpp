@@ -89,8 +89,12 @@ constexpr std::array kDragChoices = {
 };
 constexpr std::array kPorosityConversionChoices = {
     Choice{"ouyang_li_3d",
-           "paper eq 23: 3D voidage from the 2D area fraction (Ouyang and Li 1999)"},
+           "paper eq 23 as printed: 1 - eps_3d = sqrt(2)/sqrt(pi sqrt 3) (1 - eps_2d)^1.5 (after "
+           "Ouyang and Li 1999), a hexagonal monolayer to simple cubic packing (solids 0.524)"},
     Choice{"area_2d", "the 2D area fraction of eq 22, unconverted"},
+    Choice{"hoomans_fcc",
+           "eq 23 with the coefficient of Hoomans et al. (1996), 2/sqrt(pi sqrt 3): a hexagonal "
+           "monolayer to face-centred cubic packing (solids 0.7405)"},
 };
 constexpr std::array kGasFieldChoices = {
     Choice{"porosity", "eps at cell centres (1)"},

@@ -76,9 +76,11 @@ PorosityReport compute_porosity(const ParticleStore& store, const StaggeredGrid&
     double& solids = solids_area_fraction.values()[c];
     const double eps_2d = porosity_2d(solids, cell_area);
     solids /= cell_area;
-    double eps = settings.conversion == PorosityConversion::ouyang_li_3d
-                     ? porosity_3d_from_2d(eps_2d)
-                     : eps_2d;
+    double eps = eps_2d;
+    if (settings.conversion == PorosityConversion::ouyang_li_3d)
+      eps = porosity_3d_from_2d(eps_2d, eq23_paper_coefficient());
+    if (settings.conversion == PorosityConversion::hoomans_fcc)
+      eps = porosity_3d_from_2d(eps_2d, eq23_hoomans_coefficient());
     report.lowest_before_floor = std::min(report.lowest_before_floor, eps);
     if (eps < settings.floor) {
       eps = settings.floor;

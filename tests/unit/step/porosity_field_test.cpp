@@ -47,10 +47,35 @@ TEST(PorosityField, SolidsAreaIsConservedThroughPeriodicSides) {
     EXPECT_DOUBLE_EQ(eps.values()[c], 1.0 - fraction.values()[c]);
 }
 
-TEST(PorosityField, HexagonalMonolayerMapsToSimpleCubicPacking) {
+// Eq 23 sends the densest 2D packing, the hexagonal monolayer, to a 3D packing: the paper's
+// coefficient to simple cubic (pi / 6), Hoomans et al.'s (1996) to face-centred cubic
+// (pi / (3 sqrt 2)); both leave empty gas empty.
+TEST(PorosityField, HexagonalMonolayerMapsToSimpleCubicOrFaceCentredCubicPacking) {
   const double solids_2d = kPi / (2.0 * std::sqrt(3.0));
-  EXPECT_NEAR(porosity_3d_from_2d(1.0 - solids_2d), 1.0 - kPi / 6.0, 1e-14);
-  EXPECT_DOUBLE_EQ(porosity_3d_from_2d(1.0), 1.0);
+  EXPECT_NEAR(porosity_3d_from_2d(1.0 - solids_2d, eq23_paper_coefficient()), 1.0 - kPi / 6.0,
+              1e-14);
+  EXPECT_NEAR(porosity_3d_from_2d(1.0 - solids_2d, eq23_hoomans_coefficient()),
+              1.0 - kPi / (3.0 * std::sqrt(2.0)), 1e-14);
+  EXPECT_DOUBLE_EQ(porosity_3d_from_2d(1.0, eq23_paper_coefficient()), 1.0);
+  EXPECT_DOUBLE_EQ(porosity_3d_from_2d(1.0, eq23_hoomans_coefficient()), 1.0);
+}
+
+TEST(PorosityField, TheConversionIsTheCasesChoice) {
+  const StaggeredGrid grid(1, 1, 2e-3, 2e-3);
+  ParticleStore store;
+  NewParticle p;
+  p.position = {1e-3, 1e-3};
+  p.radius = 0.5e-3;
+  p.density = 2650.0;
+  store.add(p);
+  CellField fraction, eps;
+  compute_porosity(store, grid, {PorosityConversion::hoomans_fcc, 0.05}, fraction, eps);
+  const double eps_2d = 1.0 - fraction.values()[0];
+  EXPECT_DOUBLE_EQ(eps.values()[0], porosity_3d_from_2d(eps_2d, eq23_hoomans_coefficient()));
+  compute_porosity(store, grid, {PorosityConversion::ouyang_li_3d, 0.05}, fraction, eps);
+  EXPECT_DOUBLE_EQ(eps.values()[0], porosity_3d_from_2d(eps_2d, eq23_paper_coefficient()));
+  compute_porosity(store, grid, {PorosityConversion::area_2d, 0.05}, fraction, eps);
+  EXPECT_DOUBLE_EQ(eps.values()[0], eps_2d);
 }
 
 TEST(PorosityField, FloorIsAppliedAndCounted) {
@@ -67,7 +92,8 @@ TEST(PorosityField, FloorIsAppliedAndCounted) {
       compute_porosity(store, grid, {PorosityConversion::ouyang_li_3d, 0.7}, fraction, eps);
   EXPECT_EQ(report.floored_cells, 1);
   EXPECT_DOUBLE_EQ(eps.values()[0], 0.7);
-  EXPECT_NEAR(report.lowest_before_floor, porosity_3d_from_2d(1.0 - fraction.values()[0]), 1e-15);
+  EXPECT_NEAR(report.lowest_before_floor,
+              porosity_3d_from_2d(1.0 - fraction.values()[0], eq23_paper_coefficient()), 1e-15);
   EXPECT_LT(report.lowest_before_floor, 0.7);
 }
 
