@@ -63,11 +63,9 @@ std::optional<std::string> submitted_case_text(const Json& body, std::string& pr
   const Json& name = body["preset"];
   const Preset* preset = name.is_string() ? find_preset(name.get<std::string>()) : nullptr;
   if (preset == nullptr) {
-    std::string names;
-    for (const Preset& p : presets())
-      names += (names.empty() ? "" : ", ") + std::string(p.name);
-    failure = invalid_body("no such preset", {{FieldProblem::Where::body, "/preset",
-                                               "expected one of the preset names: " + names}});
+    failure =
+        invalid_body("no such preset", {{FieldProblem::Where::body, "/preset",
+                                         "expected one of the preset names: " + preset_names()}});
     return std::nullopt;
   }
   prefix = "/overrides";

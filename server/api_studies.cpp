@@ -41,15 +41,11 @@ Json study_document(const StudyView& study, bool with_members) {
   std::int64_t steps = 0, total_steps = 0, remaining_steps = 0;
   double rate = 0.0;
   for (const StudyRunView& run : study.runs) {
-    if (!run.run) {
-      counts["deleted"] = counts["deleted"].get<int>() + 1;
-      continue;
-    }
-    const std::string state(state_name(run.run->state));
+    const std::string state = run.run ? std::string(state_name(run.run->state)) : "deleted";
     counts[state] = counts[state].get<int>() + 1;
+    if (!run.run) continue;
     const RunProgressView& p = run.run->progress;
-    const std::int64_t done = is_terminal(run.run->state) ? p.total_steps : p.steps;
-    steps += done;
+    steps += is_terminal(run.run->state) ? p.total_steps : p.steps;
     total_steps += p.total_steps;
     if (!is_terminal(run.run->state)) remaining_steps += p.total_steps - p.steps;
     if (run.run->state == RunState::running) rate += p.steps_per_s;
@@ -201,9 +197,9 @@ Response Api::study_summary(const Request& request, const PathParams& params) {
 }
 
 Response Api::study_results(const PathParams& params) {
-  const std::optional<StudyReport> report = studies_.report(params.at("id"));
-  if (!report) return study_not_found(params.at("id"));
-  return file_response(report->results_file, "application/x-hdf5")
+  const std::optional<std::filesystem::path> file = studies_.write_results(params.at("id"));
+  if (!file) return study_not_found(params.at("id"));
+  return file_response(*file, "application/x-hdf5")
       .with_header("Content-Disposition",
                    "attachment; filename=\"" + params.at("id") + "-results.h5\"");
 }

@@ -1,13 +1,13 @@
 #include "server/run_manager.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
+#include "server/unix_time.hpp"
 #include "sim/case/case_json.hpp"
 #include "sim/case/step_count.hpp"
 
@@ -15,10 +15,6 @@ namespace riser::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 std::string progress_for_registry(const RunProgressView& p) {
   return nlohmann::json{{"time_s", p.time_s},

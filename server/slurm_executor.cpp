@@ -115,14 +115,21 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
   bool stop_requested = false;
   std::size_t snapshots = snapshot_files(directory).size();
   RunProgress progress;
+  // The series are read again only when series.csv has grown.
+  std::optional<SeriesTable> series;
+  std::uintmax_t series_bytes = 0;
   const auto report_progress = [&] {
     if (const std::optional<std::string> text = read_text_file(directory / "progress.json"))
       if (const std::optional<RunProgress> read = read_progress_file(*text)) progress = *read;
     if (!options.on_progress || progress.total_steps <= 0) return;
-    std::optional<SeriesTable> series;
-    if (const std::optional<std::string> text = read_text_file(directory / "series.csv"))
-      if (const std::optional<SeriesCsv> csv = read_series_csv(*text); csv && !csv->rows.empty())
-        series = table_of(*csv);
+    std::error_code ignored;
+    if (const std::uintmax_t bytes = fs::file_size(directory / "series.csv", ignored);
+        !ignored && bytes != series_bytes) {
+      series_bytes = bytes;
+      if (const std::optional<std::string> text = read_text_file(directory / "series.csv"))
+        if (const std::optional<SeriesCsv> csv = read_series_csv(*text); csv && !csv->rows.empty())
+          series = table_of(*csv);
+    }
     progress.series = series ? &*series : nullptr;
     options.on_progress(progress);
     progress.series = nullptr;
@@ -153,7 +160,9 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
   const std::optional<int> exit_code = exit_code_in(directory);
   const std::string reason =
       output::read_results_attribute(directory / "results.h5", "reason").value_or("");
-  RunOutcome outcome = job_outcome(exit_code, stop_requested, job, job_info(job), reason);
+  // Slurm's word is needed only for an end that riser run did not report as success.
+  const SlurmJobInfo info = exit_code == 0 ? SlurmJobInfo{} : job_info(job);
+  RunOutcome outcome = job_outcome(exit_code, stop_requested, job, info, reason);
   outcome.steps = progress.steps;
   outcome.time_s = progress.time_s;
   outcome.wall_s = progress.wall_s;

@@ -1,19 +1,15 @@
 #include "server/study_manager.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "server/unix_time.hpp"
 #include "sim/output/output_error.hpp"
 
 namespace riser::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 std::uint64_t id_number(const std::string& id) {
   std::uint64_t number = 0;
@@ -154,6 +150,10 @@ Control StudyManager::remove(const std::string& id) {
   registry_.remove_study(id);
   if (!found->second.idempotency_key.empty()) by_key_.erase(found->second.idempotency_key);
   studies_.erase(found);
+  {
+    const std::lock_guard reports_lock(report_mutex_);
+    reports_.erase(id);
+  }
   std::error_code ignored;
   fs::remove_all(runs_.data_dir() / "studies" / id, ignored);
   return Control::ok;
@@ -162,6 +162,7 @@ Control StudyManager::remove(const std::string& id) {
 std::optional<StudyReport> StudyManager::report(const std::string& id) {
   const std::optional<StudyView> view = get(id);
   if (!view) return std::nullopt;
+  std::string made_from;
   StudyReport report;
   for (const StudyRunView& run : view->runs) {
     StudyRunRecord record{run.member, run.seed, false, "deleted", "", run.run_id, {}};
@@ -171,15 +172,25 @@ std::optional<StudyReport> StudyManager::report(const std::string& id) {
       record.reason = run.run->reason;
       record.directory = run.run->directory;
     }
+    made_from += record.run + " " + record.state + "\n";
     report.runs.push_back(std::move(record));
   }
+  const std::lock_guard lock(report_mutex_);
+  const auto cached = reports_.find(id);
+  if (cached != reports_.end() && cached->second.first == made_from) return cached->second.second;
   report.results = aggregate_study(view->study, view->study_json, report.runs);
+  reports_[id] = {made_from, report};
+  return report;
+}
+
+std::optional<std::filesystem::path> StudyManager::write_results(const std::string& id) {
+  const std::optional<StudyReport> made = report(id);
+  if (!made) return std::nullopt;
   const fs::path directory = runs_.data_dir() / "studies" / id;
-  report.results_file = directory / "results.h5";
   const std::lock_guard lock(report_mutex_);
   fs::create_directories(directory);
-  output::write_study_results(report.results_file, report.results);
-  return report;
+  output::write_study_results(directory / "results.h5", made->results);
+  return directory / "results.h5";
 }
 
 }  // namespace riser::server

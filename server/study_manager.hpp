@@ -39,7 +39,6 @@ struct StudyView {
 struct StudyReport {
   output::StudyResults results;
   std::vector<StudyRunRecord> runs;
-  std::filesystem::path results_file;  // results.h5, written by report()
 };
 
 class StudyManager {
@@ -56,8 +55,12 @@ class StudyManager {
   Control cancel(const std::string& id);
   // Removes a study whose runs have all ended, with its runs; conflict otherwise.
   Control remove(const std::string& id);
-  // The study's numbers so far, with its results.h5 written anew; none for an unknown id.
+  // The study's numbers so far; none for an unknown id. They are computed again only when a run
+  // of the study has changed state since the last time (a succeeded run's files do not change).
   std::optional<StudyReport> report(const std::string& id);
+  // The study's results.h5 (data_dir/studies/<id>/), written anew from report(); none for an
+  // unknown id.
+  std::optional<std::filesystem::path> write_results(const std::string& id);
   const StudyLimits& limits() const { return limits_; }
 
  private:
@@ -77,7 +80,9 @@ class StudyManager {
   StudyLimits limits_;
   Registry registry_;
   mutable std::mutex mutex_;
-  std::mutex report_mutex_;  // one results.h5 written at a time
+  std::mutex report_mutex_;  // guards reports_, and one results.h5 written at a time
+  // By study: the runs' ids and states the report was made from, and the report.
+  std::map<std::string, std::pair<std::string, StudyReport>> reports_;
   std::map<std::string, Entry> studies_;
   std::map<std::string, std::string> by_key_;
   std::uint64_t next_id_ = 1;

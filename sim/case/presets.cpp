@@ -11,4 +11,11 @@ const Preset* find_preset(std::string_view name) {
   return found == all.end() ? nullptr : &*found;
 }
 
+std::string preset_names() {
+  std::string names;
+  for (const Preset& p : presets())
+    names += (names.empty() ? "" : ", ") + std::string(p.name);
+  return names;
+}
+
 }  // namespace riser

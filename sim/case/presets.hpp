@@ -3,6 +3,7 @@
 // The preset cases of configs/, compiled into the library (cmake/EmbedPresets.cmake).
 
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace riser {
@@ -16,5 +17,7 @@ struct Preset {
 
 std::span<const Preset> presets();
 const Preset* find_preset(std::string_view name);
+// Every preset's name, comma-separated: what an error says is allowed.
+std::string preset_names();
 
 }  // namespace riser

@@ -129,10 +129,7 @@ class StudyReader {
       const Json& name = base["preset"];
       const Preset* preset = name.is_string() ? find_preset(name.get<std::string>()) : nullptr;
       if (preset == nullptr) {
-        std::string names;
-        for (const Preset& p : presets())
-          names += (names.empty() ? "" : ", ") + std::string(p.name);
-        error("/base/preset", "expected one of the preset names: " + names);
+        error("/base/preset", "expected one of the preset names: " + preset_names());
         return std::nullopt;
       }
       text = std::string(preset->json);

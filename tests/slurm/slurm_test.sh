@@ -35,8 +35,6 @@ start_riserd() {
   "$riserd" --listen 127.0.0.1:0 --data "$work/data" --executor slurm --slurm-riser "$riser" \
     --workers 8 >>"$work/riserd.log" 2>&1 &
   daemon=$!
-  local before
-  before=$(grep -c listening "$work/riserd.log" || true)
   for _ in $(seq 200); do
     [[ $(grep -c listening "$work/riserd.log" || true) -gt ${1:-0} ]] && break
     sleep 0.05
@@ -79,7 +77,7 @@ for run in $(jq -r '.members[].runs[].run' <<<"$body"); do
   job=$(job_of "$run")
   [[ -n $job ]] || fail "$run ran as no Slurm job"
   scontrol --oneliner show job "$job" | grep -q "JobState=COMPLETED" || fail "job $job of $run did not complete"
-  [[ -s $work/data/runs/$run/slurm.out || -f $work/data/runs/$run/slurm.out ]] || fail "$run has no slurm.out"
+  [[ -f $work/data/runs/$run/slurm.out ]] || fail "$run has no slurm.out"
   [[ $(get "/api/v1/runs/$run" | jq -r .progress.steps) -gt 0 ]] || fail "$run reported no progress"
   [[ $(get "/api/v1/runs/$run" | jq -r .diagnostics.particles_in_riser) != null ]] ||
     fail "$run has no latest diagnostics"

@@ -8,12 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/core/text_file.hpp"
 
 namespace riser {
 namespace {
@@ -146,18 +145,11 @@ TEST(Study, TheLimitsHold) {
   EXPECT_TRUE(has_error(many, "/seeds", "12 runs; allowed: at most 10")) << errors_of(many);
 }
 
-std::string file_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(Study, EveryNamedStudyOfConfigsIsValid) {
   const std::filesystem::path studies = std::filesystem::path(RISER_SOURCE_DIR) / "configs/studies";
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(studies)) {
-    const StudyParseResult r = parse_study(file_text(entry.path()));
+    const StudyParseResult r = parse_study(read_text_file(entry.path()).value_or(""));
     EXPECT_TRUE(r.ok()) << entry.path() << errors_of(r);
     EXPECT_GE(r.ok() ? r.value->seeds : 0, 5) << entry.path() << ": a figure is a mean over seeds";
     ++count;
@@ -168,8 +160,9 @@ TEST(Study, EveryNamedStudyOfConfigsIsValid) {
 // Each member of the paper's sensitivity study is its preset, to the last default: the members'
 // merge patches over inelastic were made from the presets, and must stay in step with them.
 TEST(Study, ThePaperSensitivityStudyIsThePapersSevenPresets) {
-  const StudyParseResult r = parse_study(file_text(std::filesystem::path(RISER_SOURCE_DIR) /
-                                                   "configs/studies/paper_sensitivity.json"));
+  const StudyParseResult r = parse_study(read_text_file(std::filesystem::path(RISER_SOURCE_DIR) /
+                                                        "configs/studies/paper_sensitivity.json")
+                                             .value_or(""));
   ASSERT_TRUE(r.ok()) << errors_of(r);
   ASSERT_EQ(r.value->members.size(), 7u);
   for (const StudyMember& member : r.value->members) {
