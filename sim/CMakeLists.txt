@@ -24,6 +24,7 @@ add_library(riser_sim STATIC
   gas/pressure_correction.cpp
   gas/linear_solvers.cpp
   models/collision/collision_operator.cpp
+  models/collision/contact_group.cpp
   models/coupling/disk_cell_overlap.cpp
   models/coupling/face_weights.cpp
   particle_scene.cpp

@@ -30,6 +30,7 @@ void ParticleScene::end_step(const FeedReport& feed, const SequenceReport& seque
   tally_.dropped += feed.dropped;
   tally_.pair_collisions += sequence.pair_collisions;
   tally_.wall_collisions += sequence.wall_collisions;
+  tally_.sleep_collisions += sequence.sleep_collisions;
   ++steps_;
   time_ = static_cast<double>(steps_) * dt_;
 }
@@ -47,6 +48,7 @@ void ParticleScene::transfer(Archive& archive, Scene& scene) {
   archive.values(store.id);
   archive.values(store.origin);
   archive.values(store.removed);
+  archive.values(store.asleep);
   archive.values(store.local_time);
   archive.values(store.last_collision_time);
   archive.values(store.event_count);
@@ -56,6 +58,7 @@ void ParticleScene::transfer(Archive& archive, Scene& scene) {
   archive.value(scene.tally_.dropped);
   archive.value(scene.tally_.pair_collisions);
   archive.value(scene.tally_.wall_collisions);
+  archive.value(scene.tally_.sleep_collisions);
   archive.value(scene.time_);
   archive.value(scene.steps_);
 }

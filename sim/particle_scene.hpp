@@ -25,6 +25,7 @@ struct ParticleTally {
   std::int64_t dropped = 0;
   std::int64_t pair_collisions = 0;
   std::int64_t wall_collisions = 0;
+  std::int64_t sleep_collisions = 0;  // changed by collisions.sleep (SequenceReport)
 };
 
 class ParticleScene {

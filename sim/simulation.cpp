@@ -22,7 +22,7 @@ Simulation::Simulation(const Case& c)
   if (!c.gas) return;
   gas_.emplace(c);
   const StaggeredGrid& grid = gas_->grid();
-  faces_.emplace(grid);
+  faces_.emplace(grid, c.boundaries);
   drag_ = drag_settings(c);
   StepReport initial;
   update_porosity(initial);

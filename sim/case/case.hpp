@@ -148,6 +148,16 @@ struct CollapseRemedy {
   double normal_velocity_m_s = 1e-3;
 };
 
+// Resting particles put to sleep (docs/design.md section 2.3): a sleeper is fixed, a partner of
+// infinite mass, until an impact, the gas or the loss of its support wakes it.
+struct Sleep {
+  // A particle slower than this (centre and surface) after a collision with a fixed support
+  // below it falls asleep.
+  double speed_m_s = 0.01;
+  // An impact that approaches a sleeper faster than this wakes it.
+  double wake_speed_m_s = 0.05;
+};
+
 struct Collisions {
   bool enabled = true;
   ContactParameters particle_particle{};
@@ -155,6 +165,7 @@ struct Collisions {
   std::vector<PairOverride> pair_overrides;
   std::vector<WallOverride> wall_overrides;
   CollapseRemedy collapse_remedy{};
+  std::optional<Sleep> sleep;  // absent: no particle sleeps
   // Guard against a runaway sequence: a particle in more collisions than this within one time
   // step stops the run with an error naming it and the time.
   std::int64_t max_collisions_per_particle_per_step = 10000;
@@ -166,6 +177,8 @@ struct Collisions {
 enum class CouplingMode { two_way, one_way, none };
 enum class DragLaw { wen_yu };
 enum class PorosityConversion { ouyang_li_3d, area_2d, hoomans_fcc };
+// Which share of the pressure gradient the gas momentum equation carries.
+enum class GasPressureGradient { eps_grad_p, grad_p };
 
 struct Coupling {
   CouplingMode mode = CouplingMode::two_way;
@@ -173,6 +186,9 @@ struct Coupling {
   double porosity_exponent = 4.7;
   double porosity_floor = 0.35;
   PorosityConversion porosity_conversion = PorosityConversion::ouyang_li_3d;
+  GasPressureGradient gas_pressure_gradient = GasPressureGradient::eps_grad_p;
+  // On: the particles take the share of the pressure gradient the gas leaves, and the drag
+  // porosity exponent is porosity_exponent - 1 (drag_porosity_exponent).
   bool pressure_gradient_force = false;
 };
 

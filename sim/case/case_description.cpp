@@ -96,6 +96,16 @@ constexpr std::array kPorosityConversionChoices = {
            "eq 23 with the coefficient of Hoomans et al. (1996), 2/sqrt(pi sqrt 3): a hexagonal "
            "monolayer to face-centred cubic packing (solids 0.7405)"},
 };
+constexpr std::array kGasPressureGradientChoices = {
+    Choice{"eps_grad_p",
+           "paper eq 18: the gas carries -eps grad p, the particles the rest only with "
+           "pressure_gradient_force (Gidaspow's model A); without it, the paper's form, a "
+           "fluidised bed's pressure drop comes out near its weight over eps"},
+    Choice{"grad_p",
+           "the gas carries all of -grad p and the particles' drag with exponent n is the whole "
+           "fluid force (Gidaspow's model B): a fluidised bed's pressure drop is its weight; not "
+           "with pressure_gradient_force"},
+};
 constexpr std::array kGasFieldChoices = {
     Choice{"porosity", "eps at cell centres (1)"},
     Choice{"gas_velocity", "u, v interpolated to cell centres (m/s)"},
@@ -355,6 +365,25 @@ void describe_collapse_remedy(FieldVisitor& v, CollapseRemedy& remedy) {
   remedy.kind = static_cast<CollapseRemedyKind>(kind);
 }
 
+void describe_sleep(FieldVisitor& v, Sleep& sleep) {
+  v.number("speed_m_s", sleep.speed_m_s,
+           NumberRule{.min = 0.0,
+                      .max = 10.0,
+                      .min_exclusive = true,
+                      .unit = "m/s",
+                      .description = "a particle slower than this (centre and surface) after a "
+                                     "collision with a fixed support below it falls asleep"},
+           Need::optional);
+  v.number("wake_speed_m_s", sleep.wake_speed_m_s,
+           NumberRule{.min = 0.0,
+                      .max = 100.0,
+                      .min_exclusive = true,
+                      .unit = "m/s",
+                      .description = "an impact approaching a sleeper faster than this wakes it; "
+                                     "at least speed_m_s"},
+           Need::optional);
+}
+
 void describe_collisions(FieldVisitor& v, Collisions& collisions) {
   v.boolean("enabled", collisions.enabled,
             "false: particles pass through each other (no collision search)");
@@ -378,6 +407,14 @@ void describe_collisions(FieldVisitor& v, Collisions& collisions) {
       "collapse_remedy", "inelastic-collapse remedy",
       [&collisions](FieldVisitor& w) { describe_collapse_remedy(w, collisions.collapse_remedy); },
       Need::optional);
+  bool sleeps = collisions.sleep.has_value();
+  Sleep sleep = collisions.sleep.value_or(Sleep{});
+  v.nullable_object(
+      "sleep", sleeps,
+      "resting particles put to sleep (fixed, of infinite mass) until an impact, the gas or the "
+      "loss of their support wakes them; null (the default) for none",
+      [&sleep](FieldVisitor& w) { describe_sleep(w, sleep); }, Need::optional);
+  collisions.sleep = sleeps ? std::optional<Sleep>(sleep) : std::nullopt;
   v.integer("max_collisions_per_particle_per_step", collisions.max_collisions_per_particle_per_step,
             IntegerRule{.min = 1,
                         .max = 1000000,
@@ -413,8 +450,12 @@ void describe_coupling(FieldVisitor& v, Coupling& coupling) {
            Need::optional);
   spec::enumeration(v, "porosity_conversion", coupling.porosity_conversion,
                     kPorosityConversionChoices, "2D area fraction to porosity");
+  spec::enumeration(v, "gas_pressure_gradient", coupling.gas_pressure_gradient,
+                    kGasPressureGradientChoices, "the gas's share of the pressure gradient");
   v.boolean("pressure_gradient_force", coupling.pressure_gradient_force,
-            "include the -V_p grad p term of eq 12 (the paper neglects it)");
+            "include the pressure-gradient term of eq 12 (the paper neglects it); the drag then "
+            "takes porosity exponent n - 1, so that drag and buoyancy together are Wen and Yu's "
+            "fluid force");
 }
 
 void describe_region(FieldVisitor& v, Region& region) {

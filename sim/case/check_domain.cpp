@@ -163,11 +163,33 @@ void CaseChecks::check_collisions() {
               "elastic; allowed: < time.dt_s (" +
               format_number(c_.time.dt_s) + " s)");
   }
+  if (const std::optional<Sleep>& sleep = c_.collisions.sleep) {
+    if (sleep->wake_speed_m_s < sleep->speed_m_s) {
+      error("/collisions/sleep/wake_speed_m_s",
+            format_number(sleep->wake_speed_m_s) +
+                " m/s is below speed_m_s, so a sleeper would wake on the impacts that put its "
+                "neighbours to sleep; allowed: >= speed_m_s (" +
+                format_number(sleep->speed_m_s) + " m/s)");
+    }
+    if (c_.gravity_m_s2 == Vec2{}) {
+      error("/collisions/sleep", "needs gravity: a sleeper rests on supports below it");
+    }
+    if (!c_.collisions.enabled) {
+      error("/collisions/sleep", "needs collisions.enabled: sleepers are collision partners");
+    }
+  }
 }
 
 void CaseChecks::check_coupling() {
   if (!c_.gas && c_.coupling.mode != CouplingMode::none) {
     error("/coupling/mode", "a case without gas allows only \"none\"");
+  }
+  if (c_.coupling.pressure_gradient_force &&
+      c_.coupling.gas_pressure_gradient == GasPressureGradient::grad_p) {
+    error("/coupling/pressure_gradient_force",
+          "must be false with gas_pressure_gradient \"grad_p\": the gas already carries all of "
+          "the pressure gradient, and the particles' share would count buoyancy twice (use "
+          "\"eps_grad_p\" with the force, or \"grad_p\" without it)");
   }
 }
 

@@ -70,6 +70,15 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
       t.add_column("pair_collisions", "1", "particle-particle collisions in the last interval");
   wall_collisions_ =
       t.add_column("wall_collisions", "1", "particle-wall collisions in the last interval");
+  sleeps_ = c.collisions.sleep.has_value();
+  if (sleeps_) {
+    sleeping_ = t.add_column("sleeping_particles", "1",
+                             "particles asleep on their supports (collisions.sleep)");
+    sleep_collisions_ =
+        t.add_column("sleep_collisions", "1",
+                     "collisions in the last interval that collisions.sleep changed: with a "
+                     "sleeper, or ending with a particle stopped");
+  }
   count_error_ = t.add_column("particle_count_error", "1",
                               "particles in the domain minus (initial + fed - left); 0 when "
                               "particle number balances");
@@ -122,6 +131,8 @@ void DiagnosticsRecorder::observe(const Simulation& sim, const StepReport& repor
   totals_.wall_collisions += report.sequence.wall_collisions;
   interval_.pair_collisions += report.sequence.pair_collisions;
   interval_.wall_collisions += report.sequence.wall_collisions;
+  totals_.sleep_collisions += report.sequence.sleep_collisions;
+  interval_.sleep_collisions += report.sequence.sleep_collisions;
   for (std::size_t s = 0; s < report.sequence.left.size(); ++s) {
     interval_.mass_left_kg += species_mass_kg_[s] * static_cast<double>(report.sequence.left[s][0] +
                                                                         report.sequence.left[s][1]);
@@ -206,6 +217,11 @@ void DiagnosticsRecorder::record(const Simulation& sim) {
   t.set(kinetic_energy_, energy);
   t.set(pair_collisions_, static_cast<double>(interval_.pair_collisions));
   t.set(wall_collisions_, static_cast<double>(interval_.wall_collisions));
+  if (sleeps_) {
+    t.set(sleeping_, static_cast<double>(std::count(sim.particles().asleep.begin(),
+                                                    sim.particles().asleep.end(), 1)));
+    t.set(sleep_collisions_, static_cast<double>(interval_.sleep_collisions));
+  }
   t.set(count_error_, static_cast<double>(static_cast<std::int64_t>(n) -
                                           (initial_count_ + fed_total - left_total)));
   t.set_row(velocity_histogram_, velocity_bins);

@@ -24,6 +24,7 @@ struct RunTotals {
   std::int64_t steps = 0;
   std::int64_t pair_collisions = 0;
   std::int64_t wall_collisions = 0;
+  std::int64_t sleep_collisions = 0;
   int most_simple_iterations = 0;
   double simple_iterations_sum = 0.0;
   double worst_continuity_residual = 0.0;
@@ -52,6 +53,7 @@ class DiagnosticsRecorder {
   struct Interval {
     std::int64_t pair_collisions = 0;
     std::int64_t wall_collisions = 0;
+    std::int64_t sleep_collisions = 0;
     double mass_left_kg = 0.0;
     int most_simple_iterations = 0;
     double continuity_residual = 0.0;
@@ -78,6 +80,8 @@ class DiagnosticsRecorder {
   std::size_t velocity_outside_ = 0, energy_outside_ = 0, pressure_drop_ = 0, slip_velocity_ = 0;
   std::size_t simple_iterations_ = 0, continuity_residual_ = 0, momentum_imbalance_ = 0;
   std::size_t floored_cells_ = 0;
+  bool sleeps_ = false;  // collisions.sleep: the two columns below exist
+  std::size_t sleeping_ = 0, sleep_collisions_ = 0;
   std::int64_t record_every_ = 1;
   std::int64_t initial_count_ = 0;
   double height_m_ = 0.0;

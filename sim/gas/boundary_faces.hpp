@@ -5,11 +5,27 @@
 // outlets, balancing the outflow, and counting the net inflow.
 
 #include <cstdint>
+#include <optional>
 
 #include "sim/case/case.hpp"
 #include "sim/gas/staggered_grid.hpp"
 
 namespace riser {
+
+// Tangential gas velocity a side imposes (walls their surface speed, inlets none), or nothing
+// for an outlet, where the tangential velocity has zero normal gradient.
+inline std::optional<double> tangential_velocity(const Boundary& b) {
+  switch (b.kind) {
+    case BoundaryKind::wall:
+      return b.wall_tangential_velocity_m_s;
+    case BoundaryKind::velocity_inlet:
+      return 0.0;
+    case BoundaryKind::outlet:
+    case BoundaryKind::periodic:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
 
 struct BoundaryFace {
   const Boundary& side;

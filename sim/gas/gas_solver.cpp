@@ -147,6 +147,7 @@ MomentumSettings GasPhase::momentum_settings() const {
       .gravity_m_s2 = case_.gravity_m_s2,
       .convection = solver.convection,
       .consistent_correction = solver.algorithm == PressureVelocityAlgorithm::simplec,
+      .full_pressure_gradient = case_.coupling.gas_pressure_gradient == GasPressureGradient::grad_p,
   };
 }
 

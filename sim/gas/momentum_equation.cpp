@@ -5,6 +5,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "sim/gas/boundary_faces.hpp"
 #include "sim/models/gas/convection_scheme.hpp"
 
 namespace riser {
@@ -17,21 +18,6 @@ double upwind_plus(double diffusion, double flux) {
 }
 double upwind_minus(double diffusion, double flux) {
   return diffusion + std::max(flux, 0.0);
-}
-
-// Tangential gas velocity a side imposes (walls their surface speed, inlets none), or nothing
-// for an outlet, where the tangential velocity has zero normal gradient.
-std::optional<double> tangential_velocity(const Boundary& b) {
-  switch (b.kind) {
-    case BoundaryKind::wall:
-      return b.wall_tangential_velocity_m_s;
-    case BoundaryKind::velocity_inlet:
-      return 0.0;
-    case BoundaryKind::outlet:
-    case BoundaryKind::periodic:
-      return std::nullopt;
-  }
-  return std::nullopt;
 }
 
 // The excess over upwind of the van Leer face value on a face between the points minus and
@@ -194,11 +180,12 @@ void MomentumEquation<Axis>::assemble(const MomentumSettings& s, const MomentumF
     Axis::minus_across_coefficient(row) = th * a_cm;
     const double imbalance = f_ap - f_am + f_cp - f_cm;
     const double transient = rho * volume / dt;
+    const double pressure_share = s.full_pressure_gradient ? 1.0 : eps.face;
     double a_p =
         th * sum + transient * eps.face + std::max(imbalance, 0.0) + f.implicit_source[face];
     double rhs = transient * eps.face_old * u_old[face] + std::max(-imbalance, 0.0) * u[face] +
                  th * boundary + (1.0 - th) * (neighbours_old - sum * u_old[face]) -
-                 eps.face * (state.p[n.cell_plus] - state.p[n.cell_minus]) * h_across +
+                 pressure_share * (state.p[n.cell_plus] - state.p[n.cell_minus]) * h_across +
                  eps.face * gravity_force + f.explicit_source[face];
     if (high_order) {
       // Net outflow of the excess over upwind, at the present iterate (weight theta) and at the
@@ -227,7 +214,7 @@ void MomentumEquation<Axis>::assemble(const MomentumSettings& s, const MomentumF
     row.b = rhs;
     if (update_d) {
       const double neighbours = row.e + row.w + row.n + row.s;
-      d_[face] = eps.face * h_across / (s.consistent_correction ? a_p - neighbours : a_p);
+      d_[face] = pressure_share * h_across / (s.consistent_correction ? a_p - neighbours : a_p);
     }
   }
 }

@@ -27,6 +27,8 @@ struct MomentumSettings {
   ConvectionScheme convection = ConvectionScheme::upwind;
   // d = A / (a_P - sum a_nb) (SIMPLEC) instead of A / a_P (SIMPLE, PISO).
   bool consistent_correction = false;
+  // -grad p on the face's volume instead of eq 18's -eps grad p (coupling.gas_pressure_gradient).
+  bool full_pressure_gradient = false;
 };
 
 // What the assembly reads: the velocities at the present iterate and at the start of the step,

@@ -33,6 +33,8 @@ ParticleModel::ParticleModel(const Case& c)
       height_m(c.domain.height_m),
       contacts(c),
       remedy(c.collisions.collapse_remedy),
+      sleep(c.collisions.sleep),
+      up(c.gravity_m_s2 == Vec2{} ? Vec2{} : -c.gravity_m_s2 / norm(c.gravity_m_s2)),
       collisions(c.collisions.enabled),
       spins(contacts.any_friction()),
       max_collisions_per_particle(c.collisions.max_collisions_per_particle_per_step),

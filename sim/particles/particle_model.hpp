@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sim/case/case.hpp"
@@ -28,8 +29,10 @@ struct ParticleModel {
   std::array<SideBehaviour, 4> sides;  // indexed by Side
   ContactTable contacts;
   CollapseRemedy remedy;
-  bool collisions;  // false: no collision search at all
-  bool spins;       // false: no friction anywhere, spins never change
+  std::optional<Sleep> sleep;  // absent: no particle sleeps
+  Vec2 up;                     // against gravity, a unit vector (0 without gravity)
+  bool collisions;             // false: no collision search at all
+  bool spins;                  // false: no friction anywhere, spins never change
   std::int64_t max_collisions_per_particle;
   std::vector<Species> species;
   Vec2 gravity_m_s2;

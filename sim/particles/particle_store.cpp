@@ -16,6 +16,7 @@ std::size_t ParticleStore::add(const NewParticle& particle) {
   id.push_back(next_id++);
   origin.push_back(particle.origin);
   removed.push_back(0);
+  asleep.push_back(0);
   local_time.push_back(0.0);
   last_collision_time.push_back(-std::numeric_limits<double>::infinity());
   event_count.push_back(0);
@@ -47,6 +48,7 @@ void ParticleStore::reorder(const std::vector<std::size_t>& order) {
   std::vector<std::uint8_t> bytes;
   permute(species, order, bytes);
   permute(removed, order, bytes);
+  permute(asleep, order, bytes);
   std::vector<std::uint64_t> ids;
   permute(id, order, ids);
   std::vector<ParticleOrigin> origins;
@@ -69,6 +71,7 @@ void ParticleStore::compact() {
       id[kept] = id[i];
       origin[kept] = origin[i];
       removed[kept] = 0;
+      asleep[kept] = asleep[i];
       local_time[kept] = local_time[i];
       last_collision_time[kept] = last_collision_time[i];
       event_count[kept] = event_count[i];
@@ -84,6 +87,7 @@ void ParticleStore::compact() {
   id.resize(kept);
   origin.resize(kept);
   removed.resize(kept);
+  asleep.resize(kept);
   event_count.resize(kept);
 }
 

@@ -48,6 +48,7 @@ class ParticleStore {
   std::vector<std::uint64_t> id;
   std::vector<ParticleOrigin> origin;
   std::vector<std::uint8_t> removed;
+  std::vector<std::uint8_t> asleep;  // 1: at rest on its supports (collisions.sleep)
   // Event bookkeeping of the collision sequence.
   std::vector<double> local_time;           // s since the start of the current step
   std::vector<double> last_collision_time;  // s since the start of the run; -inf if none

@@ -86,6 +86,7 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
       {"stage_observers_s", totals.stage_times.observers_s},
       {"pair_collisions", static_cast<double>(totals.pair_collisions)},
       {"wall_collisions", static_cast<double>(totals.wall_collisions)},
+      {"sleep_collisions", static_cast<double>(totals.sleep_collisions)},
       {"mean_simple_iterations", totals.simple_iterations_sum / steps},
       {"most_simple_iterations", totals.most_simple_iterations},
       {"worst_gas_continuity_residual", totals.worst_continuity_residual},

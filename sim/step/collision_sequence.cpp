@@ -7,7 +7,9 @@
 #include "sim/core/simulation_error.hpp"
 #include "sim/models/collision/collision_operator.hpp"
 #include "sim/models/collision/collision_time.hpp"
+#include "sim/models/collision/contact_group.hpp"
 #include "sim/models/collision/inelastic_collapse.hpp"
+#include "sim/models/collision/sleep.hpp"
 
 namespace riser {
 namespace {
@@ -21,10 +23,28 @@ double search_cell_size(const ParticleModel& model) {
   return std::max(1.0, model.cell_size_in_diameters) * diameter;
 }
 
+// Collisions of one particle within one instant (kCascadeWindow of the step) after which its
+// contact group is solved at once: a grain wedged between neighbours runs into the hundreds
+// within 1e-12 of a step and then on without end, while a grain settling onto a bed meets a
+// few neighbours at a time, microseconds apart.
+constexpr std::int32_t kCascade = 32;
+constexpr double kCascadeWindow = 1e-6;
+constexpr int kGroupSweeps = 2000;
+// A group takes in every particle touching one of its members to within this fraction of their
+// contact distance.
+constexpr double kGroupGap = 1e-6;
+constexpr std::size_t kLargestGroup = 4096;
+// Contacts approaching slower than this fraction of the sleep speed are at rest: over a step of
+// 1 ms at the default 0.01 m/s they would close by 1e-14 m, a hundredth of what the overlap
+// checks allow.
+constexpr double kRestingApproach = 1e-9;
+
 }  // namespace
 
 CollisionSequence::CollisionSequence(const ParticleModel& model)
-    : model_(model), grid_(model.box(), search_cell_size(model)) {}
+    : model_(model),
+      grid_(model.box(), search_cell_size(model)),
+      resting_approach_(model.sleep ? kRestingApproach * model.sleep->speed_m_s : 0.0) {}
 
 void CollisionSequence::sort_by_cell(ParticleStore& store) {
   std::vector<std::pair<std::uint32_t, std::size_t>> keyed(store.size());
@@ -101,8 +121,9 @@ Event CollisionSequence::earliest_event(ParticleStore& s, std::size_t i, double 
       const Vec2 r = minimum_image(p - position_at(s, j, now));
       const Vec2 approach_velocity = v - s.velocity[j];
       if (dot(r, approach_velocity) >= 0.0) continue;  // receding: no contact ahead
-      const std::optional<double> delay = pair_collision_time(
-          r, approach_velocity, s.radius[i] + s.radius[j], speed + norm(s.velocity[j]));
+      const std::optional<double> delay =
+          pair_collision_time(r, approach_velocity, s.radius[i] + s.radius[j],
+                              speed + norm(s.velocity[j]), resting_approach_);
       if (delay && now + *delay < best.time) {
         best = Event{.time = now + *delay,
                      .kind = EventKind::pair,
@@ -126,8 +147,9 @@ void CollisionSequence::predict_all_by_pairs(ParticleStore& s) {
     const Vec2 r = minimum_image(s.position[i] - s.position[j]);
     const Vec2 approach_velocity = s.velocity[i] - s.velocity[j];
     if (dot(r, approach_velocity) >= 0.0) return;  // receding: no contact ahead
-    const std::optional<double> delay = pair_collision_time(
-        r, approach_velocity, s.radius[i] + s.radius[j], speed_i + norm(s.velocity[j]));
+    const std::optional<double> delay =
+        pair_collision_time(r, approach_velocity, s.radius[i] + s.radius[j],
+                            speed_i + norm(s.velocity[j]), resting_approach_);
     if (!delay) return;
     if (*delay < first_events_[i].time) {
       first_events_[i] = Event{
@@ -207,6 +229,16 @@ void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_
   sync(s, j, now);
   const Vec2 r = minimum_image(s.position[i] - s.position[j]);
   const Vec2 normal = r / norm(r);
+  if (s.asleep[i] != 0 || s.asleep[j] != 0) {
+    // Two sleepers never approach: one of them is awake.
+    const std::size_t sleeper = s.asleep[i] != 0 ? i : j;
+    const std::size_t awake = sleeper == i ? j : i;
+    if (-dot(s.velocity[awake], sleeper == j ? normal : -normal) <= model_.sleep->wake_speed_m_s) {
+      collide_with_sleeper(s, awake, sleeper, now, run_time);
+      return;
+    }
+    wake(s, sleeper);
+  }
   ContactCoefficients k = model_.contacts.pair(s.species[i], s.species[j]);
   const double t = run_time + now;
   const double approach = -dot(s.velocity[i] - s.velocity[j], normal);
@@ -227,6 +259,13 @@ void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_
   ++report_.pair_collisions;
   count_collision(s, i, now, run_time);
   count_collision(s, j, now, run_time);
+  const bool i_stopped = stop_if_slow(s, i, nullptr, now);
+  const bool j_stopped = stop_if_slow(s, j, nullptr, now);
+  if (i_stopped || j_stopped) ++report_.sleep_collisions;
+  if (model_.sleep && (in_cascade(i, now) || in_cascade(j, now))) {
+    resolve_contact_group(s, i, now, run_time);
+    return;
+  }
   predict(s, i, now);
   predict(s, j, now);
 }
@@ -236,22 +275,250 @@ void CollisionSequence::collide_wall(ParticleStore& s, std::size_t i, Side side,
   sync(s, i, now);
   const Vec2 normal = inward_normal(side);
   ContactCoefficients k = model_.contacts.wall(s.species[i]);
-  const double t = run_time + now;
-  const double since = t - s.last_collision_time[i];
-  const CollisionBody wall{model_.sides[static_cast<std::size_t>(side)].wall_velocity, 0.0, 0.0,
-                           0.0};
-  const double approach = -dot(s.velocity[i] - wall.velocity, normal);
+  const double since = run_time + now - s.last_collision_time[i];
+  const Vec2 wall_velocity = model_.sides[static_cast<std::size_t>(side)].wall_velocity;
+  const double approach = -dot(s.velocity[i] - wall_velocity, normal);
   k.restitution = effective_restitution(model_.remedy, k.restitution, since, since, approach);
+  // A moving wall (a lid) holds no sleeper.
+  collide_with_fixed(s, i, {normal, {wall_velocity, 0.0, 0.0, 0.0}, k, wall_velocity == Vec2{}},
+                     now, run_time);
+}
+
+void CollisionSequence::collide_with_sleeper(ParticleStore& s, std::size_t i, std::size_t j,
+                                             double now, double run_time) {
+  const Vec2 r = minimum_image(s.position[i] - s.position[j]);
+  // The case's restitution, without the collapse remedy: between fixed partners the times
+  // between a particle's collisions grow as it slows, so they cannot collapse, and the TC
+  // model's elastic collisions would trap it in the gap between two of them.
+  collide_with_fixed(s, i,
+                     {r / norm(r),
+                      {{}, 0.0, s.radius[j], 0.0},
+                      model_.contacts.pair(s.species[i], s.species[j]),
+                      true,
+                      true},
+                     now, run_time);
+}
+
+void CollisionSequence::collide_with_fixed(ParticleStore& s, std::size_t i,
+                                           const FixedPartner& partner, double now,
+                                           double run_time) {
   const CollisionBody a{s.velocity[i], s.spin[i], s.radius[i], s.inverse_mass[i]};
-  const CollisionOutcome out =
-      model_.spins ? collide(normal, a, wall, k) : collide_smooth(normal, a, wall, k.restitution);
+  const ContactCoefficients& k = partner.contact;
+  const CollisionOutcome out = model_.spins
+                                   ? collide(partner.normal, a, partner.body, k)
+                                   : collide_smooth(partner.normal, a, partner.body, k.restitution);
   s.velocity[i] = out.velocity_a;
   s.spin[i] = out.spin_a;
-  s.last_collision_time[i] = t;
+  s.last_collision_time[i] = run_time + now;
   ++s.event_count[i];
-  ++report_.wall_collisions;
+  ++(partner.sleeper ? report_.pair_collisions : report_.wall_collisions);
   count_collision(s, i, now, run_time);
+  const bool stopped = stop_if_slow(s, i, partner.holds ? &partner.normal : nullptr, now);
+  if (partner.sleeper || stopped) ++report_.sleep_collisions;
+  if (model_.sleep && in_cascade(i, now)) {
+    resolve_contact_group(s, i, now, run_time);
+    return;
+  }
   predict(s, i, now);
+}
+
+bool CollisionSequence::stop_if_slow(ParticleStore& s, std::size_t i, const Vec2* support,
+                                     double now) {
+  if (!model_.sleep) return false;
+  if (!slow_enough(s.velocity[i], model_.sleep->speed_m_s)) return false;
+  // Slower than the sleep speed after a collision, it stops, and sleeps if its partner was a
+  // fixed one below it. Wedged between partners, a particle would otherwise go on colliding with
+  // them in turn at the same instant, ever slower but without end (measured: 10 000 collisions
+  // of one grain at one instant, its speed down to 1e-72 m/s); stopped, it falls onto a support
+  // at its next gravity kick.
+  sync(s, i, now);
+  s.velocity[i] = {};
+  s.spin[i] = 0.0;
+  if (support && within_support_cone(*support, model_.up)) s.asleep[i] = 1;
+  return true;
+}
+
+void CollisionSequence::wake(ParticleStore& s, std::size_t i) {
+  std::vector<std::size_t>& pending = wake_stack_;
+  pending.assign(1, i);
+  s.asleep[i] = 0;
+  std::array<std::uint32_t, 9> cells{};
+  while (!pending.empty()) {
+    const std::size_t k = pending.back();
+    pending.pop_back();
+    // Sleepers are at rest, so their positions hold at any time of the step.
+    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(k), cells);
+    for (std::size_t c = 0; c < count; ++c) {
+      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
+        if (s.asleep[j] == 0) continue;
+        const Vec2 r = minimum_image(s.position[j] - s.position[k]);
+        if (!within_support_cone(r, model_.up)) continue;
+        if (norm(r) > (s.radius[j] + s.radius[k]) * (1.0 + kSupportGap)) continue;
+        s.asleep[j] = 0;
+        pending.push_back(j);
+      }
+    }
+  }
+}
+
+bool CollisionSequence::supported(const ParticleStore& s, std::size_t i) const {
+  // The normals of its contacts with fixed partners (walls at rest, sleepers), from them to it;
+  // held by one below it within the support cone, or pinched by two facing each other with
+  // friction (pinched_is_held), as a grain wedged between two neighbours is.
+  std::array<Vec2, 8> normals{};
+  std::size_t contacts = 0;
+  bool rough = false;
+  const auto held = [&](Vec2 normal, double friction) {
+    if (within_support_cone(normal, model_.up)) return true;
+    for (std::size_t k = 0; k < contacts; ++k) {
+      if ((rough || friction > 0.0) && dot(normals[k], normal) < 0.0) return true;
+    }
+    if (contacts < normals.size()) normals[contacts++] = normal;
+    rough = rough || friction > 0.0;
+    return false;
+  };
+  const Vec2 p = s.position[i];
+  const double gap = s.radius[i] * kSupportGap;
+  const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
+  for (const Side side : kAllSides) {
+    const auto k = static_cast<std::size_t>(side);
+    const SideBehaviour& b = model_.sides[k];
+    if (b.action != SideAction::reflect || b.wall_velocity != Vec2{}) continue;
+    if (distance[k] - s.radius[i] <= gap &&
+        held(inward_normal(side), model_.contacts.wall(s.species[i]).friction))
+      return true;
+  }
+  std::array<std::uint32_t, 9> cells{};
+  const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
+  for (std::size_t c = 0; c < count; ++c) {
+    for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
+      if (j == i || s.asleep[j] == 0) continue;
+      const Vec2 r = minimum_image(p - s.position[j]);
+      const double d = norm(r);
+      if (d <= (s.radius[i] + s.radius[j]) * (1.0 + kSupportGap) &&
+          held(r / d, model_.contacts.pair(s.species[i], s.species[j]).friction))
+        return true;
+    }
+  }
+  return false;
+}
+
+bool CollisionSequence::in_cascade(std::size_t i, double now) {
+  if (!(now - instant_[i] <= kCascadeWindow * dt_)) {
+    instant_[i] = now;
+    at_instant_[i] = 0;
+  }
+  return ++at_instant_[i] > kCascade;
+}
+
+void CollisionSequence::resolve_contact_group(ParticleStore& s, std::size_t i, double now,
+                                              double run_time) {
+  // The awake particles touching i, and those touching them, in turn; sleepers and walls are
+  // fixed partners at its edge.
+  std::vector<std::size_t>& group = group_;
+  in_group_.assign(s.size(), 0);
+  group.assign(1, i);
+  in_group_[i] = 1;
+  std::vector<GroupContact> contacts;
+  std::vector<GroupBody> bodies;
+  std::array<std::uint32_t, 9> cells{};
+  const auto touching = [&](std::size_t a, std::size_t b) {
+    const Vec2 r = minimum_image(s.position[a] - position_at(s, b, now));
+    return norm(r) <= (s.radius[a] + s.radius[b]) * (1.0 + kGroupGap);
+  };
+  for (std::size_t k = 0; k < group.size() && group.size() < kLargestGroup; ++k) {
+    const std::size_t a = group[k];
+    sync(s, a, now);
+    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(a), cells);
+    for (std::size_t c = 0; c < count; ++c) {
+      for (std::uint32_t b = grid_.first(cells[c]); b != NeighbourGrid::kNone; b = grid_.next(b)) {
+        if (b == a || in_group_[b] != 0 || s.asleep[b] != 0 || s.removed[b] != 0) continue;
+        if (!touching(a, b)) continue;
+        in_group_[b] = 1;
+        group.push_back(b);
+      }
+    }
+  }
+  // Bodies: the group's members, then the sleepers they touch.
+  std::vector<std::int64_t>& slot = body_slot_;
+  slot.assign(s.size(), -1);
+  for (const std::size_t a : group) {
+    slot[a] = static_cast<std::int64_t>(bodies.size());
+    bodies.push_back({s.velocity[a], s.spin[a], s.radius[a], s.inverse_mass[a]});
+  }
+  for (const std::size_t a : group) {
+    const auto index = static_cast<std::uint32_t>(slot[a]);
+    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(a), cells);
+    for (std::size_t c = 0; c < count; ++c) {
+      for (std::uint32_t b = grid_.first(cells[c]); b != NeighbourGrid::kNone; b = grid_.next(b)) {
+        if (b == a || s.removed[b] != 0) continue;
+        // Awake particles beyond a group cut at kLargestGroup are left to the sequence.
+        if (in_group_[b] == 0 && s.asleep[b] == 0) continue;
+        // Each pair of members once, from the lower index.
+        if (in_group_[b] != 0 && (slot[b] < 0 || b < a)) continue;
+        if (!touching(a, b)) continue;
+        if (slot[b] < 0) {
+          slot[b] = static_cast<std::int64_t>(bodies.size());
+          bodies.push_back({{}, 0.0, s.radius[b], 0.0});
+        }
+        const Vec2 r = minimum_image(s.position[a] - position_at(s, b, now));
+        contacts.push_back({index,
+                            slot[b],
+                            r / norm(r),
+                            {},
+                            model_.contacts.pair(s.species[a], s.species[b]).friction});
+      }
+    }
+    const Vec2 p = s.position[a];
+    const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
+    for (const Side side : kAllSides) {
+      const auto k = static_cast<std::size_t>(side);
+      if (model_.sides[k].action != SideAction::reflect) continue;
+      if (distance[k] - s.radius[a] > s.radius[a] * kGroupGap) continue;
+      contacts.push_back({index, -1, inward_normal(side), model_.sides[k].wall_velocity,
+                          model_.contacts.wall(s.species[a]).friction});
+    }
+  }
+  const GroupSolveReport solve =
+      solve_contact_group(bodies, contacts, kGroupSweeps, resting_approach_);
+  // A group jammed against fixed partners (a grain pressed into the gap between two) can leave
+  // the sweeps converging too slowly to end the cascade (measured: 16 grains still approaching
+  // at 1e-5 m/s after 20 000 sweeps); the only motion it allows is none, and it stops.
+  const bool jammed = solve.largest_approach_m_s > resting_approach_;
+  ++report_.contact_groups;
+  report_.sleep_collisions += static_cast<std::int64_t>(contacts.size());
+  const double t = run_time + now;
+  for (const std::size_t a : group) {
+    const GroupBody& body = bodies[static_cast<std::size_t>(slot[a])];
+    s.velocity[a] = jammed ? Vec2{} : body.velocity;
+    s.spin[a] = jammed ? 0.0 : body.spin;
+    s.last_collision_time[a] = t;
+    ++s.event_count[a];
+    at_instant_[a] = 0;
+  }
+  for (const std::size_t a : group)
+    predict(s, a, now);
+}
+
+void CollisionSequence::sleep_stopped(ParticleStore& s) {
+  // In layers: a stopped grain on a stopped grain sleeps once the one below does.
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.asleep[i] != 0 || s.removed[i] != 0 || s.velocity[i] != Vec2{} || s.spin[i] != 0.0)
+        continue;
+      if (!supported(s, i)) continue;
+      s.asleep[i] = 1;
+      changed = true;
+    }
+  }
+}
+
+void CollisionSequence::wake_unsupported(ParticleStore& s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.asleep[i] != 0 && !supported(s, i)) wake(s, i);
+  }
 }
 
 void CollisionSequence::leave(ParticleStore& s, std::size_t i) {
@@ -280,6 +547,12 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
   report_.left = std::move(left);
   const std::size_t n = s.size();
   collisions_in_step_.assign(n, 0);
+  dt_ = dt;
+  if (model_.sleep) {
+    instant_.assign(n, -1.0);
+    at_instant_.assign(n, 0);
+    wake_unsupported(s);
+  }
   if (velocities_changed || !predictions_kept_ || queue_.size() != n) {
     // Every particle afresh: the events are written first and ordered once, in O(n).
     queue_.reset(n);
@@ -344,11 +617,13 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
     }
     s.local_time[i] = 0.0;
   }
+  if (model_.sleep) sleep_stopped(s);
   // Removal renumbers the particles, and with them every event's partner. The kept events'
   // clock is moved on only if the next step uses them.
   predictions_kept_ = !removed;
   dt_of_kept_ = dt;
   s.compact();
+  if (model_.sleep) report_.sleeping = std::count(s.asleep.begin(), s.asleep.end(), 1);
   return report_;
 }
 

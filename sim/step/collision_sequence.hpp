@@ -17,6 +17,7 @@
 
 #include "sim/core/binary_archive.hpp"
 #include "sim/events/event_queue.hpp"
+#include "sim/models/collision/collision_operator.hpp"
 #include "sim/particles/neighbour_grid.hpp"
 #include "sim/particles/particle_model.hpp"
 #include "sim/particles/particle_store.hpp"
@@ -29,6 +30,11 @@ struct SequenceReport {
   std::int64_t cell_crossings = 0;
   std::int64_t stale_events = 0;
   std::int64_t most_collisions_of_one_particle = 0;
+  // The collisions that collisions.sleep changed: those with a sleeper (a partner of infinite
+  // mass at rest) and those after which a particle was stopped.
+  std::int64_t sleep_collisions = 0;
+  std::int64_t contact_groups = 0;  // groups whose impulses were solved at once
+  std::int64_t sleeping = 0;        // particles asleep at the end of the step
   // Particles that left through a removing side: [species][origin].
   std::vector<std::array<std::int64_t, 2>> left;
 };
@@ -74,16 +80,59 @@ class CollisionSequence {
   void predict_all_by_pairs(ParticleStore& s);
   void collide_pair(ParticleStore& s, std::size_t i, std::size_t j, double now, double run_time);
   void collide_wall(ParticleStore& s, std::size_t i, Side side, double now, double run_time);
+  // Particle i (awake) against sleeper j, a partner of infinite mass at rest.
+  void collide_with_sleeper(ParticleStore& s, std::size_t i, std::size_t j, double now,
+                            double run_time);
+  // A body that does not move in the collision: a wall or a sleeper.
+  struct FixedPartner {
+    Vec2 normal;  // from it towards the particle
+    CollisionBody body;
+    ContactCoefficients contact;
+    bool holds = false;    // it can hold a sleeper (a wall at rest, a sleeper)
+    bool sleeper = false;  // counted as a pair collision changed by collisions.sleep
+  };
+  // Particle i (synced to `now`) against a fixed partner, then its stop or sleep, a contact
+  // group if it is in a cascade, and its next event.
+  void collide_with_fixed(ParticleStore& s, std::size_t i, const FixedPartner& partner, double now,
+                          double run_time);
+  // With collisions.sleep, stops particle i if it is slower than the sleep speed after a
+  // collision, and puts it to sleep if `support` (the normal from a fixed partner to it, null
+  // for a partner that moves) holds it from below. Returns whether it stopped.
+  bool stop_if_slow(ParticleStore& s, std::size_t i, const Vec2* support, double now);
+  // Wakes sleeper i and, in turn, every sleeper it supports.
+  void wake(ParticleStore& s, std::size_t i);
+  // Whether sleeper i still rests on a fixed wall or on another sleeper.
+  bool supported(const ParticleStore& s, std::size_t i) const;
+  // Wakes the sleepers whose supports are gone.
+  void wake_unsupported(ParticleStore& s);
+  // At the end of a step, puts to sleep the particles stopped (stop_if_slow, a jammed contact
+  // group) on a support: resting on one another, they may never meet a sleeper in a collision.
+  void sleep_stopped(ParticleStore& s);
   void leave(ParticleStore& s, std::size_t i);
   void cross_cell(ParticleStore& s, std::size_t i, double now);
   void count_collision(const ParticleStore& s, std::size_t i, double now, double run_time);
+  // With collisions.sleep: after a collision of particle i at `now`, whether it has now been in
+  // more than kCascade collisions at this one instant (a cascade among lasting contacts).
+  bool in_cascade(std::size_t i, double now);
+  // Solves the impulses of the group of particles in contact with particle i at once
+  // (contact_group.hpp) and predicts their events again.
+  void resolve_contact_group(ParticleStore& s, std::size_t i, double now, double run_time);
 
   const ParticleModel& model_;
   NeighbourGrid grid_;
   EventQueue queue_;
   std::vector<std::int64_t> collisions_in_step_;
   SequenceReport report_;
-  std::vector<Event> first_events_;  // work array of predict_all_by_pairs
+  double resting_approach_;              // m/s: pair_collision_time's resting_approach
+  std::vector<Event> first_events_;      // work array of predict_all_by_pairs
+  std::vector<std::size_t> wake_stack_;  // work array of wake
+  double dt_ = 0.0;                      // of the step running
+  // Per particle: the start of the instant of its last collisions, and how many it had in it.
+  std::vector<double> instant_;
+  std::vector<std::int32_t> at_instant_;
+  std::vector<std::size_t> group_;  // work arrays of resolve_contact_group
+  std::vector<std::uint8_t> in_group_;
+  std::vector<std::int64_t> body_slot_;
   bool predictions_kept_ = false;
   double dt_of_kept_ = 0.0;  // the step the kept events were predicted in, still to be elapsed
 };

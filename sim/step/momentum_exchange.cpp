@@ -5,21 +5,20 @@
 namespace riser {
 namespace {
 
-Vec2 gas_velocity_at(const GasState& gas, const FaceWeights<UFaceIdx>& u_w,
-                     const FaceWeights<VFaceIdx>& v_w) {
-  return {interpolate(gas.u, u_w), interpolate(gas.v, v_w)};
+Vec2 solved_velocity_at(const GasState& gas, const FaceWeights<UFaceIdx>& u_w,
+                        const FaceWeights<VFaceIdx>& v_w) {
+  return {solved_part(gas.u, u_w), solved_part(gas.v, v_w)};
 }
 
-// Spreads one component of a particle's force law onto its faces, in 3D units: explicit force
-// (N) and implicit coefficient (N s/m).
+// Spreads one component of a particle's force law onto its faces, in 3D units: the explicit
+// force (N) by the spreading weights, the implicit coefficient (N s/m) by the interpolation
+// weights, since the force is implicit in the solved faces' part of u*.
 template <typename Face>
 void spread(const FaceWeights<Face>& w, double explicit_n, double implicit_n_s_m,
             Field<Face>& explicit_sum, Field<Face>& implicit_sum) {
   for (std::size_t k = 0; k < 4; ++k) {
-    const double share = w.weight[k];
-    if (share == 0.0) continue;
-    explicit_sum[w.face[k]] += share * explicit_n;
-    implicit_sum[w.face[k]] += share * implicit_n_s_m;
+    explicit_sum[w.face[k]] += w.spread[k] * explicit_n;
+    implicit_sum[w.face[k]] += w.weight[k] * implicit_n_s_m;
   }
 }
 
@@ -27,7 +26,7 @@ template <typename Face>
 void add_diameter(const FaceWeights<Face>& w, double diameter, Field<Face>& weighted_diameter,
                   Field<Face>& weight_sum) {
   for (std::size_t k = 0; k < 4; ++k) {
-    const double share = w.weight[k];
+    const double share = w.spread[k];
     if (share == 0.0) continue;
     weighted_diameter[w.face[k]] += share * diameter;
     weight_sum[w.face[k]] += share;
@@ -77,6 +76,7 @@ void DragLedger::clear() {
   gain.clear();
   offset.clear();
   gas_velocity.clear();
+  side_velocity.clear();
   survivor.clear();
 }
 
@@ -91,14 +91,16 @@ void DragLedger::place(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u
   gain.push_back(0.0);
   offset.push_back({});
   gas_velocity.push_back({});
+  side_velocity.push_back({});
   survivor.push_back(-1);
 }
 
 void DragLedger::set_drag(std::size_t k, double drag_gain, Vec2 drag_offset,
-                          Vec2 gas_velocity_at_particle) {
+                          Vec2 gas_velocity_at_particle, Vec2 sides_part) {
   gain[k] = drag_gain;
   offset[k] = drag_offset;
   gas_velocity[k] = gas_velocity_at_particle;
+  side_velocity[k] = sides_part;
 }
 
 void compute_slab_depths(const DragLedger& ledger, const StaggeredGrid& grid, FaceDepths& depths) {
@@ -133,12 +135,13 @@ void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& gr
   for (VFaceField* field : {&sources.v_explicit, &sources.v_implicit})
     field->values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
   for (std::size_t k = 0; k < ledger.size(); ++k) {
-    // Force on the gas = -m dv_drag / dt = -(m / dt) (gain u* + offset).
+    // Force on the gas = -m dv_drag / dt = -(m / dt) (gain u* + offset), with u* the solved
+    // faces' part (implicit) plus the sides' part (fixed over the step).
     const double rate = ledger.mass[k] / dt;
     const bool survived = ledger.survivor[k] >= 0;
     const double implicit_part = survived ? rate * ledger.gain[k] : 0.0;
     const Vec2 explicit_part =
-        survived ? -rate * ledger.offset[k]
+        survived ? -rate * (ledger.gain[k] * ledger.side_velocity[k] + ledger.offset[k])
                  : -rate * (ledger.gain[k] * ledger.gas_velocity[k] + ledger.offset[k]);
     spread(ledger.u_weights[k], explicit_part.x, implicit_part, sources.u_explicit,
            sources.u_implicit);
@@ -157,9 +160,13 @@ ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store, co
     const std::int64_t i = ledger.survivor[k];
     Vec2 gas_velocity = ledger.gas_velocity[k];
     if (i >= 0) {
-      gas_velocity = gas_velocity_at(gas, ledger.u_weights[k], ledger.v_weights[k]);
-      store.velocity[static_cast<std::size_t>(i)] +=
-          ledger.gain[k] * (gas_velocity - ledger.gas_velocity[k]);
+      gas_velocity = solved_velocity_at(gas, ledger.u_weights[k], ledger.v_weights[k]) +
+                     ledger.side_velocity[k];
+      // A sleeper's supports take what its drag changes.
+      if (store.asleep[static_cast<std::size_t>(i)] == 0) {
+        store.velocity[static_cast<std::size_t>(i)] +=
+            ledger.gain[k] * (gas_velocity - ledger.gas_velocity[k]);
+      }
     }
     const Vec2 impulse = ledger.mass[k] * (ledger.gain[k] * gas_velocity + ledger.offset[k]);
     report.particle_impulse += impulse;

@@ -3,10 +3,12 @@
 // The momentum that particles and gas exchange through drag in one step (paper eqs 13-16 and
 // 20-21), kept as a ledger from stage 1, where each particle takes its drag, to stage 4, where
 // the gas receives the opposite force. A particle's drag over the step is linear in the gas
-// velocity at it: dv_drag = gain u* + offset (DragUpdate). The gas receives the same linear law on
-// the same faces with the same weights, its u* part implicit (a diagonal coefficient on each
-// face, since sum_f w_f u_f = u*), so the two totals cancel for whatever velocity the gas solve
-// ends with; after the solve each particle's drag is re-evaluated with the new gas velocity.
+// velocity at it: dv_drag = gain u* + offset (DragUpdate), where u* = sum_f w_f u_f + u_sides is
+// the solved faces' part and the sides' part (face_weights.hpp), the latter held fixed over the
+// step. The gas receives the same linear law: the solved faces' part implicit (a diagonal
+// coefficient gain w_f on each face), the rest explicit and spread by the spreading weights,
+// which sum to one. So the two totals cancel for whatever velocity the gas solve ends with;
+// after the solve each particle's drag is re-evaluated with the new gas velocity.
 
 #include <cstdint>
 #include <vector>
@@ -28,6 +30,7 @@ struct DragLedger {
   std::vector<double> gain;            // of the drag update, for both components
   std::vector<Vec2> offset;            // m/s: drag velocity change = gain * u* + offset
   std::vector<Vec2> gas_velocity;      // u* at the particle at stage 1
+  std::vector<Vec2> side_velocity;     // m/s: the sides' part of u*, fixed over the step
   std::vector<std::int64_t> survivor;  // store index after stage 2, -1 for particles that left
 
   std::size_t size() const { return id.size(); }
@@ -35,7 +38,8 @@ struct DragLedger {
   // A particle's entry with its place on the faces; its drag comes later (set_drag).
   void place(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,
              const FaceWeights<VFaceIdx>& v_w, double particle_mass, double particle_diameter);
-  void set_drag(std::size_t k, double drag_gain, Vec2 drag_offset, Vec2 gas_velocity_at_particle);
+  void set_drag(std::size_t k, double drag_gain, Vec2 drag_offset, Vec2 gas_velocity_at_particle,
+                Vec2 sides_part);
 };
 
 struct ExchangeReport {
@@ -55,7 +59,7 @@ struct FaceDepths {
 };
 
 // The slab depths of this step, from the particles placed in the ledger at stage 1: on each face
-// the mean diameter of the particles on it, weighted by their interpolation weights (eq 21).
+// the mean diameter of the particles on it, weighted by their spreading weights (eq 21).
 // Computed once per step: the pressure-gradient force of stage 1 and the sources of stage 3
 // divide by the same depths.
 void compute_slab_depths(const DragLedger& ledger, const StaggeredGrid& grid, FaceDepths& depths);

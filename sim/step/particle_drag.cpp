@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/models/collision/sleep.hpp"
+
 namespace riser {
 namespace {
 
@@ -49,7 +51,7 @@ struct Buoyancy {
 template <typename Face>
 void add_volume(Field<Face>& volume, const FaceWeights<Face>& w, double particle_volume) {
   for (std::size_t k = 0; k < 4; ++k)
-    volume[w.face[k]] += w.weight[k] * particle_volume;
+    volume[w.face[k]] += w.spread[k] * particle_volume;
 }
 
 // (1 - eps_f) dx dy D_f (-G_f) / sum w V on every face with particles; eps_f(face) gives the
@@ -100,7 +102,7 @@ Buoyancy buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const Fac
 
 DragSettings drag_settings(const Case& c) {
   return {{c.gas->density_kg_m3, c.gas->viscosity_pa_s},
-          c.coupling.porosity_exponent,
+          drag_porosity_exponent(c.coupling.porosity_exponent, c.coupling.pressure_gradient_force),
           c.coupling.pressure_gradient_force,
           c.gravity_m_s2};
 }
@@ -135,6 +137,8 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
   Buoyancy per_volume;
   if (settings.pressure_gradient_force)
     per_volume = buoyancy(ledger, grid, depths, porosity, state.p);
+  const double g = norm(settings.gravity_m_s2);
+  const Vec2 down = g > 0.0 ? settings.gravity_m_s2 / g : Vec2{};
   for (std::size_t i = 0; i < store.size(); ++i) {
     const auto& u_w = ledger.u_weights[i];
     const auto& v_w = ledger.v_weights[i];
@@ -145,7 +149,7 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
     const double mass = ledger.mass[i];
     Vec2 acceleration = settings.gravity_m_s2;
     if (settings.pressure_gradient_force) {
-      const Vec2 force_per_volume{interpolate(per_volume.x, u_w), interpolate(per_volume.y, v_w)};
+      const Vec2 force_per_volume{spread_mean(per_volume.x, u_w), spread_mean(per_volume.y, v_w)};
       acceleration += (sphere_volume(diameter) / mass) * force_per_volume;
     }
     const Vec2 slip = gas_velocity - store.velocity[i];
@@ -153,8 +157,13 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
         drag_per_slip_with(eps, porosity_function[cell], norm(slip), diameter, settings.gas);
     const DragUpdate update = exponential_drag_update(mass / per_slip, dt);
     const Vec2 drag_offset = -update.gain * store.velocity[i] + update.lag_s * acceleration;
-    store.velocity[i] += update.gain * gas_velocity + drag_offset + dt * acceleration;
-    ledger.set_drag(i, update.gain, drag_offset, gas_velocity);
+    const Vec2 change = update.gain * gas_velocity + drag_offset + dt * acceleration;
+    // A sleeper's supports hold it while the force on it leans into them; the gas still takes
+    // the drag of the particle at rest.
+    if (store.asleep[i] != 0 && !within_support_cone(change, down)) store.asleep[i] = 0;
+    if (store.asleep[i] == 0) store.velocity[i] += change;
+    ledger.set_drag(i, update.gain, drag_offset, gas_velocity,
+                    {side_part(state.u, u_w), side_part(state.v, v_w)});
   }
 }
 

@@ -3,12 +3,12 @@
 // Stage 1 of a time step with gas: each particle's velocity change over dt from drag and
 // gravity (paper eqs 12-16), integrated exactly for a relaxation time frozen over the step
 // (exponential_drag_update), so that it stays stable when the relaxation time is far below dt.
-// The gas velocity at the particle is interpolated from the solved faces, the porosity taken in
-// its cell; with coupling.pressure_gradient_force the pressure-gradient force of eq 12 joins
-// gravity: on each face's control volume the particles take the share (1 - eps) of the gradient
-// that the gas (eq 18, -eps grad p) leaves, which is -V_p grad p per particle when the 2D and 3D
-// solids fractions agree (they do not under eq 23, hence the share).
-// Each particle's drag goes into the ledger for the gas (momentum_exchange.hpp).
+// The gas velocity at the particle is interpolated from the faces and the sides (face_weights.hpp),
+// the porosity taken in its cell; with coupling.pressure_gradient_force the pressure-gradient force
+// of eq 12 joins gravity: on each face's control volume the particles take the share (1 - eps) of
+// the gradient that the gas (eq 18, -eps grad p) leaves, which is -V_p grad p per particle when the
+// 2D and 3D solids fractions agree (they do not under eq 23, hence the share). Each particle's drag
+// goes into the ledger for the gas (momentum_exchange.hpp).
 
 #include "sim/case/case.hpp"
 #include "sim/gas/gas_solver.hpp"
@@ -21,7 +21,7 @@ namespace riser {
 
 struct DragSettings {
   GasProperties gas{};
-  double porosity_exponent = 4.7;
+  double porosity_exponent = 4.7;  // of the drag: drag_porosity_exponent
   bool pressure_gradient_force = false;
   Vec2 gravity_m_s2{};
 };

@@ -4,13 +4,14 @@
 // guard would stop the run), no overlap after any step, bounded collisions per step, and kinetic
 // energy down to the rest level of the gravity kick, N m (g dt)^2 / 2: a particle at rest gains
 // g dt every step and loses it at its next contact (within a factor of 3, for the phase of the
-// kick at which the energy is read).
+// kick at which the energy is read). The plastic rough bed, where the TC model alone runs into
+// the guard, settles with sleeping particles and contact groups (collisions.sleep).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
-#include "sim/core/simulation_error.hpp"
 #include "tests/support/scene.hpp"
 
 namespace riser {
@@ -103,33 +104,60 @@ TEST(RestingContact, PlasticRoughColumnComesToRestStacked) {
   expect_stacked_column_at_rest(scene);
 }
 
-// A known limit of the TC model: in a bed of plastic rough particles, touching neighbours
-// against a wall can form cages whose collisions come faster than the contact duration, so they
-// stay elastic and rattle without losing energy. Either the bed settles, or the guard turns the
-// rattling into an error that names the particle and the time: never a hang, never an overlap.
-TEST(RestingContact, PlasticRoughBedSettlesOrIsReportedNeverHangs) {
+// The hard case: a bed of plastic rough particles (e = 0, mu = 1). With the TC model alone,
+// touching neighbours against a wall form cages whose collisions come faster than the contact
+// duration, so they stay elastic and rattle without losing energy, and the runaway guard stopped
+// the run at t = 0.76 s. With sleeping particles (collisions.sleep: a particle at rest on its
+// supports is fixed, of infinite mass, until an impact, the gas or the loss of a support wakes
+// it; grains wedged in lasting contact have their impulses solved together) the bed settles:
+// the run finishes without the guard, nothing overlaps, most particles sleep, the rest are
+// stopped, and the kinetic energy is below the rest level of the gravity kick.
+TEST(RestingContact, PlasticRoughBedSettlesAsleep) {
   Simulation scene(test::preset_case("resting_bed", R"({
       "collisions": {"particle_particle": {"restitution": 0.0, "friction": 1.0},
-                     "particle_wall": {"restitution": 0.0, "friction": 1.0}},
+                     "particle_wall": {"restitution": 0.0, "friction": 1.0},
+                     "sleep": {"speed_m_s": 0.01, "wake_speed_m_s": 0.05}},
       "initial_particles": {"random_beds": [{"count": 500,
           "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.02}}]}})"));
-  std::string message;
   std::size_t overlaps = 0;
-  try {
-    while (scene.time() < 2.0) {
-      scene.step();
-      overlaps += test::count_overlaps(scene);
-    }
-  } catch (const SimulationError& error) {
-    message = error.what();
+  std::int64_t collisions = 0;
+  std::int64_t sleep_collisions = 0;
+  std::int64_t last_step_collisions = 0;
+  while (!scene.finished()) {
+    const StepReport report = scene.step();
+    overlaps += test::count_overlaps(scene);
+    last_step_collisions = report.sequence.pair_collisions + report.sequence.wall_collisions;
+    collisions += last_step_collisions;
+    sleep_collisions += report.sequence.sleep_collisions;
   }
   EXPECT_EQ(overlaps, 0U);
-  if (message.empty()) {
-    EXPECT_LT(test::kinetic_energy(scene.particles()), 3.0 * rest_level(scene));
-  } else {
-    EXPECT_NE(message.find("runaway collision sequence at t = "), std::string::npos) << message;
-    RecordProperty("plastic_bed_stopped", message);
-  }
+  EXPECT_DOUBLE_EQ(scene.time(), 2.0);
+  const ParticleStore& s = scene.particles();
+  const auto asleep = std::count(s.asleep.begin(), s.asleep.end(), 1);
+  // Measured: 443 of 500 asleep; the others rest stopped on awake neighbours, each step's kick
+  // costing them a collision (57 in the last step).
+  EXPECT_GE(asleep, 375) << "of 500";
+  EXPECT_LT(test::kinetic_energy(s), 0.1 * rest_level(scene));
+  EXPECT_LT(last_step_collisions, 150) << "a bed at rest costs almost nothing";
+  RecordProperty(
+      "sleeper_collision_fraction",
+      std::to_string(static_cast<double>(sleep_collisions) / static_cast<double>(collisions)));
+}
+
+// The preset's bed (e = 0.9, mu = 0.3) with sleeping particles settles as it does without them,
+// and at rest it costs a few collisions per step instead of about 70 000.
+TEST(RestingContact, BedOf2000SettlesAsleepAtAFractionOfTheCollisions) {
+  Simulation scene(test::preset_case("resting_bed", R"({"collisions": {
+      "sleep": {"speed_m_s": 0.01, "wake_speed_m_s": 0.05}}})"));
+  const SettleResult result = settle(scene, 0.5, 10);
+  EXPECT_EQ(result.overlaps, 0U);
+  EXPECT_LT(result.final_energy, 3.0 * result.rest_level);
+  EXPECT_LT(result.final_energy, 1e-3 * result.largest_energy);
+  const StepReport report = scene.step();
+  // Measured (seeds 3 and 4): 353 collisions and 1649 sleepers in the last step.
+  EXPECT_LT(report.sequence.pair_collisions + report.sequence.wall_collisions, 700)
+      << "a hundredth of the awake bed's";
+  EXPECT_GE(report.sequence.sleeping, 1500);
 }
 
 }  // namespace

@@ -19,14 +19,17 @@ namespace riser {
 // speed |v| or of `speed_scale`, the speeds of the disks themselves (|v_a| + |v_b|). After a
 // plastic collision a touching pair moves together to within the rounding of its velocities;
 // an impulse that small cannot change them, and the pair would collide now again and again.
-inline std::optional<double> pair_collision_time(Vec2 r, Vec2 v, double s,
-                                                 double speed_scale = 0.0) {
+// Nor is an approach slower than `resting_approach` (m/s): the tolerance to which a solve of
+// lasting contacts (contact_group.hpp) leaves them at rest.
+inline std::optional<double> pair_collision_time(Vec2 r, Vec2 v, double s, double speed_scale = 0.0,
+                                                 double resting_approach = 0.0) {
   const double b = dot(r, v);
   if (b >= 0.0) return std::nullopt;
   const double gap = norm_squared(r) - s * s;
   if (gap <= 0.0) {
     const double resolvable = std::max(norm_squared(v), speed_scale * speed_scale);
-    if (b * b <= 1e-28 * norm_squared(r) * resolvable) return std::nullopt;
+    const double floor = std::max(1e-28 * resolvable, resting_approach * resting_approach);
+    if (b * b <= norm_squared(r) * floor) return std::nullopt;
     return 0.0;
   }
   const double discriminant = b * b - norm_squared(v) * gap;

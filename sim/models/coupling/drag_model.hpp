@@ -29,6 +29,16 @@ inline double drag_coefficient_times_slip(double eps, double slip_speed_m_s, dou
          (1.0 + 0.15 * std::pow(re, 0.687));
 }
 
+// The exponent the drag's porosity function takes. Eq 13 with Wen and Yu's n (4.7) is the whole
+// fluid force on a particle in a suspension, drag and buoyancy together (Richardson-Zaki:
+// U = u_t eps^n balances the buoyant weight). When the particles also take their share of the
+// pressure gradient (the force of eq 12), that share is the buoyancy, and the drag alone is
+// eps^(1-n) times the isolated drag at the superficial slip: exponent n - 1 (Gidaspow 1994,
+// Multiphase Flow and Fluidization, ch. 2, model A against model B).
+inline double drag_porosity_exponent(double porosity_exponent, bool pressure_gradient_force) {
+  return pressure_gradient_force ? porosity_exponent - 1.0 : porosity_exponent;
+}
+
 // The porosity function eps^(2-n) of the Wen and Yu drag (eq 13), a property of the cell: the
 // stages take it once per cell, not once per particle.
 inline double drag_porosity_function(double eps, double porosity_exponent) {

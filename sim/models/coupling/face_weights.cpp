@@ -1,6 +1,9 @@
 #include "sim/models/coupling/face_weights.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "sim/gas/boundary_faces.hpp"
 
 namespace riser {
 namespace {
@@ -10,14 +13,85 @@ std::int32_t wrap_index(std::int32_t k, std::int32_t period) {
   return r < 0 ? r + period : r;
 }
 
+// A side's prescribed normal velocity sits on the boundary face `index` at `coordinate`; an
+// outlet's is computed by the solver, so the weights clamp there.
+LatticeEnd normal_end(const Boundary& side, double coordinate, std::int32_t index) {
+  if (side.kind == BoundaryKind::wall || side.kind == BoundaryKind::velocity_inlet)
+    return {LatticeEnd::Kind::boundary_face, coordinate, index, 0.0};
+  return {};
+}
+
+// The faces of the normal velocity along a non-periodic axis of `cells` cells: the solved ones
+// 1 .. cells - 1, between the sides' boundary faces 0 and `cells`.
+AxisLattice normal_lattice(double spacing, std::int32_t cells, const Boundary& low,
+                           const Boundary& high) {
+  return {0.0,
+          spacing,
+          1,
+          cells - 1,
+          false,
+          0,
+          normal_end(low, 0.0, 0),
+          normal_end(high, cells * spacing, cells)};
+}
+
+LatticeEnd tangential_end(const Boundary& side, double coordinate) {
+  const std::optional<double> velocity = tangential_velocity(side);
+  if (!velocity) return {};
+  return {LatticeEnd::Kind::side_velocity, coordinate, 0, *velocity};
+}
+
+template <typename Face>
+class Combination {
+ public:
+  explicit Combination(FaceWeights<Face>& w) : w_(w) {}
+
+  // The interpolation weight of one point of the stencil that lies on an end.
+  void add_end_point(const LatticeEnd& end, Face face, double weight) {
+    if (weight == 0.0) return;
+    if (end.kind == LatticeEnd::Kind::side_velocity) {
+      w_.side_velocity_m_s += weight * end.velocity_m_s;
+      return;
+    }
+    for (std::size_t k = 0; k < used_; ++k) {
+      if (w_.boundary_face[k] == face) {
+        w_.boundary_weight[k] += weight;
+        return;
+      }
+    }
+    w_.boundary_face[used_] = face;
+    w_.boundary_weight[used_] = weight;
+    ++used_;
+  }
+
+ private:
+  FaceWeights<Face>& w_;
+  std::size_t used_ = 0;  // at most 2: one axis of each component ends in boundary faces
+};
+
 template <typename Face, typename FaceOf>
-FaceWeights<Face> combine(const AxisWeights& along_x, const AxisWeights& along_y, FaceOf face_of) {
+FaceWeights<Face> combine(const AxisWeights& x, const AxisWeights& y, FaceOf face_of) {
   FaceWeights<Face> w;
   for (std::size_t a = 0; a < 2; ++a) {
     for (std::size_t b = 0; b < 2; ++b) {
-      w.face[2 * b + a] = face_of(along_x.index[a], along_y.index[b]);
-      w.weight[2 * b + a] = along_x.weight[a] * along_y.weight[b];
+      w.face[2 * b + a] = face_of(x.index[a], y.index[b]);
+      w.weight[2 * b + a] = x.weight[a] * y.weight[b];
+      w.spread[2 * b + a] = x.spread[a] * y.spread[b];
     }
+  }
+  Combination<Face> ends(w);
+  if (x.end) {
+    for (std::size_t b = 0; b < 2; ++b)
+      ends.add_end_point(*x.end, face_of(x.end->index, y.index[b]), x.end_weight * y.weight[b]);
+  }
+  if (y.end) {
+    for (std::size_t a = 0; a < 2; ++a)
+      ends.add_end_point(*y.end, face_of(x.index[a], y.end->index), x.weight[a] * y.end_weight);
+  }
+  if (x.end && y.end) {
+    // A corner: one axis of each component ends in boundary faces, the other in a side velocity.
+    const LatticeEnd& corner = x.end->kind == LatticeEnd::Kind::side_velocity ? *x.end : *y.end;
+    ends.add_end_point(corner, face_of(x.end->index, y.end->index), x.end_weight * y.end_weight);
   }
   return w;
 }
@@ -29,27 +103,58 @@ AxisWeights axis_weights(const AxisLattice& lattice, double coordinate) {
   const double below = std::floor(s);
   const double t = s - below;
   const auto k = static_cast<std::int32_t>(below);
+  AxisWeights w;
   if (lattice.periodic) {
-    return {{wrap_index(k, lattice.period), wrap_index(k + 1, lattice.period)}, {1.0 - t, t}};
+    w.index = {wrap_index(k, lattice.period), wrap_index(k + 1, lattice.period)};
+    w.weight = w.spread = {1.0 - t, t};
+    return w;
   }
-  if (k < lattice.first) return {{lattice.first, lattice.first}, {1.0, 0.0}};
-  if (k >= lattice.last) return {{lattice.last, lattice.last}, {1.0, 0.0}};
-  return {{k, k + 1}, {1.0 - t, t}};
+  if (k >= lattice.first && k < lattice.last) {
+    w.index = {k, k + 1};
+    w.weight = w.spread = {1.0 - t, t};
+    return w;
+  }
+  const bool low = k < lattice.first;
+  const LatticeEnd& end = low ? lattice.low : lattice.high;
+  const std::int32_t edge = low ? lattice.first : lattice.last;
+  w.index = {edge, edge};
+  w.spread = {1.0, 0.0};
+  w.weight = {1.0, 0.0};
+  if (end.kind == LatticeEnd::Kind::clamp) return w;
+  // Linear from the end's value to the edge point, and the end's value beyond the end.
+  const double edge_coordinate = lattice.offset + edge * lattice.spacing;
+  const double toward_edge =
+      std::clamp((coordinate - end.coordinate) / (edge_coordinate - end.coordinate), 0.0, 1.0);
+  w.weight = {toward_edge, 0.0};
+  w.end_weight = 1.0 - toward_edge;
+  w.end = &end;
+  return w;
 }
 
-FaceInterpolation::FaceInterpolation(const StaggeredGrid& grid) : grid_(grid) {
+FaceInterpolation::FaceInterpolation(const StaggeredGrid& grid, const Boundaries& sides)
+    : grid_(grid) {
   const bool periodic_x = grid.periodic_x();
   const bool periodic_y = grid.periodic_y();
   const std::int32_t nx = grid.nx();
   const std::int32_t ny = grid.ny();
   const double dx = grid.dx();
   const double dy = grid.dy();
-  u_x_ = periodic_x ? AxisLattice{0.0, dx, 0, nx - 1, true, nx}
-                    : AxisLattice{0.0, dx, 1, nx - 1, false, 0};
+  const double width = nx * dx;
+  const double height = ny * dy;
+  u_x_ = periodic_x ? AxisLattice{0.0, dx, 0, nx - 1, true, nx, {}, {}}
+                    : normal_lattice(dx, nx, sides.left, sides.right);
   u_y_ = AxisLattice{0.5 * dy, dy, 0, ny - 1, periodic_y, ny};
   v_x_ = AxisLattice{0.5 * dx, dx, 0, nx - 1, periodic_x, nx};
-  v_y_ = periodic_y ? AxisLattice{0.0, dy, 0, ny - 1, true, ny}
-                    : AxisLattice{0.0, dy, 1, ny - 1, false, 0};
+  v_y_ = periodic_y ? AxisLattice{0.0, dy, 0, ny - 1, true, ny, {}, {}}
+                    : normal_lattice(dy, ny, sides.bottom, sides.top);
+  if (!periodic_y) {
+    u_y_.low = tangential_end(sides.bottom, 0.0);
+    u_y_.high = tangential_end(sides.top, height);
+  }
+  if (!periodic_x) {
+    v_x_.low = tangential_end(sides.left, 0.0);
+    v_x_.high = tangential_end(sides.right, width);
+  }
 }
 
 FaceWeights<UFaceIdx> FaceInterpolation::u_weights(double x, double y) const {

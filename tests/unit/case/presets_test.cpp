@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sim/case/case_json.hpp"
+#include "sim/models/feed/feed_rate.hpp"
 
 namespace riser {
 namespace {
@@ -83,8 +84,24 @@ TEST(Presets, PaperPresetsCarryTable1) {
     ASSERT_EQ(c.initial_particles.random_beds.size(), 1U);
     EXPECT_EQ(c.initial_particles.random_beds[0].count, 748);
     ASSERT_TRUE(c.feed.has_value());
-    // More than 7000 particles over the 1.2 s run (the paper's results).
-    EXPECT_GT(748.0 + c.feed->particles_per_s.value_or(0.0) * c.time.end_s, 7000.0);
+    // One mass loading for every case (Table 1): the solids mass of 5500 sand particles per
+    // second, which feeds the sand cases more than 7000 particles over the 1.2 s run (the
+    // paper's results).
+    double mean_mass = 0.0;
+    for (const auto& [name, fraction] : c.feed->number_fractions) {
+      for (const Species& s : c.species) {
+        if (s.name == name) mean_mass += fraction * sphere_mass(s.diameter_m, s.density_kg_m3);
+      }
+    }
+    if (c.feed->number_fractions.empty()) {
+      mean_mass = sphere_mass(c.species[0].diameter_m, c.species[0].density_kg_m3);
+    }
+    const double per_s = c.feed->particles_per_s.value_or(feed_particles_per_s(
+        c.feed->mass_rate_kg_s_per_m.value_or(0.0), c.domain.width_m, mean_mass));
+    EXPECT_NEAR(per_s * mean_mass, 5500.0 * sphere_mass(7e-4, 2650.0), 1e-5 * per_s * mean_mass);
+    if (c.species.size() == 1) {
+      EXPECT_GT(748.0 + per_s * c.time.end_s, 7000.0);
+    }
     const double inflow = c.boundaries.bottom.inflow_velocity_m_s.value_or(0.0);
     EXPECT_TRUE(inflow == 6.5 || inflow == 7.2) << inflow;
     for (const Species& s : c.species) {

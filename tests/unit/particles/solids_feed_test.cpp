@@ -30,7 +30,7 @@ Case feed_case(const std::string& feed_patch) {
 }
 
 TEST(SolidsFeed, FeedsItsRateAndItsFractions) {
-  Simulation scene(feed_case(R"({"particles_per_s": 5500})"));
+  Simulation scene(feed_case(R"({"particles_per_s": 5500, "mass_rate_kg_s_per_m": null})"));
   for (int k = 0; k < 2000; ++k)
     scene.step();  // 0.1 s
   const auto& fed = scene.tally().fed;

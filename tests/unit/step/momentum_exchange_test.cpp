@@ -1,7 +1,7 @@
 // The drag ledger (sim/step/momentum_exchange.cpp, paper eqs 20-21): whatever velocity the gas
 // solve ends with, the drag impulse on the particles and the force impulse on the gas cancel to
 // round-off (Newton's third law), including particles that left during the step; the slab depth
-// of eq 21 is, on each face, the mean diameter of its particles weighted by their interpolation
+// of eq 21 is, on each face, the mean diameter of its particles weighted by their spreading
 // weights (docs/paper.md, eq 21).
 
 #include "sim/step/momentum_exchange.hpp"
@@ -14,22 +14,40 @@ namespace riser {
 namespace {
 
 TEST(MomentumExchange, ImpulsesCancelForAnyFinalGasVelocity) {
+  // The paper's riser: the interpolation of particles near the walls and the inlet reads the
+  // sides' values, which the ledger holds fixed over the step.
   const StaggeredGrid grid(22, 44, 0.07, 0.378);
-  const FaceInterpolation faces(grid);
+  Boundaries sides;
+  sides.bottom.kind = BoundaryKind::velocity_inlet;
+  sides.bottom.inflow_velocity_m_s = 6.5;
+  sides.top.kind = BoundaryKind::outlet;
+  sides.right.wall_tangential_velocity_m_s = 0.5;
+  const FaceInterpolation faces(grid, sides);
   Rng rng(9, 0);
+  GasState stage_one{grid.u_field(), grid.v_field(), grid.cell_field(), grid.cell_field(1.0),
+                     grid.cell_field(1.0)};
+  for (double& u : stage_one.u.values())
+    u = rng.uniform(-2.0, 2.0);
+  for (double& v : stage_one.v.values())
+    v = rng.uniform(0.0, 9.0);
   ParticleStore store;
   DragLedger ledger;
   for (int k = 0; k < 2000; ++k) {
     NewParticle p;
-    p.position = {rng.uniform(0.0, 0.07), rng.uniform(0.0, 0.378)};
-    p.radius = k % 2 ? 0.35e-3 : 0.6e-3;  // two diameters: the face depth is a mixture
+    // Half of them within a cell of a side.
+    p.position = k % 2 ? Vec2{rng.uniform(0.0, 0.07), rng.uniform(0.0, 0.378)}
+                       : Vec2{k % 4 ? rng.uniform(0.0, 3e-3) : rng.uniform(0.067, 0.07),
+                              rng.uniform(0.0, 0.378)};
+    p.radius = k % 3 ? 0.35e-3 : 0.6e-3;  // two diameters: the face depth is a mixture
     p.density = 2650.0;
     const std::size_t i = store.add(p);
-    ledger.place(store.id[i], faces.u_weights(p.position.x, p.position.y),
-                 faces.v_weights(p.position.x, p.position.y), store.mass_of(i), 2 * p.radius);
+    const auto u_w = faces.u_weights(p.position.x, p.position.y);
+    const auto v_w = faces.v_weights(p.position.x, p.position.y);
+    ledger.place(store.id[i], u_w, v_w, store.mass_of(i), 2 * p.radius);
     ledger.set_drag(ledger.size() - 1, rng.uniform(0.0, 1.0),
                     {rng.uniform(-1, 1), rng.uniform(-1, 1)},
-                    {rng.uniform(-1, 7), rng.uniform(-1, 7)});
+                    {interpolate(stage_one.u, u_w), interpolate(stage_one.v, v_w)},
+                    {side_part(stage_one.u, u_w), side_part(stage_one.v, v_w)});
   }
   // Every fifth particle leaves in the step.
   for (std::size_t i = 0; i < store.size(); i += 5)
@@ -46,8 +64,7 @@ TEST(MomentumExchange, ImpulsesCancelForAnyFinalGasVelocity) {
   FaceDepths depths;
   compute_slab_depths(ledger, grid, depths);
   assemble_momentum_sources(ledger, grid, dt, depths, sources);
-  GasState gas{grid.u_field(), grid.v_field(), grid.cell_field(), grid.cell_field(1.0),
-               grid.cell_field(1.0)};
+  GasState gas = stage_one;
   for (double& u : gas.u.values())
     u = rng.uniform(-2.0, 2.0);
   for (double& v : gas.v.values())
@@ -59,7 +76,7 @@ TEST(MomentumExchange, ImpulsesCancelForAnyFinalGasVelocity) {
 
 TEST(MomentumExchange, TheSlabDepthIsTheWeightedMeanDiameterOnEachFace) {
   const StaggeredGrid grid(4, 4, 0.04, 0.04);
-  const FaceInterpolation faces(grid);
+  const FaceInterpolation faces(grid, Boundaries{});
   const Vec2 a{0.013, 0.017};
   const Vec2 b{0.016, 0.012};  // shares faces with a
   const double d_a = 0.7e-3;
@@ -74,8 +91,8 @@ TEST(MomentumExchange, TheSlabDepthIsTheWeightedMeanDiameterOnEachFace) {
   for (std::size_t k = 0; k < 2; ++k) {
     for (std::size_t corner = 0; corner < 4; ++corner) {
       expected_sum[ledger.u_weights[k].face[corner]] +=
-          ledger.u_weights[k].weight[corner] * ledger.diameter[k];
-      expected_weight[ledger.u_weights[k].face[corner]] += ledger.u_weights[k].weight[corner];
+          ledger.u_weights[k].spread[corner] * ledger.diameter[k];
+      expected_weight[ledger.u_weights[k].face[corner]] += ledger.u_weights[k].spread[corner];
     }
   }
   int mixed = 0;

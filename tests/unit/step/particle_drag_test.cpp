@@ -26,7 +26,7 @@ struct Stage {
   Stage()
       : c(test::preset_case("packed_bed_rising_gas", R"({"initial_particles": null})")),
         gas(c),
-        faces(gas.grid()),
+        faces(gas.grid(), c.boundaries),
         settings(drag_settings(c)),
         porosity(gas.grid().cell_field(kEps)) {
     drag_porosity_functions(porosity, settings.porosity_exponent, porosity_function);
@@ -87,6 +87,30 @@ TEST(ParticleDrag, OneStepIsTheExactRelaxationTowardsTheGasUnderGravity) {
   EXPECT_NEAR(s.ledger.gas_velocity[0].y, 2.0, 1e-14) << "a uniform gas interpolates exactly";
   EXPECT_NEAR(s.ledger.gain[0], -std::expm1(-dt / tau), 1e-15);
   EXPECT_NEAR(s.ledger.diameter[0], d, 1e-18);
+}
+
+// A sleeper (collisions.sleep) rests on its supports while the force on it leans into them
+// (within 60 degrees of gravity): it keeps still, and the gas still takes the drag of a particle
+// at rest there. Gas rising at 2 m/s carries a fraction of a sand grain's weight (its terminal
+// velocity in this gas is above 6 m/s); at 20 m/s it lifts it, and the sleeper wakes.
+TEST(ParticleDrag, ASleeperStaysAtRestUnlessTheGasWouldLiftIt) {
+  for (const double gas_speed : {2.0, 20.0}) {
+    Stage s;
+    for (double& v : s.gas.state().v.values())
+      v = gas_speed;
+    const std::size_t i = add_sand(s.store, {0.035, 0.15});
+    s.store.asleep[i] = 1;
+    s.run(5e-5);
+    const bool lifted = gas_speed > 10.0;
+    EXPECT_EQ(s.store.asleep[i], lifted ? 0 : 1) << gas_speed;
+    EXPECT_EQ(s.store.velocity[i].y > 0.0, lifted) << gas_speed;
+    if (!lifted) {
+      EXPECT_EQ(s.store.velocity[i], Vec2{});
+    }
+    ASSERT_EQ(s.ledger.size(), 1u);
+    EXPECT_GT(s.ledger.gain[0] * s.ledger.gas_velocity[0].y + s.ledger.offset[0].y, 0.0)
+        << "the gas feels the drag of the particle at rest";
+  }
 }
 
 TEST(ParticleDrag, AStepFarLongerThanTheRelaxationTimeIsStableAndEndsAtTheBalance) {

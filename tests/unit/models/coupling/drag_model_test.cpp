@@ -41,6 +41,30 @@ TEST(DragModel, PorosityFactorIsEpsToTwoMinusN) {
   EXPECT_NEAR(dense / dilute, std::pow(0.5, 1.0 - 4.7), 1e-12 * dense / dilute);
 }
 
+// A homogeneous suspension in equilibrium (Richardson and Zaki 1954: superficial velocity
+// U = u_t eps^n, slip U / eps) in the Stokes regime, where eq 13 with n is linear in the slip:
+// with n the fluid force on a particle is its buoyant weight (drag and buoyancy together); with
+// the particles' pressure-gradient force on, the drag alone takes n - 1 and is eps times that,
+// the rest, (1 - eps) of the weight, being the particle's share of the pressure gradient
+// (Gidaspow 1994, ch. 2). Stokes regime: 5 um particles in a water-like fluid (Re ~ 1e-4, where
+// the Schiller-Naumann correction is 3e-4).
+TEST(DragModel, WithThePressureGradientForceTheDragTakesExponentNMinusOne) {
+  constexpr GasProperties viscous{1000.0, 1e-3};
+  const double d = 5e-6;
+  const double buoyant_weight = sphere_mass(d, 2650.0 - 1000.0) * 9.81;
+  const double terminal = buoyant_weight / (3.0 * std::numbers::pi * viscous.viscosity_pa_s * d);
+  for (const double eps : {0.45, 0.6, 0.8, 0.95}) {
+    const double n = 4.65;  // Richardson-Zaki in the Stokes regime
+    const double slip = terminal * std::pow(eps, n - 1.0);
+    const double total =
+        drag_per_slip(eps, slip, d, drag_porosity_exponent(n, false), viscous) * slip;
+    const double drag_alone =
+        drag_per_slip(eps, slip, d, drag_porosity_exponent(n, true), viscous) * slip;
+    EXPECT_NEAR(total / buoyant_weight, 1.0, 1e-3) << eps;
+    EXPECT_NEAR(drag_alone / total, eps, 1e-12) << eps;
+  }
+}
+
 // Terminal velocity: m g = drag_per_slip(v) v, by bisection.
 double terminal_velocity(double d, double rho_p) {
   const double weight = sphere_mass(d, rho_p) * 9.81;
