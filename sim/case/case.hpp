@@ -151,8 +151,8 @@ struct CollapseRemedy {
 // Resting particles put to sleep (docs/design.md section 2.3): a sleeper is fixed, a partner of
 // infinite mass, until an impact, the gas or the loss of its support wakes it.
 struct Sleep {
-  // A particle slower than this (centre and surface) after a collision with a fixed support
-  // below it falls asleep.
+  // A particle whose centre is slower than this after a collision stops, and falls asleep if
+  // its partner was a fixed support below it.
   double speed_m_s = 0.01;
   // An impact that approaches a sleeper faster than this wakes it.
   double wake_speed_m_s = 0.05;

@@ -371,8 +371,9 @@ void describe_sleep(FieldVisitor& v, Sleep& sleep) {
                       .max = 10.0,
                       .min_exclusive = true,
                       .unit = "m/s",
-                      .description = "a particle slower than this (centre and surface) after a "
-                                     "collision with a fixed support below it falls asleep"},
+                      .description = "a particle whose centre is slower than this after a "
+                                     "collision stops, and falls asleep if its partner was a "
+                                     "fixed support below it"},
            Need::optional);
   v.number("wake_speed_m_s", sleep.wake_speed_m_s,
            NumberRule{.min = 0.0,

@@ -315,7 +315,8 @@ void CollisionSequence::collide_with_fixed(ParticleStore& s, std::size_t i,
   count_collision(s, i, now, run_time);
   const bool stopped = stop_if_slow(s, i, partner.holds ? &partner.normal : nullptr, now);
   if (partner.sleeper || stopped) ++report_.sleep_collisions;
-  if (model_.sleep && in_cascade(i, now)) {
+  // A particle that fell asleep is fixed: it ends its cascade itself.
+  if (model_.sleep && s.asleep[i] == 0 && in_cascade(i, now)) {
     resolve_contact_group(s, i, now, run_time);
     return;
   }
@@ -364,7 +365,7 @@ void CollisionSequence::wake(ParticleStore& s, std::size_t i) {
 bool CollisionSequence::supported(const ParticleStore& s, std::size_t i) const {
   // The normals of its contacts with fixed partners (walls at rest, sleepers), from them to it;
   // held by one below it within the support cone, or pinched by two facing each other with
-  // friction (pinched_is_held), as a grain wedged between two neighbours is.
+  // friction, as a grain wedged between two neighbours is.
   std::array<Vec2, 8> normals{};
   std::size_t contacts = 0;
   bool rough = false;
@@ -426,14 +427,15 @@ void CollisionSequence::resolve_contact_group(ParticleStore& s, std::size_t i, d
     const Vec2 r = minimum_image(s.position[a] - position_at(s, b, now));
     return norm(r) <= (s.radius[a] + s.radius[b]) * (1.0 + kGroupGap);
   };
+  sync(s, i, now);
   for (std::size_t k = 0; k < group.size() && group.size() < kLargestGroup; ++k) {
     const std::size_t a = group[k];
-    sync(s, a, now);
     const std::size_t count = grid_.neighbour_cells(grid_.cell_of(a), cells);
     for (std::size_t c = 0; c < count; ++c) {
       for (std::uint32_t b = grid_.first(cells[c]); b != NeighbourGrid::kNone; b = grid_.next(b)) {
         if (b == a || in_group_[b] != 0 || s.asleep[b] != 0 || s.removed[b] != 0) continue;
         if (!touching(a, b)) continue;
+        sync(s, b, now);
         in_group_[b] = 1;
         group.push_back(b);
       }
@@ -516,8 +518,17 @@ void CollisionSequence::sleep_stopped(ParticleStore& s) {
 }
 
 void CollisionSequence::wake_unsupported(ParticleStore& s) {
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.asleep[i] != 0 && !supported(s, i)) wake(s, i);
+  // Until nothing changes: a sleeper pinched between two others loses its hold only when one of
+  // them wakes, which may come later in the order.
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.asleep[i] != 0 && !supported(s, i)) {
+        wake(s, i);
+        changed = true;
+      }
+    }
   }
 }
 

@@ -77,6 +77,7 @@ void DragLedger::clear() {
   offset.clear();
   gas_velocity.clear();
   side_velocity.clear();
+  held.clear();
   survivor.clear();
 }
 
@@ -92,6 +93,7 @@ void DragLedger::place(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u
   offset.push_back({});
   gas_velocity.push_back({});
   side_velocity.push_back({});
+  held.push_back(0);
   survivor.push_back(-1);
 }
 
@@ -162,8 +164,9 @@ ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store, co
     if (i >= 0) {
       gas_velocity = solved_velocity_at(gas, ledger.u_weights[k], ledger.v_weights[k]) +
                      ledger.side_velocity[k];
-      // A sleeper's supports take what its drag changes.
-      if (store.asleep[static_cast<std::size_t>(i)] == 0) {
+      // A sleeper's supports take what its drag changes: one asleep at stage 1, which took no
+      // drag, or one that fell asleep since, which must stay at rest.
+      if (ledger.held[k] == 0 && store.asleep[static_cast<std::size_t>(i)] == 0) {
         store.velocity[static_cast<std::size_t>(i)] +=
             ledger.gain[k] * (gas_velocity - ledger.gas_velocity[k]);
       }

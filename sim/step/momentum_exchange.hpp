@@ -31,6 +31,7 @@ struct DragLedger {
   std::vector<Vec2> offset;            // m/s: drag velocity change = gain * u* + offset
   std::vector<Vec2> gas_velocity;      // u* at the particle at stage 1
   std::vector<Vec2> side_velocity;     // m/s: the sides' part of u*, fixed over the step
+  std::vector<std::uint8_t> held;      // 1: asleep at stage 1, its supports took its drag
   std::vector<std::int64_t> survivor;  // store index after stage 2, -1 for particles that left
 
   std::size_t size() const { return id.size(); }
@@ -40,6 +41,8 @@ struct DragLedger {
              const FaceWeights<VFaceIdx>& v_w, double particle_mass, double particle_diameter);
   void set_drag(std::size_t k, double drag_gain, Vec2 drag_offset, Vec2 gas_velocity_at_particle,
                 Vec2 sides_part);
+  // Marks entry k as a sleeper whose supports take its drag (collisions.sleep).
+  void hold(std::size_t k) { held[k] = 1; }
 };
 
 struct ExchangeReport {

@@ -161,7 +161,11 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
     // A sleeper's supports hold it while the force on it leans into them; the gas still takes
     // the drag of the particle at rest.
     if (store.asleep[i] != 0 && !within_support_cone(change, down)) store.asleep[i] = 0;
-    if (store.asleep[i] == 0) store.velocity[i] += change;
+    if (store.asleep[i] == 0) {
+      store.velocity[i] += change;
+    } else {
+      ledger.hold(i);
+    }
     ledger.set_drag(i, update.gain, drag_offset, gas_velocity,
                     {side_part(state.u, u_w), side_part(state.v, v_w)});
   }

@@ -108,6 +108,7 @@ TEST(ParticleDrag, ASleeperStaysAtRestUnlessTheGasWouldLiftIt) {
       EXPECT_EQ(s.store.velocity[i], Vec2{});
     }
     ASSERT_EQ(s.ledger.size(), 1u);
+    EXPECT_EQ(s.ledger.held[0], lifted ? 0 : 1) << "its supports take the drag";
     EXPECT_GT(s.ledger.gain[0] * s.ledger.gas_velocity[0].y + s.ledger.offset[0].y, 0.0)
         << "the gas feels the drag of the particle at rest";
   }
