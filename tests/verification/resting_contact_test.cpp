@@ -134,8 +134,8 @@ TEST(RestingContact, PlasticRoughBedSettlesAsleep) {
   EXPECT_DOUBLE_EQ(scene.time(), 2.0);
   const ParticleStore& s = scene.particles();
   const auto asleep = std::count(s.asleep.begin(), s.asleep.end(), 1);
-  // Measured: 443 of 500 asleep; the others rest stopped on awake neighbours, each step's kick
-  // costing them a collision (57 in the last step).
+  // Measured: 426 of 500 asleep; the others rest stopped on awake neighbours, each step's kick
+  // costing them a collision (74 in the last step).
   EXPECT_GE(asleep, 375) << "of 500";
   EXPECT_LT(test::kinetic_energy(s), 0.1 * rest_level(scene));
   EXPECT_LT(last_step_collisions, 150) << "a bed at rest costs almost nothing";
