@@ -30,9 +30,6 @@ double search_cell_size(const ParticleModel& model) {
 constexpr std::int32_t kCascade = 32;
 constexpr double kCascadeWindow = 1e-6;
 constexpr int kGroupSweeps = 2000;
-// A group takes in every particle touching one of its members to within this fraction of their
-// contact distance.
-constexpr double kGroupGap = 1e-6;
 constexpr std::size_t kLargestGroup = 4096;
 // Contacts approaching slower than this fraction of the sleep speed are at rest: over a step of
 // 1 ms at the default 0.01 m/s they would close by 1e-14 m, a hundredth of what the overlap
@@ -339,69 +336,83 @@ bool CollisionSequence::stop_if_slow(ParticleStore& s, std::size_t i, const Vec2
   return true;
 }
 
+template <typename Visit>
+void CollisionSequence::for_each_neighbour(std::size_t i, Visit&& visit) const {
+  std::array<std::uint32_t, 9> cells{};
+  const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
+  for (std::size_t c = 0; c < count; ++c) {
+    for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
+      if (j != i) visit(j);
+    }
+  }
+}
+
+Vec2 CollisionSequence::offset_at(const ParticleStore& s, std::size_t a, std::size_t b,
+                                  double now) const {
+  return minimum_image(position_at(s, a, now) - position_at(s, b, now));
+}
+
+bool CollisionSequence::touching(const ParticleStore& s, std::size_t a, std::size_t b,
+                                 double now) const {
+  return norm(offset_at(s, a, b, now)) <= (s.radius[a] + s.radius[b]) * (1.0 + kTouchingGap);
+}
+
+template <typename Visit>
+void CollisionSequence::for_each_wall_touching(const ParticleStore& s, std::size_t i,
+                                               Visit&& visit) const {
+  const Vec2 p = s.position[i];
+  const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
+  for (const Side side : kAllSides) {
+    const auto k = static_cast<std::size_t>(side);
+    if (model_.sides[k].action != SideAction::reflect) continue;
+    if (distance[k] - s.radius[i] <= s.radius[i] * kTouchingGap) visit(side, model_.sides[k]);
+  }
+}
+
 void CollisionSequence::wake(ParticleStore& s, std::size_t i) {
   std::vector<std::size_t>& pending = wake_stack_;
   pending.assign(1, i);
   s.asleep[i] = 0;
-  std::array<std::uint32_t, 9> cells{};
   while (!pending.empty()) {
     const std::size_t k = pending.back();
     pending.pop_back();
     // Sleepers are at rest, so their positions hold at any time of the step.
-    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(k), cells);
-    for (std::size_t c = 0; c < count; ++c) {
-      for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
-        if (s.asleep[j] == 0) continue;
-        const Vec2 r = minimum_image(s.position[j] - s.position[k]);
-        if (!within_support_cone(r, model_.up)) continue;
-        if (norm(r) > (s.radius[j] + s.radius[k]) * (1.0 + kSupportGap)) continue;
-        s.asleep[j] = 0;
-        pending.push_back(j);
-      }
-    }
+    for_each_neighbour(k, [&](std::size_t j) {
+      if (s.asleep[j] == 0 || !within_support_cone(offset_at(s, j, k, 0.0), model_.up)) return;
+      if (!touching(s, j, k, 0.0)) return;
+      s.asleep[j] = 0;
+      pending.push_back(j);
+    });
   }
 }
 
 bool CollisionSequence::supported(const ParticleStore& s, std::size_t i) const {
   // The normals of its contacts with fixed partners (walls at rest, sleepers), from them to it;
   // held by one below it within the support cone, or pinched by two facing each other with
-  // friction, as a grain wedged between two neighbours is.
+  // friction, as a grain wedged between two neighbours is. Called between steps, when every
+  // position is at the step's start.
   std::array<Vec2, 8> normals{};
   std::size_t contacts = 0;
   bool rough = false;
-  const auto held = [&](Vec2 normal, double friction) {
-    if (within_support_cone(normal, model_.up)) return true;
+  bool held = false;
+  const auto hold = [&](Vec2 normal, double friction) {
+    if (within_support_cone(normal, model_.up)) held = true;
     for (std::size_t k = 0; k < contacts; ++k) {
-      if ((rough || friction > 0.0) && dot(normals[k], normal) < 0.0) return true;
+      if ((rough || friction > 0.0) && dot(normals[k], normal) < 0.0) held = true;
     }
     if (contacts < normals.size()) normals[contacts++] = normal;
     rough = rough || friction > 0.0;
-    return false;
   };
-  const Vec2 p = s.position[i];
-  const double gap = s.radius[i] * kSupportGap;
-  const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
-  for (const Side side : kAllSides) {
-    const auto k = static_cast<std::size_t>(side);
-    const SideBehaviour& b = model_.sides[k];
-    if (b.action != SideAction::reflect || b.wall_velocity != Vec2{}) continue;
-    if (distance[k] - s.radius[i] <= gap &&
-        held(inward_normal(side), model_.contacts.wall(s.species[i]).friction))
-      return true;
-  }
-  std::array<std::uint32_t, 9> cells{};
-  const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
-  for (std::size_t c = 0; c < count; ++c) {
-    for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
-      if (j == i || s.asleep[j] == 0) continue;
-      const Vec2 r = minimum_image(p - s.position[j]);
-      const double d = norm(r);
-      if (d <= (s.radius[i] + s.radius[j]) * (1.0 + kSupportGap) &&
-          held(r / d, model_.contacts.pair(s.species[i], s.species[j]).friction))
-        return true;
-    }
-  }
-  return false;
+  for_each_wall_touching(s, i, [&](Side side, const SideBehaviour& wall) {
+    if (wall.wall_velocity == Vec2{})
+      hold(inward_normal(side), model_.contacts.wall(s.species[i]).friction);
+  });
+  for_each_neighbour(i, [&](std::size_t j) {
+    if (held || s.asleep[j] == 0 || !touching(s, i, j, 0.0)) return;
+    const Vec2 r = offset_at(s, i, j, 0.0);
+    hold(r / norm(r), model_.contacts.pair(s.species[i], s.species[j]).friction);
+  });
+  return held;
 }
 
 bool CollisionSequence::in_cascade(std::size_t i, double now) {
@@ -415,71 +426,54 @@ bool CollisionSequence::in_cascade(std::size_t i, double now) {
 void CollisionSequence::resolve_contact_group(ParticleStore& s, std::size_t i, double now,
                                               double run_time) {
   // The awake particles touching i, and those touching them, in turn; sleepers and walls are
-  // fixed partners at its edge.
+  // fixed partners at its edge. in_group_ and body_slot_ are reset before returning.
   std::vector<std::size_t>& group = group_;
-  in_group_.assign(s.size(), 0);
   group.assign(1, i);
   in_group_[i] = 1;
-  std::vector<GroupContact> contacts;
-  std::vector<GroupBody> bodies;
-  std::array<std::uint32_t, 9> cells{};
-  const auto touching = [&](std::size_t a, std::size_t b) {
-    const Vec2 r = minimum_image(s.position[a] - position_at(s, b, now));
-    return norm(r) <= (s.radius[a] + s.radius[b]) * (1.0 + kGroupGap);
-  };
   sync(s, i, now);
   for (std::size_t k = 0; k < group.size() && group.size() < kLargestGroup; ++k) {
-    const std::size_t a = group[k];
-    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(a), cells);
-    for (std::size_t c = 0; c < count; ++c) {
-      for (std::uint32_t b = grid_.first(cells[c]); b != NeighbourGrid::kNone; b = grid_.next(b)) {
-        if (b == a || in_group_[b] != 0 || s.asleep[b] != 0 || s.removed[b] != 0) continue;
-        if (!touching(a, b)) continue;
-        sync(s, b, now);
-        in_group_[b] = 1;
-        group.push_back(b);
-      }
-    }
+    for_each_neighbour(group[k], [&](std::size_t b) {
+      if (in_group_[b] != 0 || s.asleep[b] != 0 || s.removed[b] != 0) return;
+      if (!touching(s, group[k], b, now)) return;
+      sync(s, b, now);
+      in_group_[b] = 1;
+      group.push_back(b);
+    });
   }
   // Bodies: the group's members, then the sleepers they touch.
+  std::vector<GroupContact> contacts;
+  std::vector<GroupBody> bodies;
+  std::vector<std::size_t>& particle_of = body_particle_;
+  particle_of.clear();
   std::vector<std::int64_t>& slot = body_slot_;
-  slot.assign(s.size(), -1);
-  for (const std::size_t a : group) {
+  const auto add_body = [&](std::size_t a, const GroupBody& body) {
     slot[a] = static_cast<std::int64_t>(bodies.size());
-    bodies.push_back({s.velocity[a], s.spin[a], s.radius[a], s.inverse_mass[a]});
-  }
+    bodies.push_back(body);
+    particle_of.push_back(a);
+  };
+  for (const std::size_t a : group)
+    add_body(a, {s.velocity[a], s.spin[a], s.radius[a], s.inverse_mass[a]});
   for (const std::size_t a : group) {
     const auto index = static_cast<std::uint32_t>(slot[a]);
-    const std::size_t count = grid_.neighbour_cells(grid_.cell_of(a), cells);
-    for (std::size_t c = 0; c < count; ++c) {
-      for (std::uint32_t b = grid_.first(cells[c]); b != NeighbourGrid::kNone; b = grid_.next(b)) {
-        if (b == a || s.removed[b] != 0) continue;
-        // Awake particles beyond a group cut at kLargestGroup are left to the sequence.
-        if (in_group_[b] == 0 && s.asleep[b] == 0) continue;
-        // Each pair of members once, from the lower index.
-        if (in_group_[b] != 0 && (slot[b] < 0 || b < a)) continue;
-        if (!touching(a, b)) continue;
-        if (slot[b] < 0) {
-          slot[b] = static_cast<std::int64_t>(bodies.size());
-          bodies.push_back({{}, 0.0, s.radius[b], 0.0});
-        }
-        const Vec2 r = minimum_image(s.position[a] - position_at(s, b, now));
-        contacts.push_back({index,
-                            slot[b],
-                            r / norm(r),
-                            {},
-                            model_.contacts.pair(s.species[a], s.species[b]).friction});
-      }
-    }
-    const Vec2 p = s.position[a];
-    const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
-    for (const Side side : kAllSides) {
-      const auto k = static_cast<std::size_t>(side);
-      if (model_.sides[k].action != SideAction::reflect) continue;
-      if (distance[k] - s.radius[a] > s.radius[a] * kGroupGap) continue;
-      contacts.push_back({index, -1, inward_normal(side), model_.sides[k].wall_velocity,
+    for_each_neighbour(a, [&](std::size_t b) {
+      if (s.removed[b] != 0) return;
+      // Awake particles beyond a group cut at kLargestGroup are left to the sequence.
+      if (in_group_[b] == 0 && s.asleep[b] == 0) return;
+      // Each pair of members once, from the lower index.
+      if (in_group_[b] != 0 && b < a) return;
+      if (!touching(s, a, b, now)) return;
+      if (slot[b] < 0) add_body(b, {{}, 0.0, s.radius[b], 0.0});
+      const Vec2 r = offset_at(s, a, b, now);
+      contacts.push_back({index,
+                          slot[b],
+                          r / norm(r),
+                          {},
+                          model_.contacts.pair(s.species[a], s.species[b]).friction});
+    });
+    for_each_wall_touching(s, a, [&](Side side, const SideBehaviour& wall) {
+      contacts.push_back({index, -1, inward_normal(side), wall.wall_velocity,
                           model_.contacts.wall(s.species[a]).friction});
-    }
+    });
   }
   const GroupSolveReport solve =
       solve_contact_group(bodies, contacts, kGroupSweeps, resting_approach_);
@@ -497,20 +491,28 @@ void CollisionSequence::resolve_contact_group(ParticleStore& s, std::size_t i, d
     s.last_collision_time[a] = t;
     ++s.event_count[a];
     at_instant_[a] = 0;
+    in_group_[a] = 0;
   }
+  for (const std::size_t a : particle_of)
+    slot[a] = -1;
   for (const std::size_t a : group)
     predict(s, a, now);
 }
 
 void CollisionSequence::sleep_stopped(ParticleStore& s) {
-  // In layers: a stopped grain on a stopped grain sleeps once the one below does.
+  // The particles a collision stopped this step, then in layers: a stopped grain on a stopped
+  // grain sleeps once the one below does.
+  std::vector<std::size_t>& stopped = wake_stack_;
+  stopped.clear();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.asleep[i] == 0 && s.removed[i] == 0 && s.velocity[i] == Vec2{} && s.spin[i] == 0.0)
+      stopped.push_back(i);
+  }
   bool changed = true;
   while (changed) {
     changed = false;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.asleep[i] != 0 || s.removed[i] != 0 || s.velocity[i] != Vec2{} || s.spin[i] != 0.0)
-        continue;
-      if (!supported(s, i)) continue;
+    for (const std::size_t i : stopped) {
+      if (s.asleep[i] != 0 || !supported(s, i)) continue;
       s.asleep[i] = 1;
       changed = true;
     }
@@ -562,6 +564,8 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
   if (model_.sleep) {
     instant_.assign(n, -1.0);
     at_instant_.assign(n, 0);
+    in_group_.assign(n, 0);
+    body_slot_.assign(n, -1);
     wake_unsupported(s);
   }
   if (velocities_changed || !predictions_kept_ || queue_.size() != n) {

@@ -103,6 +103,15 @@ class CollisionSequence {
   void wake(ParticleStore& s, std::size_t i);
   // Whether sleeper i still rests on a fixed wall or on another sleeper.
   bool supported(const ParticleStore& s, std::size_t i) const;
+  // visit(j) for every particle j of the 3 x 3 block of cells around particle i, but i.
+  template <typename Visit>
+  void for_each_neighbour(std::size_t i, Visit&& visit) const;
+  // visit(side, behaviour) for every reflecting side particle i touches (kTouchingGap).
+  template <typename Visit>
+  void for_each_wall_touching(const ParticleStore& s, std::size_t i, Visit&& visit) const;
+  // r_a - r_b at `now`, and whether a and b touch then (kTouchingGap).
+  Vec2 offset_at(const ParticleStore& s, std::size_t a, std::size_t b, double now) const;
+  bool touching(const ParticleStore& s, std::size_t a, std::size_t b, double now) const;
   // Wakes the sleepers whose supports are gone.
   void wake_unsupported(ParticleStore& s);
   // At the end of a step, puts to sleep the particles stopped (stop_if_slow, a jammed contact
@@ -125,14 +134,15 @@ class CollisionSequence {
   SequenceReport report_;
   double resting_approach_;              // m/s: pair_collision_time's resting_approach
   std::vector<Event> first_events_;      // work array of predict_all_by_pairs
-  std::vector<std::size_t> wake_stack_;  // work array of wake
+  std::vector<std::size_t> wake_stack_;  // work array of wake and sleep_stopped
   double dt_ = 0.0;                      // of the step running
   // Per particle: the start of the instant of its last collisions, and how many it had in it.
   std::vector<double> instant_;
   std::vector<std::int32_t> at_instant_;
   std::vector<std::size_t> group_;  // work arrays of resolve_contact_group
   std::vector<std::uint8_t> in_group_;
-  std::vector<std::int64_t> body_slot_;
+  std::vector<std::int64_t> body_slot_;  // -1 outside resolve_contact_group
+  std::vector<std::size_t> body_particle_;
   bool predictions_kept_ = false;
   double dt_of_kept_ = 0.0;  // the step the kept events were predicted in, still to be elapsed
 };

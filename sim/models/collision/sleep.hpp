@@ -15,9 +15,10 @@
 namespace riser {
 
 inline constexpr double kSupportConeCosine = 0.5;
-// A support touches the particle it holds to within this fraction of their contact distance
-// (sleepers rest at the distance of the collision that stopped them, exact to round-off).
-inline constexpr double kSupportGap = 1e-6;
+// Two particles touch, for supports, wakes and contact groups, to within this fraction of their
+// contact distance (a particle rests at the distance of the collision that stopped it, exact to
+// round-off).
+inline constexpr double kTouchingGap = 1e-6;
 
 // Whether `direction` (from a support to the particle it holds, or of the force it must hold
 // against) lies within the cone about `axis` (a unit vector).

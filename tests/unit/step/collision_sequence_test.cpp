@@ -32,6 +32,16 @@ void expect_same_motion(const ParticleStore& a, const ParticleStore& b, double t
   }
 }
 
+// The case `text` describes; fails the test when it does not validate.
+Case parsed(const std::string& text) {
+  const CaseParseResult result = parse_case(text);
+  std::string errors;
+  for (const CaseError& error : result.errors)
+    errors += "\n  " + error.to_string();
+  EXPECT_TRUE(result.ok()) << errors;
+  return result.value.value_or(Case{});
+}
+
 // A closed 0.1 m box without gas or gravity holding the given particles (JSON list).
 Case box_case(const std::string& particles, const std::string& extra = "") {
   const std::string text = R"({"domain": {"width_m": 0.1, "height_m": 0.1}, "gas": null,
@@ -40,12 +50,7 @@ Case box_case(const std::string& particles, const std::string& extra = "") {
     "time": {"dt_s": 1e-3, "end_s": 1}, "output": {"snapshot_interval_s": 0.01},
     "initial_particles": {"particles": )" +
                            particles + "}" + extra + "}";
-  const CaseParseResult result = parse_case(text);
-  std::string errors;
-  for (const CaseError& error : result.errors)
-    errors += "\n  " + error.to_string();
-  EXPECT_TRUE(result.ok()) << errors;
-  return result.value.value_or(Case{});
+  return parsed(text);
 }
 
 TEST(CollisionSequence, HeadOnPairCollidesAtTheRightTimeAndPlace) {
@@ -240,12 +245,7 @@ Case sleeping_box_case(const std::string& particles, double wake_speed_m_s,
                            std::to_string(wake_speed_m_s) + R"(}},
     "initial_particles": {"particles": )" +
                            particles + "}}";
-  const CaseParseResult result = parse_case(text);
-  std::string errors;
-  for (const CaseError& error : result.errors)
-    errors += "\n  " + error.to_string();
-  EXPECT_TRUE(result.ok()) << errors;
-  return result.value.value_or(Case{});
+  return parsed(text);
 }
 
 TEST(CollisionSequence, ABeadThatStopsOnTheFloorSleepsThereAndCostsNoCollisions) {
