@@ -5,9 +5,10 @@
 //
 // BM_ReferenceRiserStep/A: the reference case with gas.solver.algorithm A (0 simple, the
 // paper's, 1 simplec, 2 piso), run to 0.1 s (1300 particles in the riser), then timed over 200
-// steps. BM_ParticleStages/N: the initial bed of the reference case with N particles of
-// diameter 0.7 mm sqrt(748 / N) (the same area fraction), no feed, on the paper's grid, after 5
-// steps, timed over 20.
+// steps; BM_ReferenceRiserStepUndisturbed the same with coupling.undisturbed_gas_velocity.
+// BM_ParticleStages/N: the initial bed of the reference case with N particles of diameter 0.7 mm
+// sqrt(748 / N) (the same area fraction), no feed, on the paper's grid, after 5 steps, timed
+// over 20.
 //
 // Allocations are counted by interposing malloc (every operator new, and Eigen, end there);
 // the counts are exact, the times medians of the machine's noise.
@@ -119,6 +120,20 @@ void BM_ReferenceRiserStep(benchmark::State& state) {
   measure(state, *sim, 200);
 }
 BENCHMARK(BM_ReferenceRiserStep)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The reference case (SIMPLE) with coupling.undisturbed_gas_velocity, beside
+// BM_ReferenceRiserStep/0: what the estimate of each particle's own disturbance costs.
+void BM_ReferenceRiserStepUndisturbed(benchmark::State& state) {
+  auto sim = simulation(R"({"coupling": {"undisturbed_gas_velocity": true}})");
+  if (!sim) {
+    state.SkipWithError("this build has no coupling.undisturbed_gas_velocity");
+    return;
+  }
+  while (sim->time() < 0.1 - 1e-12)
+    sim->step();
+  measure(state, *sim, 200);
+}
+BENCHMARK(BM_ReferenceRiserStepUndisturbed)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_ParticleStages(benchmark::State& state) {
   const std::int64_t n = state.range(0);

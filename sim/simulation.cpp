@@ -67,7 +67,7 @@ StepReport Simulation::step() {
     ParticleStore& store = scene_.mutable_particles();
     if (drag) {
       apply_drag_and_gravity(store, *gas_, porosity_, drag_porosity_function_, *faces_, drag_, dt(),
-                             ledger_, depths_);
+                             ledger_, depths_, drag_work_);
     } else {
       ledger_.clear();
       if (gravity) apply_gravity(store, case_.gravity_m_s2, dt());

@@ -103,6 +103,7 @@ class Simulation {
   CellField drag_porosity_function_;  // eps^(2-n) of porosity_, for the drag
   CellField solids_area_fraction_;
   FaceDepths depths_;
+  DragWork drag_work_;
 };
 
 }  // namespace riser

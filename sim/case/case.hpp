@@ -190,6 +190,8 @@ struct Coupling {
   // On: the particles take the share of the pressure gradient the gas leaves, and the drag
   // porosity exponent is porosity_exponent - 1 (drag_porosity_exponent).
   bool pressure_gradient_force = false;
+  // The drag sees the gas velocity without the particle's own disturbance (two-way only).
+  bool undisturbed_gas_velocity = false;
 };
 
 // Number fractions by species name.

@@ -457,6 +457,10 @@ void describe_coupling(FieldVisitor& v, Coupling& coupling) {
             "include the pressure-gradient term of eq 12 (the paper neglects it); the drag then "
             "takes porosity exponent n - 1, so that drag and buoyancy together are Wen and Yu's "
             "fluid force");
+  v.boolean("undisturbed_gas_velocity", coupling.undisturbed_gas_velocity,
+            "two-way only: the drag takes the gas velocity without the particle's own "
+            "disturbance (self-induced slip: its drag, spread on the faces it reads, slows the "
+            "gas there), estimated from the discrete momentum equation (docs/coupling.md)");
 }
 
 void describe_region(FieldVisitor& v, Region& region) {

@@ -191,6 +191,11 @@ void CaseChecks::check_coupling() {
           "the pressure gradient, and the particles' share would count buoyancy twice (use "
           "\"eps_grad_p\" with the force, or \"grad_p\" without it)");
   }
+  if (c_.coupling.undisturbed_gas_velocity && c_.coupling.mode != CouplingMode::two_way) {
+    error("/coupling/undisturbed_gas_velocity",
+          "must be false unless coupling.mode is \"two_way\": only a particle whose drag the "
+          "gas receives disturbs the gas it sees");
+  }
 }
 
 }  // namespace riser::case_checks

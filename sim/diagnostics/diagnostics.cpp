@@ -120,6 +120,17 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
     floored_cells_ = t.add_column("porosity_floored_cells", "1",
                                   "most cells raised to coupling.porosity_floor in a step of "
                                   "the last interval");
+    undisturbed_ = c.coupling.undisturbed_gas_velocity;
+    if (undisturbed_) {
+      self_disturbance_ = t.add_column(
+          "mean_self_disturbance", "m/s",
+          "mean over the particles of |undisturbed - seen gas velocity| in the last step "
+          "(coupling.undisturbed_gas_velocity)");
+      self_disturbance_limited_ =
+          t.add_column("self_disturbance_limited", "1",
+                       "particles in the last step whose undisturbed-velocity estimate was held "
+                       "at its limit (the slip seen doubled)");
+    }
   }
   record(sim);
 }
@@ -274,6 +285,11 @@ void DiagnosticsRecorder::record_gas(const Simulation& sim) {
       slip += ledger.gas_velocity[k].y - p.velocity[static_cast<std::size_t>(ledger.survivor[k])].y;
   }
   t.set(slip_velocity_, mean_or_zero(slip, static_cast<double>(ledger.size())));
+  if (undisturbed_) {
+    t.set(self_disturbance_,
+          mean_or_zero(ledger.self_disturbance_sum_m_s, static_cast<double>(ledger.size())));
+    t.set(self_disturbance_limited_, static_cast<double>(ledger.self_disturbance_limited));
+  }
   t.set(simple_iterations_, interval_.most_simple_iterations);
   t.set(continuity_residual_, interval_.continuity_residual);
   t.set(momentum_imbalance_, interval_.momentum_imbalance);

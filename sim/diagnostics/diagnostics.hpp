@@ -82,6 +82,8 @@ class DiagnosticsRecorder {
   std::size_t floored_cells_ = 0;
   bool sleeps_ = false;  // collisions.sleep: the two columns below exist
   std::size_t sleeping_ = 0, sleep_collisions_ = 0;
+  bool undisturbed_ = false;  // coupling.undisturbed_gas_velocity: the two columns below exist
+  std::size_t self_disturbance_ = 0, self_disturbance_limited_ = 0;
   std::int64_t record_every_ = 1;
   std::int64_t initial_count_ = 0;
   double height_m_ = 0.0;

@@ -79,6 +79,8 @@ void DragLedger::clear() {
   side_velocity.clear();
   held.clear();
   survivor.clear();
+  self_disturbance_sum_m_s = 0.0;
+  self_disturbance_limited = 0;
 }
 
 void DragLedger::place(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,

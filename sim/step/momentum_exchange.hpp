@@ -33,6 +33,10 @@ struct DragLedger {
   std::vector<Vec2> side_velocity;     // m/s: the sides' part of u*, fixed over the step
   std::vector<std::uint8_t> held;      // 1: asleep at stage 1, its supports took its drag
   std::vector<std::int64_t> survivor;  // store index after stage 2, -1 for particles that left
+  // coupling.undisturbed_gas_velocity: the sum of |undisturbed - seen gas velocity| over the
+  // particles (m/s) and how many of them the estimate's limit held (self_disturbance.hpp).
+  double self_disturbance_sum_m_s = 0.0;
+  std::int64_t self_disturbance_limited = 0;
 
   std::size_t size() const { return id.size(); }
   void clear();
@@ -43,6 +47,10 @@ struct DragLedger {
                 Vec2 sides_part);
   // Marks entry k as a sleeper whose supports take its drag (collisions.sleep).
   void hold(std::size_t k) { held[k] = 1; }
+  void note_self_disturbance(double speed_m_s, bool limited) {
+    self_disturbance_sum_m_s += speed_m_s;
+    self_disturbance_limited += limited ? 1 : 0;
+  }
 };
 
 struct ExchangeReport {

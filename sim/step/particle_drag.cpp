@@ -1,10 +1,12 @@
 #include "sim/step/particle_drag.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
 #include "sim/models/collision/sleep.hpp"
+#include "sim/models/coupling/self_disturbance.hpp"
 
 namespace riser {
 namespace {
@@ -98,12 +100,85 @@ Buoyancy buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const Fac
           })};
 }
 
+// The other particles' part of the implicit drag coefficient on each face, per metre of depth
+// (kg/(s m)), as assemble_momentum_sources gives the gas: the particle's own is taken off.
+template <typename Face>
+std::array<double, 4> other_coupling(const Field<Face>& coupling, const Field<Face>& depth,
+                                     const FaceWeights<Face>& w, double beta) {
+  std::array<double, 4> others{};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double d = depth[w.face[k]];
+    if (d > 0.0) others[k] = std::max(coupling[w.face[k]] - w.weight[k] * beta / d, 0.0);
+  }
+  return others;
+}
+
+template <typename Face>
+std::array<double, 4> depths_at(const Field<Face>& depth, const FaceWeights<Face>& w) {
+  return {depth[w.face[0]], depth[w.face[1]], depth[w.face[2]], depth[w.face[3]]};
+}
+
+template <typename Face>
+void add_coupling(Field<Face>& coupling, const FaceWeights<Face>& w, double beta) {
+  for (std::size_t k = 0; k < 4; ++k)
+    coupling[w.face[k]] += w.weight[k] * beta;
+}
+
+template <typename Face>
+void divide_by(Field<Face>& field, const Field<Face>& depth) {
+  for (std::size_t f = 0; f < field.size(); ++f) {
+    const double d = depth.values()[f];
+    if (d > 0.0) field.values()[f] /= d;
+  }
+}
+
+// coupling.undisturbed_gas_velocity: each particle's u* becomes the undisturbed gas velocity
+// (self_disturbance.hpp), with the drag it has at the gas velocity it sees. The difference joins
+// the sides' part, which the ledger holds fixed over the step, so that the gas still receives
+// exactly the drag the particle takes.
+void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const CellField& porosity,
+                          const StaggeredGrid& grid, const FaceDepths& depths,
+                          const DragSettings& settings, double dt, DragWork& work) {
+  UFaceField& u_coupling = work.u_coupling;
+  VFaceField& v_coupling = work.v_coupling;
+  u_coupling.values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
+  v_coupling.values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
+  for (std::size_t k = 0; k < ledger.size(); ++k) {
+    const double beta = ledger.mass[k] * ledger.gain[k] / dt;
+    add_coupling(u_coupling, ledger.u_weights[k], beta);
+    add_coupling(v_coupling, ledger.v_weights[k], beta);
+  }
+  divide_by(u_coupling, depths.u);
+  divide_by(v_coupling, depths.v);
+  for (std::size_t k = 0; k < ledger.size(); ++k) {
+    const auto& u_w = ledger.u_weights[k];
+    const auto& v_w = ledger.v_weights[k];
+    const double beta = ledger.mass[k] * ledger.gain[k] / dt;
+    const Vec2 seen = ledger.gas_velocity[k];
+    const DisturbanceConductance c = disturbance_conductance(
+        seen, store.velocity[k], porosity[cell_of(grid, store.position[k])],
+        settings.gas.density_kg_m3, settings.gas.viscosity_pa_s, grid.dx(), grid.dy());
+    const double u_per_force = self_disturbance_per_force(
+        u_w, depths_at(depths.u, u_w), other_coupling(u_coupling, depths.u, u_w, beta), c, seen);
+    const double v_per_force = self_disturbance_per_force(
+        v_w, depths_at(depths.v, v_w), other_coupling(v_coupling, depths.v, v_w, beta), c, seen);
+    const Vec2 force_offset = (ledger.mass[k] / dt) * ledger.offset[k];
+    const UndisturbedVelocity u = undisturbed_velocity(seen.x, u_per_force, beta, force_offset.x);
+    const UndisturbedVelocity v = undisturbed_velocity(seen.y, v_per_force, beta, force_offset.y);
+    const Vec2 disturbance = Vec2{u.value_m_s, v.value_m_s} - seen;
+    ledger.set_drag(k, ledger.gain[k], ledger.offset[k], seen + disturbance,
+                    ledger.side_velocity[k] + disturbance);
+    ledger.note_self_disturbance(norm(disturbance), u.limited || v.limited);
+  }
+}
+
 }  // namespace
 
 DragSettings drag_settings(const Case& c) {
   return {{c.gas->density_kg_m3, c.gas->viscosity_pa_s},
           drag_porosity_exponent(c.coupling.porosity_exponent, c.coupling.pressure_gradient_force),
           c.coupling.pressure_gradient_force,
+          c.coupling.undisturbed_gas_velocity,
           c.gravity_m_s2};
 }
 
@@ -124,7 +199,7 @@ void drag_porosity_functions(const CellField& porosity, double porosity_exponent
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
                             const CellField& porosity_function, const FaceInterpolation& faces,
                             const DragSettings& settings, double dt, DragLedger& ledger,
-                            FaceDepths& depths) {
+                            FaceDepths& depths, DragWork& work) {
   ledger.clear();
   for (std::size_t i = 0; i < store.size(); ++i) {
     const Vec2 position = store.position[i];
@@ -139,24 +214,42 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
     per_volume = buoyancy(ledger, grid, depths, porosity, state.p);
   const double g = norm(settings.gravity_m_s2);
   const Vec2 down = g > 0.0 ? settings.gravity_m_s2 / g : Vec2{};
+  const auto acceleration_of = [&](std::size_t i) {
+    Vec2 acceleration = settings.gravity_m_s2;
+    if (settings.pressure_gradient_force) {
+      const Vec2 force_per_volume{spread_mean(per_volume.x, ledger.u_weights[i]),
+                                  spread_mean(per_volume.y, ledger.v_weights[i])};
+      acceleration += (sphere_volume(ledger.diameter[i]) / ledger.mass[i]) * force_per_volume;
+    }
+    return acceleration;
+  };
+  // The drag over the step at gas velocity u*: dv = gain u* + offset (offset includes the
+  // particle's own velocity and the lag of the acceleration).
+  const auto drag_at = [&](std::size_t i, Vec2 gas_velocity, Vec2 acceleration) {
+    const CellIdx cell = cell_of(grid, store.position[i]);
+    const double per_slip = drag_per_slip_with(porosity[cell], porosity_function[cell],
+                                               norm(gas_velocity - store.velocity[i]),
+                                               ledger.diameter[i], settings.gas);
+    const DragUpdate update = exponential_drag_update(ledger.mass[i] / per_slip, dt);
+    return std::pair{update, -update.gain * store.velocity[i] + update.lag_s * acceleration};
+  };
   for (std::size_t i = 0; i < store.size(); ++i) {
     const auto& u_w = ledger.u_weights[i];
     const auto& v_w = ledger.v_weights[i];
-    const Vec2 gas_velocity{interpolate(state.u, u_w), interpolate(state.v, v_w)};
-    const CellIdx cell = cell_of(grid, store.position[i]);
-    const double eps = porosity[cell];
-    const double diameter = ledger.diameter[i];
-    const double mass = ledger.mass[i];
-    Vec2 acceleration = settings.gravity_m_s2;
-    if (settings.pressure_gradient_force) {
-      const Vec2 force_per_volume{spread_mean(per_volume.x, u_w), spread_mean(per_volume.y, v_w)};
-      acceleration += (sphere_volume(diameter) / mass) * force_per_volume;
+    ledger.set_drag(i, 0.0, {}, {interpolate(state.u, u_w), interpolate(state.v, v_w)},
+                    {side_part(state.u, u_w), side_part(state.v, v_w)});
+  }
+  if (settings.undisturbed_gas_velocity) {
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      const auto [update, drag_offset] = drag_at(i, ledger.gas_velocity[i], acceleration_of(i));
+      ledger.set_drag(i, update.gain, drag_offset, ledger.gas_velocity[i], ledger.side_velocity[i]);
     }
-    const Vec2 slip = gas_velocity - store.velocity[i];
-    const double per_slip =
-        drag_per_slip_with(eps, porosity_function[cell], norm(slip), diameter, settings.gas);
-    const DragUpdate update = exponential_drag_update(mass / per_slip, dt);
-    const Vec2 drag_offset = -update.gain * store.velocity[i] + update.lag_s * acceleration;
+    add_self_disturbance(ledger, store, porosity, grid, depths, settings, dt, work);
+  }
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    const Vec2 acceleration = acceleration_of(i);
+    const Vec2 gas_velocity = ledger.gas_velocity[i];
+    const auto [update, drag_offset] = drag_at(i, gas_velocity, acceleration);
     const Vec2 change = update.gain * gas_velocity + drag_offset + dt * acceleration;
     // A sleeper's supports hold it while the force on it leans into them; the gas still takes
     // the drag of the particle at rest.
@@ -166,8 +259,7 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
     } else {
       ledger.hold(i);
     }
-    ledger.set_drag(i, update.gain, drag_offset, gas_velocity,
-                    {side_part(state.u, u_w), side_part(state.v, v_w)});
+    ledger.set_drag(i, update.gain, drag_offset, gas_velocity, ledger.side_velocity[i]);
   }
 }
 

@@ -7,8 +7,10 @@
 // the porosity taken in its cell; with coupling.pressure_gradient_force the pressure-gradient force
 // of eq 12 joins gravity: on each face's control volume the particles take the share (1 - eps) of
 // the gradient that the gas (eq 18, -eps grad p) leaves, which is -V_p grad p per particle when the
-// 2D and 3D solids fractions agree (they do not under eq 23, hence the share). Each particle's drag
-// goes into the ledger for the gas (momentum_exchange.hpp).
+// 2D and 3D solids fractions agree (they do not under eq 23, hence the share). With
+// coupling.undisturbed_gas_velocity the gas velocity is the one without the particle's own
+// disturbance (self_disturbance.hpp). Each particle's drag goes into the ledger for the gas
+// (momentum_exchange.hpp).
 
 #include "sim/case/case.hpp"
 #include "sim/gas/gas_solver.hpp"
@@ -23,10 +25,18 @@ struct DragSettings {
   GasProperties gas{};
   double porosity_exponent = 4.7;  // of the drag: drag_porosity_exponent
   bool pressure_gradient_force = false;
+  bool undisturbed_gas_velocity = false;  // the drag sees the gas without the particle's own wake
   Vec2 gravity_m_s2{};
 };
 
 DragSettings drag_settings(const Case& c);
+
+// Work arrays of the stage, kept between steps so that a step allocates nothing: with
+// coupling.undisturbed_gas_velocity, the particles' implicit drag coefficient on each face.
+struct DragWork {
+  UFaceField u_coupling;
+  VFaceField v_coupling;
+};
 
 // Cell of the grid that holds a point (clamped into the grid).
 CellIdx cell_of(const StaggeredGrid& grid, Vec2 position);
@@ -40,6 +50,6 @@ void drag_porosity_functions(const CellField& porosity, double porosity_exponent
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
                             const CellField& porosity_function, const FaceInterpolation& faces,
                             const DragSettings& settings, double dt, DragLedger& ledger,
-                            FaceDepths& depths);
+                            FaceDepths& depths, DragWork& work);
 
 }  // namespace riser

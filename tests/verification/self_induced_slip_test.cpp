@@ -1,17 +1,26 @@
 // Self-induced slip (docs/coupling.md, Known limits): a particle two-way coupled to the gas
 // spreads its drag back onto the faces it reads its gas velocity from (paper eqs 20-21), so it
 // slows the gas it sees. Measured on the paper's grid (22 x 44 cells over 7 cm x 37.8 cm, the
-// gas of Table 1, PISO at 5e-5 s): one particle hovers in gas rising at its terminal velocity
-// (Schiller-Naumann, 6.09 m/s for the 0.7 mm sand, 6.80 m/s for the 1.2 mm alumina; the frame in
-// which settling in still gas is steady), once one-way and once two-way. The difference of the
-// gas velocities it reads, over the terminal velocity, is the deficit of its slip against an
-// isolated particle's. By Newton's third law it is positive; the bound (stated below, about 1.5
-// times the measured value) keeps the known deficit from growing unseen.
+// gas of Table 1, PISO at 5e-5 s), once one-way and once two-way, in two settings in which an
+// isolated particle's slip is its terminal velocity (Schiller-Naumann, 6.09 m/s for the 0.7 mm
+// sand, 6.80 m/s for the 1.2 mm alumina):
+// - hovering in gas rising at the terminal velocity: the difference of the gas velocities it
+//   reads, over the terminal velocity, is the deficit of its slip against an isolated
+//   particle's;
+// - settling from its terminal velocity through still gas: the difference of its slips.
+// By Newton's third law the deficit is positive. It depends on where the particle sits among the
+// faces: least between two lattice lines of v faces (the drag split over two columns), most on
+// a line and a face. coupling.undisturbed_gas_velocity adds the estimated disturbance back
+// (sim/models/coupling/self_disturbance.hpp); the bounds on what it leaves are stated below.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <string>
+#include <utility>
 
 #include "sim/accuracy/references.hpp"
 #include "sim/simulation.hpp"
@@ -26,65 +35,137 @@ struct Grain {
   double density_kg_m3;
 };
 
-// The reference case's riser, gas and solver with one particle and no feed.
-Case hover_case(const Grain& grain, double inflow_m_s, const char* mode) {
-  const std::string u = std::to_string(inflow_m_s);
+const Grain kSand{"sand", 0.7e-3, 2650.0};
+const Grain kAlumina{"alumina", 1.2e-3, 1350.0};
+
+double terminal(const Grain& grain) {
+  return terminal_velocity({grain.diameter_m, grain.density_kg_m3, 4.7, 9.81, {0.32, 4.552e-5}});
+}
+
+std::string number(double value) {
+  return std::to_string(value);
+}
+
+// The reference case's riser, gas and solver with one particle and no feed, the gas entering at
+// `inflow` and the particle placed at `position` with `velocity`.
+Case one_particle(const Grain& grain, double inflow, Vec2 position, Vec2 velocity, const char* mode,
+                  bool undisturbed, double end_s) {
   const std::string name = grain.name;
   return test::preset_case("inelastic", R"({"feed": null,
     "boundaries": {"bottom": {"inflow_velocity_m_s": )" +
-                                            u + R"(}},
-    "gas": {"initial_velocity_m_s": [0, )" + u +
+                                            number(inflow) + R"(}},
+    "gas": {"initial_velocity_m_s": [0, )" + number(inflow) +
                                             R"(]},
     "species": [{"name": ")" + name + R"(", "diameter_m": )" +
-                                            std::to_string(grain.diameter_m) +
-                                            R"(, "density_kg_m3": )" +
-                                            std::to_string(grain.density_kg_m3) + R"(}],
-    "coupling": {"mode": ")" + std::string(mode) +
-                                            R"("},
+                                            number(grain.diameter_m) + R"(, "density_kg_m3": )" +
+                                            number(grain.density_kg_m3) + R"(}],
+    "coupling": {"mode": ")" + mode + R"(", "undisturbed_gas_velocity": )" +
+                                            (undisturbed ? "true" : "false") + R"(},
     "initial_particles": {"random_beds": null,
-      "particles": [{"position_m": [0.035, 0.1], "species": ")" +
-                                            name + R"("}]},
-    "time": {"end_s": 0.02}})");
+      "particles": [{"position_m": [)" + number(position.x) +
+                                            ", " + number(position.y) + R"(], "velocity_m_s": [)" +
+                                            number(velocity.x) + ", " + number(velocity.y) +
+                                            R"(], "species": ")" + name + R"("}]},
+    "time": {"end_s": )" + number(end_s) + "}}");
 }
 
-// The vertical gas velocity the particle reads, averaged over the last 5 ms of 20 ms (the
-// disturbance settles within a few milliseconds: a cell is crossed in 0.5 ms).
-double gas_velocity_seen(const Case& c) {
+// The particle's mean vertical slip (the gas velocity its drag took minus its own velocity)
+// over the second half of the run, after the disturbance has settled (a cell is crossed in
+// about 1 ms); and the largest momentum imbalance of a step.
+struct SlipRun {
+  double slip_m_s = 0.0;
+  double worst_imbalance = 0.0;
+};
+
+SlipRun mean_slip(const Case& c) {
   Simulation sim(c);
+  SlipRun run;
   double sum = 0.0;
   int samples = 0;
   while (!sim.finished()) {
-    sim.step();
-    if (sim.time() > 0.015) {
-      sum += sim.drag_ledger().gas_velocity.at(0).y;
+    const StepReport report = sim.step();
+    run.worst_imbalance = std::max(run.worst_imbalance, report.exchange.relative_imbalance);
+    if (sim.time() > 0.5 * c.time.end_s) {
+      sum += sim.drag_ledger().gas_velocity.at(0).y - sim.particles().velocity.at(0).y;
       ++samples;
     }
   }
-  return sum / samples;
+  run.slip_m_s = sum / samples;
+  return run;
 }
 
-double deficit(const Grain& grain) {
-  const double terminal =
-      terminal_velocity({grain.diameter_m, grain.density_kg_m3, 4.7, 9.81, {0.32, 4.552e-5}});
-  const double one_way = gas_velocity_seen(hover_case(grain, terminal, "one_way"));
-  const double two_way = gas_velocity_seen(hover_case(grain, terminal, "two_way"));
-  // One-way, the particle reads the stream's core (faster than the mean by the wall layers).
-  EXPECT_NEAR(one_way / terminal, 1.0, 0.05) << grain.name;
-  return (one_way - two_way) / terminal;
+enum class Setting { hovering, settling };
+
+// Between two lines of v faces and 0.64 of a cell up (the drag on two columns), on a line 0.51
+// of a cell up, and on a line and a face (all on one face).
+constexpr std::array kPlaces{Vec2{0.035, 0.1}, Vec2{0.0334, 0.0989}, Vec2{0.0334, 0.0945}};
+
+// The slip deficit against an isolated particle's, over its terminal velocity, and the worst
+// momentum imbalance of the two-way run.
+std::pair<double, double> deficit(const Grain& grain, Setting setting, Vec2 place,
+                                  bool undisturbed) {
+  const double u_t = terminal(grain);
+  const auto run = [&](const char* mode, bool correct) {
+    if (setting == Setting::hovering)
+      return mean_slip(one_particle(grain, u_t, place, {}, mode, correct, 0.02));
+    // From 0.33 m it falls 0.18 m in 30 ms, through still gas.
+    return mean_slip(one_particle(grain, 0.0, {place.x, 0.33}, {0.0, -u_t}, mode, correct, 0.03));
+  };
+  const SlipRun one_way = run("one_way", false);
+  const SlipRun two_way = run("two_way", undisturbed);
+  // One-way the particle reads the gas as if alone: the stream's core when hovering (faster
+  // than the mean by the wall layers), its terminal slip when settling.
+  EXPECT_NEAR(one_way.slip_m_s / u_t, 1.0, 0.05) << grain.name;
+  return {(one_way.slip_m_s - two_way.slip_m_s) / u_t, two_way.worst_imbalance};
 }
 
 TEST(SelfInducedSlip, SandSlowsItsOwnGasByAFewPercentOfItsTerminalVelocity) {
-  const double d = deficit({"sand", 0.7e-3, 2650.0});
+  const double d = deficit(kSand, Setting::hovering, kPlaces[0], false).first;
   EXPECT_GT(d, 0.0);
-  EXPECT_LT(d, 0.08);  // measured 0.054
+  EXPECT_LT(d, 0.08);  // measured 0.052
   RecordProperty("slip_deficit", std::to_string(d));
 }
 
 TEST(SelfInducedSlip, AluminaSlowsItsOwnGasMore) {
-  const double d = deficit({"alumina", 1.2e-3, 1350.0});
+  const double d = deficit(kAlumina, Setting::hovering, kPlaces[0], false).first;
   EXPECT_GT(d, 0.0);
-  EXPECT_LT(d, 0.10);  // measured 0.064
+  EXPECT_LT(d, 0.10);  // measured 0.062
   RecordProperty("slip_deficit", std::to_string(d));
+}
+
+// Split over two columns of faces, each column takes half the drag and reads half the velocity:
+// about half the deficit of a particle on one column.
+TEST(SelfInducedSlip, IsMostWithAllTheDragOnOneColumnOfFaces) {
+  for (const Grain& grain : {kSand, kAlumina}) {
+    const double centred = deficit(grain, Setting::hovering, kPlaces[0], false).first;
+    const double on_face = deficit(grain, Setting::hovering, kPlaces[2], false).first;
+    const double settling_between = deficit(grain, Setting::settling, kPlaces[0], false).first;
+    const double settling_on_line = deficit(grain, Setting::settling, kPlaces[1], false).first;
+    EXPECT_GT(on_face, 2.0 * centred) << grain.name;                    // measured 2.37, 2.33
+    EXPECT_GT(settling_on_line, 1.8 * settling_between) << grain.name;  // measured 2.06, 2.08
+    RecordProperty(std::string(grain.name) + "_on_face", std::to_string(on_face));
+    RecordProperty(std::string(grain.name) + "_settling_on_line", std::to_string(settling_on_line));
+  }
+}
+
+TEST(SelfInducedSlip, TheUndisturbedVelocityLeavesLittleOfItWhereverTheParticleIs) {
+  for (const Grain& grain : {kSand, kAlumina}) {
+    for (const Setting setting : {Setting::hovering, Setting::settling}) {
+      // Settling, the particle passes every height: the last place repeats the second.
+      const std::size_t places = setting == Setting::hovering ? kPlaces.size() : 2;
+      for (const Vec2 place : std::span(kPlaces).first(places)) {
+        const auto [d, imbalance] = deficit(grain, setting, place, true);
+        const std::string where = std::string(grain.name) +
+                                  (setting == Setting::hovering
+                                       ? "_hovering_at_" + number(place.x) + "_" + number(place.y)
+                                       : "_settling_at_" + number(place.x));
+        RecordProperty(where, std::to_string(d));
+        EXPECT_LT(std::fabs(d), 0.04) << where;  // measured -0.008 to -0.031
+        // The correction is held fixed over the step: the gas still takes the particle's drag.
+        EXPECT_LT(imbalance, 1e-12) << where;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -401,6 +401,8 @@ const BadCase kBadCases[] = {
    "needs gravity"},
   {"buoyancy counted twice", R"({"coupling": {"gas_pressure_gradient": "grad_p", "pressure_gradient_force": true}})",
    "/coupling/pressure_gradient_force", "count buoyancy twice"},
+  {"undisturbed velocity one-way", R"({"coupling": {"mode": "one_way", "undisturbed_gas_velocity": true}})",
+   "/coupling/undisturbed_gas_velocity", "unless coupling.mode is \"two_way\""},
   {"porosity floor of 1", R"({"coupling": {"porosity_floor": 1.0}})", "/coupling/porosity_floor",
    "allowed: [0.05, 1)"},
   {"unknown collapse remedy", R"({"collisions": {"collapse_remedy": {"kind": "tc"}}})",

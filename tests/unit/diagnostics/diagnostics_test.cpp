@@ -1,8 +1,9 @@
 // The diagnostic series (sim/diagnostics/diagnostics.cpp) against the invariants they report on:
 // particles are counted once (per species, per origin, in the histograms and the height bins),
 // the particle number balances (initial + fed - left), the solids mass falls by exactly what the
-// outflow rate says left, an elastic smooth gas keeps its kinetic energy, and records come at
-// t = 0, every interval and at the end.
+// outflow rate says left, an elastic smooth gas keeps its kinetic energy, records come at
+// t = 0, every interval and at the end, and the self-disturbance columns come with
+// coupling.undisturbed_gas_velocity only.
 
 #include "sim/diagnostics/diagnostics.hpp"
 
@@ -98,6 +99,34 @@ TEST(Diagnostics, RecordsComeAtTheStartEveryIntervalAndAtTheEnd) {
   EXPECT_NEAR(times[2], 0.02, 1e-12);
   EXPECT_NEAR(times[3], 0.025, 1e-12) << "the last step is recorded";
   EXPECT_EQ(recorder.totals().steps, 25);
+}
+
+bool has_column(const SeriesTable& t, const std::string& name) {
+  for (const SeriesColumn& c : t.columns())
+    if (c.name == name) return true;
+  return false;
+}
+
+// The reference riser's first 20 ms, its initial bed in the rising gas.
+TEST(Diagnostics, TheSelfDisturbanceIsRecordedOnlyWithTheUndisturbedVelocity) {
+  for (const bool undisturbed : {false, true}) {
+    Simulation sim(test::preset_case(
+        "inelastic", std::string(R"({"time": {"end_s": 0.02}, "diagnostics": {"interval_s": 0.01},
+            "coupling": {"undisturbed_gas_velocity": )") +
+                         (undisturbed ? "true" : "false") + "}}"));
+    DiagnosticsRecorder recorder(sim);
+    while (!sim.finished())
+      recorder.observe(sim, sim.step());
+    const SeriesTable& t = recorder.series();
+    ASSERT_EQ(has_column(t, "mean_self_disturbance"), undisturbed);
+    ASSERT_EQ(has_column(t, "self_disturbance_limited"), undisturbed);
+    if (!undisturbed) continue;
+    const double particles = column(t, "particles_in_riser").back();
+    // The bed's particles slow the gas they see by a part of their slip (about 1 m/s here).
+    EXPECT_GT(column(t, "mean_self_disturbance").back(), 0.0);
+    EXPECT_LT(column(t, "mean_self_disturbance").back(), 1.0);
+    EXPECT_LE(column(t, "self_disturbance_limited").back(), particles);
+  }
 }
 
 TEST(Diagnostics, AnElasticSmoothGasKeepsItsKineticEnergy) {

@@ -38,7 +38,7 @@ struct Stage {
 
   void run(double dt) {
     apply_drag_and_gravity(store, gas, porosity, porosity_function, faces, settings, dt, ledger,
-                           depths);
+                           depths, work);
   }
 
   Case c;
@@ -50,6 +50,7 @@ struct Stage {
   ParticleStore store;
   DragLedger ledger;
   FaceDepths depths;
+  DragWork work;
 };
 
 std::size_t add_sand(ParticleStore& store, Vec2 position, Vec2 velocity = {}) {
