@@ -196,6 +196,13 @@ void CaseChecks::check_coupling() {
           "must be false unless coupling.mode is \"two_way\": only a particle whose drag the "
           "gas receives disturbs the gas it sees");
   }
+  const bool short_period = c_.gas && ((periodic(Side::left) && c_.gas->grid.nx < 3) ||
+                                       (periodic(Side::bottom) && c_.gas->grid.ny < 3));
+  if (c_.coupling.undisturbed_gas_velocity && short_period) {
+    error("/coupling/undisturbed_gas_velocity",
+          "needs at least 3 cells along a periodic axis: with fewer, the faces a particle is "
+          "spread on wrap onto each other, and its own disturbance is not that of one block");
+  }
 }
 
 }  // namespace riser::case_checks

@@ -108,7 +108,9 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
                                   "mean gas pressure of the bottom cell row minus the top row");
     slip_velocity_ = t.add_column("mean_slip_velocity", "m/s",
                                   "mean over the particles of the vertical gas velocity each "
-                                  "saw in the last step minus its vertical velocity now");
+                                  "saw in the last step (the undisturbed one with "
+                                  "coupling.undisturbed_gas_velocity) minus its vertical "
+                                  "velocity now");
     simple_iterations_ = t.add_column("simple_iterations", "1",
                                       "most SIMPLE iterations of a step in the last interval");
     continuity_residual_ = t.add_column("gas_continuity_residual", "1",

@@ -5,10 +5,11 @@
 // the gas receives the opposite force. A particle's drag over the step is linear in the gas
 // velocity at it: dv_drag = gain u* + offset (DragUpdate), where u* = sum_f w_f u_f + u_sides is
 // the solved faces' part and the sides' part (face_weights.hpp), the latter held fixed over the
-// step. The gas receives the same linear law: the solved faces' part implicit (a diagonal
-// coefficient gain w_f on each face), the rest explicit and spread by the spreading weights,
-// which sum to one. So the two totals cancel for whatever velocity the gas solve ends with;
-// after the solve each particle's drag is re-evaluated with the new gas velocity.
+// step; with coupling.undisturbed_gas_velocity the particle's own disturbance, added back, is
+// held with it (self_disturbance.hpp). The gas receives the same linear law: the solved faces' part
+// implicit (a diagonal coefficient gain w_f on each face), the rest explicit and spread by the
+// spreading weights, which sum to one. So the two totals cancel for whatever velocity the gas solve
+// ends with; after the solve each particle's drag is re-evaluated with the new gas velocity.
 
 #include <cstdint>
 #include <vector>
@@ -27,10 +28,12 @@ struct DragLedger {
   std::vector<FaceWeights<VFaceIdx>> v_weights;
   std::vector<double> mass;
   std::vector<double> diameter;
-  std::vector<double> gain;            // of the drag update, for both components
-  std::vector<Vec2> offset;            // m/s: drag velocity change = gain * u* + offset
-  std::vector<Vec2> gas_velocity;      // u* at the particle at stage 1
-  std::vector<Vec2> side_velocity;     // m/s: the sides' part of u*, fixed over the step
+  std::vector<double> gain;        // of the drag update, for both components
+  std::vector<Vec2> offset;        // m/s: drag velocity change = gain * u* + offset
+  std::vector<Vec2> gas_velocity;  // u* at the particle at stage 1
+  // m/s: the part of u* fixed over the step: the sides' part, and with
+  // coupling.undisturbed_gas_velocity the particle's own disturbance added back.
+  std::vector<Vec2> side_velocity;
   std::vector<std::uint8_t> held;      // 1: asleep at stage 1, its supports took its drag
   std::vector<std::int64_t> survivor;  // store index after stage 2, -1 for particles that left
   // coupling.undisturbed_gas_velocity: the sum of |undisturbed - seen gas velocity| over the

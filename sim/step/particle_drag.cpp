@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "sim/models/collision/sleep.hpp"
 #include "sim/models/coupling/self_disturbance.hpp"
@@ -100,16 +101,17 @@ Buoyancy buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const Fac
           })};
 }
 
-// The other particles' part of the implicit drag coefficient on each face, per metre of depth
-// (kg/(s m)), as assemble_momentum_sources gives the gas: the particle's own is taken off.
+// The particle's drag over the step per unit gas velocity at it (N/(m/s)): m gain / dt.
+double drag_per_velocity(const DragLedger& ledger, std::size_t k, double dt) {
+  return ledger.mass[k] * ledger.gain[k] / dt;
+}
+
 template <typename Face>
 std::array<double, 4> other_coupling(const Field<Face>& coupling, const Field<Face>& depth,
                                      const FaceWeights<Face>& w, double beta) {
   std::array<double, 4> others{};
-  for (std::size_t k = 0; k < 4; ++k) {
-    const double d = depth[w.face[k]];
-    if (d > 0.0) others[k] = std::max(coupling[w.face[k]] - w.weight[k] * beta / d, 0.0);
-  }
+  for (std::size_t k = 0; k < 4; ++k)
+    others[k] = other_particles_coupling(coupling[w.face[k]], w.weight[k], beta, depth[w.face[k]]);
   return others;
 }
 
@@ -133,9 +135,11 @@ void divide_by(Field<Face>& field, const Field<Face>& depth) {
 }
 
 // coupling.undisturbed_gas_velocity: each particle's u* becomes the undisturbed gas velocity
-// (self_disturbance.hpp), with the drag it has at the gas velocity it sees. The difference joins
-// the sides' part, which the ledger holds fixed over the step, so that the gas still receives
-// exactly the drag the particle takes.
+// (self_disturbance.hpp), with its drag linearised at the gas velocity it sees. The difference
+// joins the sides' part, which the ledger holds fixed over the step, so that the gas still
+// receives exactly the drag the particle takes. The implicit coefficients are those of every
+// particle present: which of them leave during the step (and give the gas their drag
+// explicitly) is not known yet.
 void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const CellField& porosity,
                           const StaggeredGrid& grid, const FaceDepths& depths,
                           const DragSettings& settings, double dt, DragWork& work) {
@@ -144,7 +148,7 @@ void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const 
   u_coupling.values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
   v_coupling.values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
   for (std::size_t k = 0; k < ledger.size(); ++k) {
-    const double beta = ledger.mass[k] * ledger.gain[k] / dt;
+    const double beta = drag_per_velocity(ledger, k, dt);
     add_coupling(u_coupling, ledger.u_weights[k], beta);
     add_coupling(v_coupling, ledger.v_weights[k], beta);
   }
@@ -153,18 +157,31 @@ void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const 
   for (std::size_t k = 0; k < ledger.size(); ++k) {
     const auto& u_w = ledger.u_weights[k];
     const auto& v_w = ledger.v_weights[k];
-    const double beta = ledger.mass[k] * ledger.gain[k] / dt;
+    const double beta = drag_per_velocity(ledger, k, dt);
     const Vec2 seen = ledger.gas_velocity[k];
-    const DisturbanceConductance c = disturbance_conductance(
-        seen, store.velocity[k], porosity[cell_of(grid, store.position[k])],
-        settings.gas.density_kg_m3, settings.gas.viscosity_pa_s, grid.dx(), grid.dy());
-    const double u_per_force = self_disturbance_per_force(
-        u_w, depths_at(depths.u, u_w), other_coupling(u_coupling, depths.u, u_w, beta), c, seen);
-    const double v_per_force = self_disturbance_per_force(
-        v_w, depths_at(depths.v, v_w), other_coupling(v_coupling, depths.v, v_w, beta), c, seen);
+    const double eps = porosity[cell_of(grid, store.position[k])];
     const Vec2 force_offset = (ledger.mass[k] / dt) * ledger.offset[k];
-    const UndisturbedVelocity u = undisturbed_velocity(seen.x, u_per_force, beta, force_offset.x);
-    const UndisturbedVelocity v = undisturbed_velocity(seen.y, v_per_force, beta, force_offset.y);
+    const std::array<double, 4> u_depths = depths_at(depths.u, u_w);
+    const std::array<double, 4> v_depths = depths_at(depths.v, v_w);
+    const std::array<double, 4> u_others = other_coupling(u_coupling, depths.u, u_w, beta);
+    const std::array<double, 4> v_others = other_coupling(v_coupling, depths.v, v_w, beta);
+    // The disturbance travels with the gas around it, the undisturbed gas: estimated from the
+    // seen gas first, then once more from that estimate.
+    Vec2 ambient = seen;
+    UndisturbedVelocity u;
+    UndisturbedVelocity v;
+    for (int pass = 0; pass < 2; ++pass) {
+      const DisturbanceConductance c =
+          disturbance_conductance(ambient, store.velocity[k], eps, settings.gas.density_kg_m3,
+                                  settings.gas.viscosity_pa_s, grid.dx(), grid.dy());
+      u = undisturbed_velocity(seen.x,
+                               self_disturbance_per_force(u_w, u_depths, u_others, c, ambient),
+                               beta, force_offset.x);
+      v = undisturbed_velocity(seen.y,
+                               self_disturbance_per_force(v_w, v_depths, v_others, c, ambient),
+                               beta, force_offset.y);
+      ambient = {u.value_m_s, v.value_m_s};
+    }
     const Vec2 disturbance = Vec2{u.value_m_s, v.value_m_s} - seen;
     ledger.set_drag(k, ledger.gain[k], ledger.offset[k], seen + disturbance,
                     ledger.side_velocity[k] + disturbance);

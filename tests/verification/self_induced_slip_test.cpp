@@ -1,13 +1,14 @@
-// Self-induced slip (docs/coupling.md, Known limits): a particle two-way coupled to the gas
-// spreads its drag back onto the faces it reads its gas velocity from (paper eqs 20-21), so it
-// slows the gas it sees. Measured on the paper's grid (22 x 44 cells over 7 cm x 37.8 cm, the
-// gas of Table 1, PISO at 5e-5 s), once one-way and once two-way, in two settings in which an
-// isolated particle's slip is its terminal velocity (Schiller-Naumann, 6.09 m/s for the 0.7 mm
-// sand, 6.80 m/s for the 1.2 mm alumina):
+// Self-induced slip (docs/coupling.md, self-induced slip and the undisturbed velocity): a particle
+// two-way coupled to the gas spreads its drag back onto the faces it reads its gas velocity from
+// (paper eqs 20-21), so it slows the gas it sees. Measured on the paper's grid (22 x 44 cells over
+// 7 cm x 37.8 cm, the gas of Table 1, PISO at 5e-5 s), once one-way and once two-way, in two
+// settings in which an isolated particle's slip is its terminal velocity (Schiller-Naumann, 6.09
+// m/s for the 0.7 mm sand, 6.80 m/s for the 1.2 mm alumina):
 // - hovering in gas rising at the terminal velocity: the difference of the gas velocities it
 //   reads, over the terminal velocity, is the deficit of its slip against an isolated
 //   particle's;
-// - settling from its terminal velocity through still gas: the difference of its slips.
+// - settling from its terminal velocity through still gas, and rising at its terminal velocity
+//   in gas twice as fast (moving with the gas): the difference of its slips.
 // By Newton's third law the deficit is positive. It depends on where the particle sits among the
 // faces: least between two lattice lines of v faces (the drag split over two columns), most on
 // a line and a face. coupling.undisturbed_gas_velocity adds the estimated disturbance back
@@ -94,7 +95,8 @@ SlipRun mean_slip(const Case& c) {
   return run;
 }
 
-enum class Setting { hovering, settling };
+enum class Setting { hovering, settling, rising };
+constexpr std::array kSettingNames{"hovering", "settling", "rising"};
 
 // Between two lines of v faces and 0.64 of a cell up (the drag on two columns), on a line 0.51
 // of a cell up, and on a line and a face (all on one face).
@@ -108,14 +110,18 @@ std::pair<double, double> deficit(const Grain& grain, Setting setting, Vec2 plac
   const auto run = [&](const char* mode, bool correct) {
     if (setting == Setting::hovering)
       return mean_slip(one_particle(grain, u_t, place, {}, mode, correct, 0.02));
-    // From 0.33 m it falls 0.18 m in 30 ms, through still gas.
+    if (setting == Setting::rising)
+      return mean_slip(
+          one_particle(grain, 2.0 * u_t, {place.x, 0.05}, {0.0, u_t}, mode, correct, 0.03));
+    // From 0.33 m it falls about 0.2 m in 30 ms, through still gas; rising from 0.05 m at u_t
+    // in gas at 2 u_t, it keeps its speed (its relaxation time is 0.6 s) over as far.
     return mean_slip(one_particle(grain, 0.0, {place.x, 0.33}, {0.0, -u_t}, mode, correct, 0.03));
   };
   const SlipRun one_way = run("one_way", false);
   const SlipRun two_way = run("two_way", undisturbed);
-  // One-way the particle reads the gas as if alone: the stream's core when hovering (faster
-  // than the mean by the wall layers), its terminal slip when settling.
-  EXPECT_NEAR(one_way.slip_m_s / u_t, 1.0, 0.05) << grain.name;
+  // One-way the particle reads the gas as if alone: the stream's core when hovering or rising
+  // (faster than the mean by the wall layers), its terminal slip when settling.
+  EXPECT_NEAR(one_way.slip_m_s / u_t, 1.0, setting == Setting::rising ? 0.1 : 0.05) << grain.name;
   return {(one_way.slip_m_s - two_way.slip_m_s) / u_t, two_way.worst_imbalance};
 }
 
@@ -150,17 +156,18 @@ TEST(SelfInducedSlip, IsMostWithAllTheDragOnOneColumnOfFaces) {
 
 TEST(SelfInducedSlip, TheUndisturbedVelocityLeavesLittleOfItWhereverTheParticleIs) {
   for (const Grain& grain : {kSand, kAlumina}) {
-    for (const Setting setting : {Setting::hovering, Setting::settling}) {
-      // Settling, the particle passes every height: the last place repeats the second.
+    for (const Setting setting : {Setting::hovering, Setting::settling, Setting::rising}) {
+      // Settling or rising, the particle passes every height: the last place repeats the second.
       const std::size_t places = setting == Setting::hovering ? kPlaces.size() : 2;
       for (const Vec2 place : std::span(kPlaces).first(places)) {
         const auto [d, imbalance] = deficit(grain, setting, place, true);
-        const std::string where = std::string(grain.name) +
-                                  (setting == Setting::hovering
-                                       ? "_hovering_at_" + number(place.x) + "_" + number(place.y)
-                                       : "_settling_at_" + number(place.x));
+        const std::string where =
+            std::string(grain.name) + "_" + kSettingNames[static_cast<std::size_t>(setting)] +
+            "_at_" + number(place.x) +
+            (setting == Setting::hovering ? "_" + number(place.y) : std::string());
         RecordProperty(where, std::to_string(d));
-        EXPECT_LT(std::fabs(d), 0.04) << where;  // measured -0.008 to -0.031
+        // Below every deficit without it (0.037 at the least, sand settling between two lines).
+        EXPECT_LT(std::fabs(d), 0.03) << where;  // measured -0.016 to 0.024
         // The correction is held fixed over the step: the gas still takes the particle's drag.
         EXPECT_LT(imbalance, 1e-12) << where;
       }

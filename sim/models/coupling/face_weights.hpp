@@ -11,7 +11,8 @@
 // - the spreading keeps to the solved faces (a boundary face has no momentum equation to take a
 //   force), clamped at the last ones, so the gas receives all of the force the particle takes.
 // The coupling (sim/step/momentum_exchange.hpp) keeps the sides' part of the interpolated
-// velocity fixed over a step, so the two forces still cancel to round-off.
+// velocity (and any undisturbed-velocity correction) fixed over a step, so the two forces still
+// cancel to round-off.
 
 #include <array>
 #include <cstdint>

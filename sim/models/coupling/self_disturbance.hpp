@@ -5,13 +5,16 @@
 // velocity from (eqs 20-21), so the gas it sees is slowed by its own drag, while the drag law
 // (eqs 13-15) wants the gas velocity without the particle. As in Horwitz and Mani (2016) and
 // Ireland and Desjardins (2017), the particle's own disturbance is estimated from the discrete
-// momentum equation and added back. The disturbance leaves the particle in two ways, both in the
-// frame of the grid, as the discrete equations see it: the gas carries it from face to face
-// (upwind), and the particle moves on to faces its drag has not yet slowed. At the paper's cell
-// Reynolds numbers (about 140) both outweigh the viscous decay those papers are built on.
+// momentum equation (linearised about the undisturbed gas) and added back. The disturbance leaves
+// the particle in two ways, in the frame of the grid as the discrete equations see it: the gas
+// carries it from face to face (upwind), and the particle moves on to faces its drag has not yet
+// slowed. At the paper's cell Reynolds numbers (about 140) both outweigh the viscous decay those
+// papers are built on.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "sim/core/vec2.hpp"
 #include "sim/models/coupling/face_weights.hpp"
@@ -28,27 +31,52 @@ struct DisturbanceConductance {
   double diagonal = 0.0;
 };
 
+// Along one axis, the gas speed that carries the disturbance to the next face and the speed at
+// which the particle leaves it behind. Moving against the gas, or across still gas, the particle
+// leaves its disturbance at its own speed while the gas carries it on; moving with the gas, it
+// follows what the gas carries, so only the difference of the two counts, for whichever is faster.
+struct DisturbanceSpeeds {
+  double carried = 0.0;
+  double left_behind = 0.0;
+};
+
+inline DisturbanceSpeeds disturbance_speeds(double gas_m_s, double particle_m_s) {
+  if (gas_m_s * particle_m_s <= 0.0) return {std::fabs(gas_m_s), std::fabs(particle_m_s)};
+  const double excess = std::fabs(gas_m_s) - std::fabs(particle_m_s);
+  return excess >= 0.0 ? DisturbanceSpeeds{excess, 0.0} : DisturbanceSpeeds{0.0, -excess};
+}
+
 inline DisturbanceConductance disturbance_conductance(Vec2 gas_velocity_m_s,
                                                       Vec2 particle_velocity_m_s, double porosity,
                                                       double density_kg_m3, double viscosity_pa_s,
                                                       double dx, double dy) {
-  const double mass_flux = density_kg_m3 * porosity;
-  const double across_x = mass_flux * std::fabs(gas_velocity_m_s.x) * dy;
-  const double across_y = mass_flux * std::fabs(gas_velocity_m_s.y) * dx;
-  const double moving_on = mass_flux * (std::fabs(particle_velocity_m_s.x) * dy +
-                                        std::fabs(particle_velocity_m_s.y) * dx);
+  const double gas_density = density_kg_m3 * porosity;  // gas mass per volume of the mixture
+  const DisturbanceSpeeds x = disturbance_speeds(gas_velocity_m_s.x, particle_velocity_m_s.x);
+  const DisturbanceSpeeds y = disturbance_speeds(gas_velocity_m_s.y, particle_velocity_m_s.y);
+  const double across_x = gas_density * x.carried * dy;
+  const double across_y = gas_density * y.carried * dx;
+  const double left_behind = gas_density * (x.left_behind * dy + y.left_behind * dx);
   const double viscous = 2.0 * viscosity_pa_s * porosity * (dy / dx + dx / dy);
-  return {across_x, across_y, across_x + across_y + moving_on + viscous};
+  return {across_x, across_y, across_x + across_y + left_behind + viscous};
+}
+
+// The other particles' implicit drag coefficient on a face (kg/(s m)), per metre of depth, from
+// the coefficient of all particles there (the gas's diagonal term of stage 3, sum of
+// w beta / D_f) without the particle's own share w beta / D_f.
+inline double other_particles_coupling(double all_particles, double own_weight, double beta,
+                                       double depth_m) {
+  if (depth_m <= 0.0) return 0.0;
+  return std::max(all_particles - own_weight * beta / depth_m, 0.0);
 }
 
 // The particle's own disturbance of one velocity component at the point, per newton of its
 // drag ((m/s)/N): the force spread on the 2 x 2 block of faces (face k = 2 b + a, a along x, b
 // along y) as a source spread[k] / depth[k] per metre of depth (eq 21), carried downstream in the
 // block by the gas at `gas_velocity` (the upwind conductances), and read back with the
-// interpolation weights. Faces beyond
-// the block are taken undisturbed (upstream they are; downstream they do not feed back).
-// `coupling[k]` is the other particles' implicit drag coefficient on face k (kg/(s m)): gas bound
-// to them gives way less.
+// interpolation weights. Faces beyond the block are taken undisturbed: upstream they are, and
+// downstream they feed nothing back to faces the particle reads. `coupling[k]` is the other
+// particles' implicit drag coefficient on face k (other_particles_coupling): gas bound to them
+// gives way less.
 template <typename Face>
 double self_disturbance_per_force(const FaceWeights<Face>& w, const std::array<double, 4>& depth,
                                   const std::array<double, 4>& coupling,
@@ -77,8 +105,9 @@ double self_disturbance_per_force(const FaceWeights<Face>& w, const std::array<d
 // at gas velocity u. Closed form: u = (seen + G force_offset) / (1 - G beta). Where G beta
 // exceeds 1/2 the particle's drag outweighs what carries its disturbance away (a nearly still
 // gas, in whose slab the particle drags its own cell along) and the estimate no longer holds:
-// the correction is then the one at G beta = 1/2, which doubles the slip seen, and `limited`
-// says so.
+// the correction is then the one at G beta = 1/2, which doubles the slip seen (the most a
+// correction of the particle's own wake should do: beyond it the wake would outrun the stream
+// that made it), and `limited` says so.
 struct UndisturbedVelocity {
   double value_m_s = 0.0;
   bool limited = false;

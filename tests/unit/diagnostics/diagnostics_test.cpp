@@ -121,11 +121,12 @@ TEST(Diagnostics, TheSelfDisturbanceIsRecordedOnlyWithTheUndisturbedVelocity) {
     ASSERT_EQ(has_column(t, "mean_self_disturbance"), undisturbed);
     ASSERT_EQ(has_column(t, "self_disturbance_limited"), undisturbed);
     if (!undisturbed) continue;
-    const double particles = column(t, "particles_in_riser").back();
-    // The bed's particles slow the gas they see by a part of their slip (about 1 m/s here).
-    EXPECT_GT(column(t, "mean_self_disturbance").back(), 0.0);
-    EXPECT_LT(column(t, "mean_self_disturbance").back(), 1.0);
-    EXPECT_LE(column(t, "self_disturbance_limited").back(), particles);
+    // The bed's particles slow the gas they see by a part of their slip of about 5 m/s
+    // (measured 0.19 m/s), and none has drag enough to need the estimate's limit.
+    EXPECT_GT(column(t, "mean_self_disturbance").back(), 0.1);
+    EXPECT_LT(column(t, "mean_self_disturbance").back(), 0.3);
+    EXPECT_EQ(column(t, "self_disturbance_limited").back(), 0.0);
+    EXPECT_GT(column(t, "particles_in_riser").back(), 700.0);
   }
 }
 

@@ -3,7 +3,8 @@
 // tau computed here from the Schiller-Naumann drag by hand; the ledger keeps what the gas needs.
 // The pressure-gradient force gives the particles, together, the solids share (1 - eps) of
 // -grad p over the slab volume dx dy D_f of every face they occupy (docs/coupling.md): the total
-// is checked against that sum, and without the force the pressure moves nothing.
+// is checked against that sum, and without the force the pressure moves nothing. The undisturbed
+// velocity adds back a particle's own disturbance, less of it among other particles.
 
 #include "sim/step/particle_drag.hpp"
 
@@ -112,6 +113,34 @@ TEST(ParticleDrag, ASleeperStaysAtRestUnlessTheGasWouldLiftIt) {
     EXPECT_EQ(s.ledger.held[0], lifted ? 0 : 1) << "its supports take the drag";
     EXPECT_GT(s.ledger.gain[0] * s.ledger.gas_velocity[0].y + s.ledger.offset[0].y, 0.0)
         << "the gas feels the drag of the particle at rest";
+  }
+}
+
+// coupling.undisturbed_gas_velocity: a grain at rest in gas rising at 6 m/s slows the gas on its
+// faces, so the undisturbed velocity is faster than the one it sees; beside a twin at the same
+// place, whose drag also holds the gas there, its own share of the disturbance is smaller. The
+// difference is held with the sides' part of u*, which the gas does not solve for.
+TEST(ParticleDrag, TheUndisturbedVelocityAddsBackLessOfItAmongOthers) {
+  double alone = 0.0;
+  for (const std::size_t count : {1u, 2u}) {
+    Stage s;
+    s.settings.undisturbed_gas_velocity = true;
+    for (double& v : s.gas.state().v.values())
+      v = 6.0;
+    for (std::size_t n = 0; n < count; ++n)
+      add_sand(s.store, {0.035, 0.15});
+    s.run(5e-5);
+    ASSERT_EQ(s.ledger.size(), count);
+    const double correction = s.ledger.gas_velocity[0].y - 6.0;
+    EXPECT_GT(correction, 0.0) << count;
+    EXPECT_NEAR(s.ledger.side_velocity[0].y, correction, 1e-12) << "held with the sides' part";
+    EXPECT_NEAR(s.ledger.gas_velocity[0].x, 0.0, 1e-12);
+    EXPECT_EQ(s.ledger.self_disturbance_limited, 0);
+    if (count == 1) {
+      alone = correction;
+    } else {
+      EXPECT_LT(correction, alone);  // 0.376 against 0.399 m/s: the twin holds the gas weakly
+    }
   }
 }
 

@@ -4,8 +4,10 @@
 // S_k on face k leaves it at the conductance a = rho eps |u| h, so the upstream face of the block
 // takes w_low S / a and the downstream one (w_low + w_up) S / a, and read back with the same
 // weights the particle sees (w_low^2 + w_up) S / a. A particle moving through still gas leaves
-// its disturbance behind instead: (w_low^2 + w_up^2) S / a with a = rho eps |v| h. The closed form
-// of the undisturbed velocity is checked against its own fixed point. All tolerances are round-off.
+// its disturbance behind instead: (w_low^2 + w_up^2) S / a with a = rho eps |v| h. Through a
+// diagonal stream the block passes on all of the force it takes (steady conservation). The closed
+// form of the undisturbed velocity is checked against its own fixed point. All tolerances are
+// round-off.
 
 #include "sim/models/coupling/self_disturbance.hpp"
 
@@ -41,6 +43,7 @@ FaceWeights<VFaceIdx> row(double left) {
 }
 
 TEST(DisturbanceConductance, IsTheGasOutflowTheParticlesMotionAndTheViscousConductances) {
+  // Against the gas along both axes: all of both speeds count.
   const DisturbanceConductance c =
       disturbance_conductance({-2.0, 6.0}, {1.0, -0.5}, 0.9, kRho, 1e-5, kDx, kDy);
   EXPECT_DOUBLE_EQ(c.across_x, kRho * 0.9 * 2.0 * kDy);
@@ -49,19 +52,32 @@ TEST(DisturbanceConductance, IsTheGasOutflowTheParticlesMotionAndTheViscousCondu
                                    2.0 * 1e-5 * 0.9 * (kDy / kDx + kDx / kDy));
 }
 
+TEST(DisturbanceSpeeds, AgainstTheGasBothCountAndWithItOnlyTheirDifference) {
+  EXPECT_EQ(disturbance_speeds(6.0, -2.0).carried, 6.0);
+  EXPECT_EQ(disturbance_speeds(6.0, -2.0).left_behind, 2.0);
+  EXPECT_EQ(disturbance_speeds(0.0, -6.0).carried, 0.0);
+  EXPECT_EQ(disturbance_speeds(0.0, -6.0).left_behind, 6.0);
+  // With the gas: in the particle's frame the gas passes at 4 m/s and carries it on ...
+  EXPECT_EQ(disturbance_speeds(6.0, 2.0).carried, 4.0);
+  EXPECT_EQ(disturbance_speeds(6.0, 2.0).left_behind, 0.0);
+  // ... or the particle outruns it by 4 m/s.
+  EXPECT_EQ(disturbance_speeds(-2.0, -6.0).carried, 0.0);
+  EXPECT_EQ(disturbance_speeds(-2.0, -6.0).left_behind, 4.0);
+}
+
 TEST(SelfDisturbance, OfAColumnInAStreamIsTheSteadyUpwindSolution) {
-  const Vec2 slip{0.0, 6.0};
-  const DisturbanceConductance c = disturbance_conductance(slip, {}, 1.0, kRho, 0.0, kDx, kDy);
+  const Vec2 gas{0.0, 6.0};
+  const DisturbanceConductance c = disturbance_conductance(gas, {}, 1.0, kRho, 0.0, kDx, kDy);
   const double a = kRho * 6.0 * kDx;
   for (const double low : {0.0, 0.36, 0.5, 1.0}) {
     const double expected = (low * low + (1.0 - low)) / (kDepth * a);
-    EXPECT_NEAR(self_disturbance_per_force(column(low), kDepths, kUncoupled, c, slip), expected,
+    EXPECT_NEAR(self_disturbance_per_force(column(low), kDepths, kUncoupled, c, gas), expected,
                 1e-12 * expected)
         << low;
   }
 }
 
-TEST(SelfDisturbance, IsCarriedDownstreamWhicheverWayTheSlipPoints) {
+TEST(SelfDisturbance, IsCarriedDownstreamWhicheverWayTheGasFlows) {
   // Against the stream the faces swap their parts: (w_up^2 + w_low) S / a.
   const Vec2 down{0.0, -6.0};
   const DisturbanceConductance c = disturbance_conductance(down, {}, 1.0, kRho, 0.0, kDx, kDy);
@@ -93,19 +109,53 @@ TEST(SelfDisturbance, OfAParticleMovingThroughStillGasStaysOnTheFacesItLeaves) {
               1e-12 * expected);
 }
 
+// A diagonal stream through the block: in the steady state what the particle's force puts in
+// leaves through the block's downstream sides, sum_k s_k / D = a_x (d_10 + d_11) + a_y (d_01 +
+// d_11), and each face's disturbance (read with a weight of 1 on it alone) follows from its
+// upstream neighbours.
+TEST(SelfDisturbance, OfADiagonalStreamLeavesTheBlockWithAllTheForce) {
+  const Vec2 gas{3.0, 6.0};
+  const DisturbanceConductance c = disturbance_conductance(gas, {}, 1.0, kRho, 0.0, kDx, kDy);
+  FaceWeights<VFaceIdx> w;
+  w.face = {VFaceIdx{0}, VFaceIdx{1}, VFaceIdx{2}, VFaceIdx{3}};
+  w.spread = {0.42, 0.18, 0.28, 0.12};
+  std::array<double, 4> on_face{};
+  for (std::size_t k = 0; k < 4; ++k) {
+    w.weight = {};
+    w.weight[k] = 1.0;
+    on_face[k] = self_disturbance_per_force(w, kDepths, kUncoupled, c, gas);
+  }
+  const double source = 1.0 / kDepth;
+  const double outflow =
+      c.across_x * (on_face[1] + on_face[3]) + c.across_y * (on_face[2] + on_face[3]);
+  EXPECT_NEAR(outflow, source, 1e-12 * source);
+  const double a = c.across_x + c.across_y;
+  EXPECT_NEAR(on_face[3] * a, 0.12 / kDepth + c.across_x * on_face[2] + c.across_y * on_face[1],
+              1e-12 * source);
+}
+
+TEST(OtherParticlesCoupling, IsWhatTheOthersPutOnTheFace) {
+  const double beta = 3e-6;
+  const double share = 0.4 * beta / kDepth;
+  EXPECT_EQ(other_particles_coupling(share, 0.4, beta, kDepth), 0.0) << "alone";
+  EXPECT_NEAR(other_particles_coupling(2.0 * share, 0.4, beta, kDepth), share, 1e-12 * share)
+      << "beside its twin";
+  EXPECT_EQ(other_particles_coupling(0.0, 0.0, beta, 0.0), 0.0) << "a face without particles";
+}
+
 TEST(SelfDisturbance, FallsWithTheOtherParticlesCouplingAndTheSlabDepth) {
-  const Vec2 slip{0.0, 6.0};
-  const DisturbanceConductance c = disturbance_conductance(slip, {}, 1.0, kRho, 0.0, kDx, kDy);
+  const Vec2 gas{0.0, 6.0};
+  const DisturbanceConductance c = disturbance_conductance(gas, {}, 1.0, kRho, 0.0, kDx, kDy);
   const double a = kRho * 6.0 * kDx;
   const double others = 3.0 * a;
   const std::array<double, 4> coupled{others, others, others, others};
   // All of it on one face, which nothing flows into: S / (a + others).
   const double expected = 1.0 / (kDepth * (a + others));
-  EXPECT_NEAR(self_disturbance_per_force(column(1.0), kDepths, coupled, c, slip), expected,
+  EXPECT_NEAR(self_disturbance_per_force(column(1.0), kDepths, coupled, c, gas), expected,
               1e-12 * expected);
   const std::array<double, 4> deeper{2 * kDepth, 2 * kDepth, 2 * kDepth, 2 * kDepth};
-  EXPECT_NEAR(self_disturbance_per_force(column(0.36), deeper, kUncoupled, c, slip),
-              0.5 * self_disturbance_per_force(column(0.36), kDepths, kUncoupled, c, slip),
+  EXPECT_NEAR(self_disturbance_per_force(column(0.36), deeper, kUncoupled, c, gas),
+              0.5 * self_disturbance_per_force(column(0.36), kDepths, kUncoupled, c, gas),
               1e-12 / (kDepth * a));
 }
 
