@@ -10,16 +10,20 @@ Vec2 solved_velocity_at(const GasState& gas, const FaceWeights<UFaceIdx>& u_w,
   return {solved_part(gas.u, u_w), solved_part(gas.v, v_w)};
 }
 
-// Spreads one component of a particle's force law onto its faces, in 3D units: the explicit
-// force (N) by the spreading weights, the implicit coefficient (N s/m) by the interpolation
-// weights, since the force is implicit in the solved faces' part of u*.
+// A particle's explicit force (N, one component) on its faces by the spreading weights, in 3D
+// units.
 template <typename Face>
-void spread(const FaceWeights<Face>& w, double explicit_n, double implicit_n_s_m,
-            Field<Face>& explicit_sum, Field<Face>& implicit_sum) {
-  for (std::size_t k = 0; k < 4; ++k) {
-    explicit_sum[w.face[k]] += w.spread[k] * explicit_n;
-    implicit_sum[w.face[k]] += w.weight[k] * implicit_n_s_m;
-  }
+void spread_force(const FaceWeights<Face>& w, double force_n, Field<Face>& sum) {
+  for (std::size_t k = 0; k < 4; ++k)
+    sum[w.face[k]] += w.spread[k] * force_n;
+}
+
+// A particle's implicit coefficient (N s/m) on its faces by the interpolation weights, since the
+// force is implicit in the solved faces' part of u*.
+template <typename Face>
+void spread_coefficient(const FaceWeights<Face>& w, double coefficient_n_s_m, Field<Face>& sum) {
+  for (std::size_t k = 0; k < 4; ++k)
+    sum[w.face[k]] += w.weight[k] * coefficient_n_s_m;
 }
 
 template <typename Face>
@@ -42,15 +46,12 @@ void mean_diameter(Field<Face>& weighted_diameter, const Field<Face>& weight_sum
   }
 }
 
-// Turns the 3D sums into per-depth sources.
+// Turns a 3D sum into one per metre of depth.
 template <typename Face>
-void divide_by_depth(Field<Face>& explicit_sum, Field<Face>& implicit_sum,
-                     const Field<Face>& depth) {
+void divide_by_depth(Field<Face>& sum, const Field<Face>& depth) {
   for (std::size_t f = 0; f < depth.size(); ++f) {
     const double d = depth.values()[f];
-    if (d == 0.0) continue;
-    explicit_sum.values()[f] /= d;
-    implicit_sum.values()[f] /= d;
+    if (d != 0.0) sum.values()[f] /= d;
   }
 }
 
@@ -132,28 +133,39 @@ void match_survivors(DragLedger& ledger, const ParticleStore& store) {
   }
 }
 
+void implicit_drag_coefficients(const DragLedger& ledger, double dt, const FaceDepths& depths,
+                                CoupledParticles particles, UFaceField& u, VFaceField& v) {
+  u.values().assign(depths.u.size(), 0.0);
+  v.values().assign(depths.v.size(), 0.0);
+  for (std::size_t k = 0; k < ledger.size(); ++k) {
+    if (particles == CoupledParticles::survivors && ledger.survivor[k] < 0) continue;
+    const double coefficient = ledger.mass[k] / dt * ledger.gain[k];
+    spread_coefficient(ledger.u_weights[k], coefficient, u);
+    spread_coefficient(ledger.v_weights[k], coefficient, v);
+  }
+  divide_by_depth(u, depths.u);
+  divide_by_depth(v, depths.v);
+}
+
 void assemble_momentum_sources(const DragLedger& ledger, const StaggeredGrid& grid, double dt,
                                const FaceDepths& depths, MomentumSources& sources) {
-  for (UFaceField* field : {&sources.u_explicit, &sources.u_implicit})
-    field->values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
-  for (VFaceField* field : {&sources.v_explicit, &sources.v_implicit})
-    field->values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
+  sources.u_explicit.values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
+  sources.v_explicit.values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
   for (std::size_t k = 0; k < ledger.size(); ++k) {
     // Force on the gas = -m dv_drag / dt = -(m / dt) (gain u* + offset), with u* the solved
     // faces' part (implicit) plus the sides' part (fixed over the step).
     const double rate = ledger.mass[k] / dt;
     const bool survived = ledger.survivor[k] >= 0;
-    const double implicit_part = survived ? rate * ledger.gain[k] : 0.0;
     const Vec2 explicit_part =
         survived ? -rate * (ledger.gain[k] * ledger.side_velocity[k] + ledger.offset[k])
                  : -rate * (ledger.gain[k] * ledger.gas_velocity[k] + ledger.offset[k]);
-    spread(ledger.u_weights[k], explicit_part.x, implicit_part, sources.u_explicit,
-           sources.u_implicit);
-    spread(ledger.v_weights[k], explicit_part.y, implicit_part, sources.v_explicit,
-           sources.v_implicit);
+    spread_force(ledger.u_weights[k], explicit_part.x, sources.u_explicit);
+    spread_force(ledger.v_weights[k], explicit_part.y, sources.v_explicit);
   }
-  divide_by_depth(sources.u_explicit, sources.u_implicit, depths.u);
-  divide_by_depth(sources.v_explicit, sources.v_implicit, depths.v);
+  divide_by_depth(sources.u_explicit, depths.u);
+  divide_by_depth(sources.v_explicit, depths.v);
+  implicit_drag_coefficients(ledger, dt, depths, CoupledParticles::survivors, sources.u_implicit,
+                             sources.v_implicit);
 }
 
 ExchangeReport reconcile_drag(const DragLedger& ledger, ParticleStore& store, const GasState& gas,

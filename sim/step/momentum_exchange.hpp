@@ -81,6 +81,15 @@ void compute_slab_depths(const DragLedger& ledger, const StaggeredGrid& grid, Fa
 // Matches the ledger to the particles left after stage 2 (the sequence keeps their order).
 void match_survivors(DragLedger& ledger, const ParticleStore& store);
 
+// Whose drag counts in implicit_drag_coefficients: the particles left after stage 2 (the gas
+// takes the drag of those that left explicitly), or all placed at stage 1, before any has left.
+enum class CoupledParticles { survivors, all };
+
+// The implicit drag coefficient on each face, per metre of depth (kg/(s m)): each particle's
+// m gain / dt by its interpolation weights, over the face's slab depth (eq 21).
+void implicit_drag_coefficients(const DragLedger& ledger, double dt, const FaceDepths& depths,
+                                CoupledParticles particles, UFaceField& u, VFaceField& v);
+
 // Momentum sources of the gas (N per metre of depth on each face's control volume) for stage 4:
 // the force of eq 20 over the slab depth of eq 21 (compute_slab_depths). Particles that left
 // during the step keep their stage-1 drag, explicitly.

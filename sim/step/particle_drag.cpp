@@ -101,9 +101,10 @@ Buoyancy buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const Fac
           })};
 }
 
-// The particle's drag over the step per unit gas velocity at it (N/(m/s)): m gain / dt.
+// The particle's drag over the step per unit gas velocity at it (N/(m/s)): m gain / dt, as
+// implicit_drag_coefficients takes it.
 double drag_per_velocity(const DragLedger& ledger, std::size_t k, double dt) {
-  return ledger.mass[k] * ledger.gain[k] / dt;
+  return ledger.mass[k] / dt * ledger.gain[k];
 }
 
 template <typename Face>
@@ -120,40 +121,18 @@ std::array<double, 4> depths_at(const Field<Face>& depth, const FaceWeights<Face
   return {depth[w.face[0]], depth[w.face[1]], depth[w.face[2]], depth[w.face[3]]};
 }
 
-template <typename Face>
-void add_coupling(Field<Face>& coupling, const FaceWeights<Face>& w, double beta) {
-  for (std::size_t k = 0; k < 4; ++k)
-    coupling[w.face[k]] += w.weight[k] * beta;
-}
-
-template <typename Face>
-void divide_by(Field<Face>& field, const Field<Face>& depth) {
-  for (std::size_t f = 0; f < field.size(); ++f) {
-    const double d = depth.values()[f];
-    if (d > 0.0) field.values()[f] /= d;
-  }
-}
-
 // coupling.undisturbed_gas_velocity: each particle's u* becomes the undisturbed gas velocity
 // (self_disturbance.hpp), with its drag linearised at the gas velocity it sees. The difference
 // joins the sides' part, which the ledger holds fixed over the step, so that the gas still
 // receives exactly the drag the particle takes. The implicit coefficients are those of every
-// particle present: which of them leave during the step (and give the gas their drag
-// explicitly) is not known yet.
+// particle present: which of them leave during the step is not known yet.
 void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const CellField& porosity,
                           const StaggeredGrid& grid, const FaceDepths& depths,
                           const DragSettings& settings, double dt, DragWork& work) {
-  UFaceField& u_coupling = work.u_coupling;
-  VFaceField& v_coupling = work.v_coupling;
-  u_coupling.values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
-  v_coupling.values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
-  for (std::size_t k = 0; k < ledger.size(); ++k) {
-    const double beta = drag_per_velocity(ledger, k, dt);
-    add_coupling(u_coupling, ledger.u_weights[k], beta);
-    add_coupling(v_coupling, ledger.v_weights[k], beta);
-  }
-  divide_by(u_coupling, depths.u);
-  divide_by(v_coupling, depths.v);
+  const UFaceField& u_coupling = work.u_coupling;
+  const VFaceField& v_coupling = work.v_coupling;
+  implicit_drag_coefficients(ledger, dt, depths, CoupledParticles::all, work.u_coupling,
+                             work.v_coupling);
   for (std::size_t k = 0; k < ledger.size(); ++k) {
     const auto& u_w = ledger.u_weights[k];
     const auto& v_w = ledger.v_weights[k];
@@ -182,7 +161,7 @@ void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const 
                                beta, force_offset.y);
       ambient = {u.value_m_s, v.value_m_s};
     }
-    const Vec2 disturbance = Vec2{u.value_m_s, v.value_m_s} - seen;
+    const Vec2 disturbance = ambient - seen;
     ledger.set_drag(k, ledger.gain[k], ledger.offset[k], seen + disturbance,
                     ledger.side_velocity[k] + disturbance);
     ledger.note_self_disturbance(norm(disturbance), u.limited || v.limited);
