@@ -210,8 +210,14 @@ struct Region {
   double y_max_m = 0.0;
 };
 
+inline constexpr std::int64_t kMaxBedParticles = 100000000;
+
 struct RandomBed {
-  std::int64_t count = 0;
+  // Exactly one of the two: the number of particles, or the solids mass per metre of slab depth
+  // (kg/m, each particle's mass over its own diameter, as Gs counts it), placed as the nearest
+  // whole number of particles.
+  std::optional<std::int64_t> count;
+  std::optional<double> mass_kg_per_m;
   Region region{};
   SpeciesFractions number_fractions;
   Vec2 velocity_m_s{};

@@ -471,9 +471,21 @@ void describe_region(FieldVisitor& v, Region& region) {
 }
 
 void describe_random_bed(FieldVisitor& v, RandomBed& bed) {
-  v.integer("count", bed.count,
-            IntegerRule{.min = 1, .max = 100000000, .description = "number of particles"},
-            Need::required);
+  v.optional_integer(
+      "count", bed.count,
+      IntegerRule{.min = 1, .max = kMaxBedParticles, .description = "number of particles"});
+  v.optional_number(
+      "mass_kg_per_m", bed.mass_kg_per_m,
+      NumberRule{.min = 0.0,
+                 .max = 1e6,
+                 .min_exclusive = true,
+                 .unit = "kg/m",
+                 .description = "solids inventory per metre of slab depth, instead of a count: "
+                                "each particle a full sphere over its own diameter (the slab it "
+                                "stands for, paper eq 21; Gs counts mass the same way), placed "
+                                "as the nearest whole number of particles"});
+  constexpr std::array<std::string_view, 2> one_of = {"count", "mass_kg_per_m"};
+  v.exactly_one_of(one_of);
   v.object(
       "region", "rectangle that holds the whole of every disk",
       [&bed](FieldVisitor& w) { describe_region(w, bed.region); }, Need::required);

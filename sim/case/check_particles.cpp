@@ -35,7 +35,8 @@ double CaseChecks::area_placed_before(std::size_t bed_index, const Region& regio
   const auto& beds = c_.initial_particles.random_beds;
   for (std::size_t j = 0; j < bed_index; ++j) {
     const double share = overlap_area(beds[j].region, region) / region_area(beds[j].region);
-    area += share * static_cast<double>(beds[j].count) * mean_disk_area(beds[j].number_fractions);
+    area += share * static_cast<double>(bed_particle_count(beds[j], c_.species)) *
+            mean_disk_area(beds[j].number_fractions);
   }
   for (const ExplicitParticle& p : c_.initial_particles.particles) {
     const Species* s = find_species(p.species);
@@ -65,8 +66,19 @@ void CaseChecks::check_random_bed(std::size_t index) {
                                    format_number(largest) + " m)");
     return;
   }
+  const std::int64_t count = bed_particle_count(bed, c_.species);
+  const std::string count_pointer = pointer + (bed.count ? "/count" : "/mass_kg_per_m");
+  if (!bed.count && (count < 1 || count > kMaxBedParticles)) {
+    const double per_particle = mean_mass_per_depth(bed.number_fractions, c_.species);
+    error(count_pointer,
+          "is " + std::to_string(count) + " particles of " + format_number(per_particle) +
+              " kg/m each; allowed: 1 to " + std::to_string(kMaxBedParticles) + " particles (" +
+              format_number(per_particle) + " to " +
+              format_number(per_particle * static_cast<double>(kMaxBedParticles)) + " kg/m)");
+    return;
+  }
   const std::vector<std::int64_t> counts =
-      split_by_fractions(bed.count, bed.number_fractions, c_.species);
+      split_by_fractions(count, bed.number_fractions, c_.species);
   double own_area = 0.0;
   for (std::size_t s = 0; s < c_.species.size(); ++s) {
     own_area += static_cast<double>(counts[s]) * disk_area(c_.species[s].diameter_m);
@@ -75,15 +87,16 @@ void CaseChecks::check_random_bed(std::size_t index) {
   const double area_fraction = (own_area + earlier) / (width * height);
   if (area_fraction > kMaxRandomBedAreaFraction) {
     const double room = kMaxRandomBedAreaFraction * width * height - earlier;
-    const auto fits = static_cast<std::int64_t>(
-        std::max(0.0, room / (own_area / static_cast<double>(bed.count))));
-    error(pointer + "/count",
-          std::to_string(bed.count) + " particles" +
+    const auto fits =
+        static_cast<std::int64_t>(std::max(0.0, room / (own_area / static_cast<double>(count))));
+    error(count_pointer,
+          std::to_string(count) + " particles" +
               (earlier > 0.0 ? " with the earlier beds and explicit particles" : "") + " cover " +
               format_number(area_fraction) +
               " of the region's area; a random non-overlapping bed allows at most " +
               format_number(kMaxRandomBedAreaFraction) + " (about " + std::to_string(fits) +
-              " particles of this bed here): enlarge the region or lower the count");
+              " particles of this bed here): enlarge the region or lower the " +
+              (bed.count ? "count" : "mass"));
   }
 }
 

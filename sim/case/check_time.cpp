@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/case/series_interval.hpp"
+#include "sim/case/species_split.hpp"
 #include "sim/case/step_count.hpp"
 
 namespace riser::case_checks {
@@ -95,7 +96,7 @@ void CaseChecks::check_time_and_output() {
 void CaseChecks::check_particle_limit(double fed_particles) {
   std::int64_t initial = static_cast<std::int64_t>(c_.initial_particles.particles.size());
   for (const RandomBed& bed : c_.initial_particles.random_beds)
-    initial += bed.count;
+    initial += bed_particle_count(bed, c_.species);
   const auto limit = static_cast<double>(limits_.max_particles);
   if (static_cast<double>(initial) > limit) {
     error("/initial_particles", std::to_string(initial) +

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "sim/models/feed/feed_rate.hpp"
+
 namespace riser {
 
 std::vector<std::int64_t> split_by_fractions(std::int64_t count, const SpeciesFractions& fractions,
@@ -27,6 +29,23 @@ std::vector<std::int64_t> split_by_fractions(std::int64_t count, const SpeciesFr
     ++counts[remainders[k].second];
   }
   return counts;
+}
+
+double mean_mass_per_depth(const SpeciesFractions& fractions, const std::vector<Species>& species) {
+  double mean = 0.0;
+  for (const auto& [name, fraction] : fractions) {
+    for (const Species& s : species) {
+      if (s.name == name) mean += fraction * sphere_mass_per_depth(s.diameter_m, s.density_kg_m3);
+    }
+  }
+  return mean;
+}
+
+std::int64_t bed_particle_count(const RandomBed& bed, const std::vector<Species>& species) {
+  if (bed.count) return *bed.count;
+  const double mean = mean_mass_per_depth(bed.number_fractions, species);
+  if (!bed.mass_kg_per_m || mean <= 0.0) return 0;
+  return inventory_particle_count(*bed.mass_kg_per_m, mean);
 }
 
 }  // namespace riser

@@ -56,8 +56,9 @@ void place_bed(const Case& c, std::size_t index, Placement& placement, ParticleS
   const RandomBed& bed = c.initial_particles.random_beds[index];
   Rng rng(static_cast<std::uint64_t>(bed.seed.value_or(c.seed)),
           static_cast<std::uint64_t>(RngStream::random_bed) * 1000 + index);
+  const std::int64_t count = bed_particle_count(bed, c.species);
   const std::vector<std::int64_t> counts =
-      split_by_fractions(bed.count, bed.number_fractions, c.species);
+      split_by_fractions(count, bed.number_fractions, c.species);
   // Larger particles first: random sequential addition packs mixtures better that way.
   std::vector<std::size_t> order(c.species.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -81,9 +82,8 @@ void place_bed(const Case& c, std::size_t index, Placement& placement, ParticleS
       if (!free) {
         std::ostringstream message;
         message << "random bed " << index << " (/initial_particles/random_beds/" << index
-                << "): no free place for particle " << placed + 1 << " of " << bed.count
-                << " after " << kPlacementAttempts
-                << " attempts; enlarge the region or lower the count";
+                << "): no free place for particle " << placed + 1 << " of " << count << " after "
+                << kPlacementAttempts << " attempts; enlarge the region or lower the count";
         throw SimulationError(message.str());
       }
       const double a = bed.velocity_disturbance_m_s;

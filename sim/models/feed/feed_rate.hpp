@@ -6,6 +6,8 @@
 // G kg/(s m) through an opening of length L inserts G L / m_mean particles per second, and the
 // equivalent 3D solids flux is G / d_mean kg/(m^2 s).
 
+#include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace riser {
@@ -20,6 +22,19 @@ constexpr double sphere_mass(double diameter_m, double density_kg_m3) {
 constexpr double feed_particles_per_s(double mass_rate_kg_s_per_m, double opening_m,
                                       double mean_particle_mass_kg) {
   return mass_rate_kg_s_per_m * opening_m / mean_particle_mass_kg;
+}
+
+// Mass per metre of slab depth (kg/m) that one particle stands for: its full sphere over its own
+// diameter, the slab it represents being one diameter deep (paper eq 21); Gs counts it the same.
+constexpr double sphere_mass_per_depth(double diameter_m, double density_kg_m3) {
+  return sphere_mass(diameter_m, density_kg_m3) / diameter_m;
+}
+
+// Whole particles nearest to a solids inventory of M kg per metre of slab depth, from the
+// number-weighted mean mass per depth of one particle (kg/m).
+inline std::int64_t inventory_particle_count(double mass_kg_per_m,
+                                             double mean_mass_per_depth_kg_m) {
+  return std::llround(mass_kg_per_m / mean_mass_per_depth_kg_m);
 }
 
 }  // namespace riser

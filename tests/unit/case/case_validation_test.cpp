@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/case/case_json.hpp"
+#include "sim/case/species_split.hpp"
 #include "tests/support/case_text.hpp"
 
 namespace riser {
@@ -34,6 +35,37 @@ TEST(RandomBedFit, AcceptsJustBelowTheLimitAndRejectsJustAbove) {
   const CaseParseResult over = parse_case(bed_of(limit_count + 1));
   ASSERT_EQ(over.errors.size(), 1U);
   EXPECT_EQ(over.errors[0].pointer, "/initial_particles/random_beds/0/count");
+}
+
+std::string bed_of_mass(const std::string& mass_member) {
+  return patched_case(
+      R"({"initial_particles": {"random_beds": [{)" + mass_member +
+      R"(, "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.1}}]}})");
+}
+
+TEST(RandomBedMass, ResolvesToTheNearestCountAndFitsAsTheCountWould) {
+  const CaseParseResult weighed = parse_case(bed_of_mass(R"("mass_kg_per_m": 4.272)"));
+  ASSERT_TRUE(weighed.ok()) << weighed.errors[0].to_string();
+  EXPECT_EQ(
+      bed_particle_count(weighed.value->initial_particles.random_beds[0], weighed.value->species),
+      6283);  // 4.272 kg/m over 6.7989e-4 kg/m per 0.7 mm sand particle
+  // Half the room of the region at most: 0.5 * 0.007 m^2 / (pi 3.5e-4^2) = 9095 particles.
+  const CaseParseResult crowded = parse_case(bed_of_mass(R"("mass_kg_per_m": 7)"));
+  ASSERT_EQ(crowded.errors.size(), 1U);
+  EXPECT_EQ(crowded.errors[0].pointer, "/initial_particles/random_beds/0/mass_kg_per_m");
+  EXPECT_NE(crowded.errors[0].message.find("lower the mass"), std::string::npos);
+}
+
+TEST(RandomBedMass, LessThanHalfAParticleIsRefusedWithTheAllowedRange) {
+  const CaseParseResult tiny = parse_case(bed_of_mass(R"("mass_kg_per_m": 1e-4)"));
+  ASSERT_EQ(tiny.errors.size(), 1U);
+  EXPECT_EQ(tiny.errors[0].pointer, "/initial_particles/random_beds/0/mass_kg_per_m");
+  EXPECT_NE(tiny.errors[0].message.find("allowed: 1 to 100000000 particles"), std::string::npos);
+}
+
+TEST(RandomBedMass, CountAndMassTogetherOrNeitherIsAnError) {
+  EXPECT_FALSE(parse_case(bed_of_mass(R"("count": 10, "mass_kg_per_m": 1)")).ok());
+  EXPECT_FALSE(parse_case(bed_of_mass(R"("velocity_disturbance_m_s": 0.05)")).ok());
 }
 
 std::string two_particles(double x0, double y0, double x1, double y1, bool periodic) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/core/simulation_error.hpp"
+#include "sim/models/feed/feed_rate.hpp"
 #include "tests/support/scene.hpp"
 
 namespace riser {
@@ -27,6 +28,29 @@ TEST(InitialParticles, PaperBedHasItsCountInsideItsRegionWithoutOverlap) {
   }
   EXPECT_EQ(by_species, (std::array<int, 2>{374, 374}));
   EXPECT_TRUE(find_overlaps(store.position, store.radius, {0.07, 0.378, false, false}).empty());
+}
+
+TEST(InitialParticles, ABedGivenAsAMassHoldsThatMassToHalfAParticle) {
+  // The paper's binary bed as a mass per metre of depth: 748 particles, half sand (0.7 mm,
+  // 2650 kg/m^3) and half alumina (1.2 mm, 1350 kg/m^3), each counted as m / d; the placed sum
+  // of m / d is the given mass within half a mean particle.
+  const Case counted = test::preset_case("binary_size_density");
+  double mean = 0.0;
+  for (const Species& s : counted.species)
+    mean += 0.5 * sphere_mass_per_depth(s.diameter_m, s.density_kg_m3);
+  const double mass = 748.3 * mean;
+  const Case weighed = test::preset_case(
+      "binary_size_density",
+      R"({"initial_particles": {"random_beds": [{"mass_kg_per_m": )" + std::to_string(mass) +
+          R"(, "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03},
+          "number_fractions": {"sand": 0.5, "alumina": 0.5}}]}})");
+  ParticleStore store;
+  place_initial_particles(weighed, store);
+  ASSERT_EQ(store.size(), 748U);
+  double placed = 0.0;
+  for (std::size_t i = 0; i < store.size(); ++i)
+    placed += 1.0 / (store.inverse_mass[i] * 2.0 * store.radius[i]);
+  EXPECT_NEAR(placed, mass, 0.5 * mean);
 }
 
 TEST(InitialParticles, SameSeedSamePlacesOtherSeedOtherPlaces) {

@@ -30,5 +30,18 @@ TEST(FeedParticlesPerSecond, PaperLoadingInASlabFeedsTensOfParticles) {
   EXPECT_NEAR(rate, 21.4, 0.1);
 }
 
+TEST(SphereMassPerDepth, IsTheSphereOverTheSlabItStandsFor) {
+  // m / d = rho pi d^2 / 6: 6.7989e-4 kg/m for the 0.7 mm sand of Table 1.
+  EXPECT_DOUBLE_EQ(sphere_mass_per_depth(7e-4, 2650.0), sphere_mass(7e-4, 2650.0) / 7e-4);
+  EXPECT_NEAR(sphere_mass_per_depth(7e-4, 2650.0), 6.7989e-4, 1e-8);
+}
+
+TEST(InventoryParticleCount, RoundsToTheNearestWholeParticle) {
+  EXPECT_EQ(inventory_particle_count(10.0, 2.0), 5);
+  EXPECT_EQ(inventory_particle_count(10.9, 2.0), 5);  // 5.45
+  EXPECT_EQ(inventory_particle_count(11.1, 2.0), 6);  // 5.55
+  EXPECT_EQ(inventory_particle_count(0.9, 2.0), 0);   // less than half a particle: none
+}
+
 }  // namespace
 }  // namespace riser
