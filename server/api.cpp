@@ -56,6 +56,8 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
               [this](const Request& r, const PathParams& p) { return series(r, p); });
   router_.add("GET", run_path + "/results.h5",
               [this](const Request&, const PathParams& p) { return results(p); });
+  router_.add("GET", run_path + "/results.json",
+              [this](const Request&, const PathParams& p) { return results_summary(p); });
   router_.add("GET", run_path + "/snapshots",
               [this](const Request&, const PathParams& p) { return snapshots(p); });
   router_.add("GET", run_path + "/snapshots/{name}",

@@ -57,6 +57,10 @@ class Api {
   Response study_results(const PathParams& params);
   Response series(const Request& request, const PathParams& params) const;
   Response results(const PathParams& params) const;
+  Response results_summary(const PathParams& params) const;
+  // A file a run writes when it ends, or the problem that says why there is none.
+  Response ended_run_file(const PathParams& params, const std::string& name,
+                          std::string content_type) const;
   Response snapshots(const PathParams& params) const;
   Response snapshot(const PathParams& params) const;
   Response presets() const;

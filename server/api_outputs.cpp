@@ -1,6 +1,7 @@
 // The outputs of a run as the API serves them: the diagnostic series (JSON or CSV, read from
-// series.csv by sim/run/series_csv), results.h5 and the snapshots. A snapshot's name is checked
-// against the names a run writes before it becomes a path.
+// series.csv by sim/run/series_csv), results.h5 with its browser summary results.json, and the
+// snapshots. A snapshot's name is checked against the names a run writes before it becomes a
+// path.
 
 #include <algorithm>
 #include <cmath>
@@ -103,18 +104,31 @@ Response Api::series(const Request& request, const PathParams& params) const {
   return response;
 }
 
-Response Api::results(const PathParams& params) const {
+Response Api::ended_run_file(const PathParams& params, const std::string& name,
+                             std::string content_type) const {
   Response failure;
   const std::optional<RunRecord> run = find(params.at("id"), failure);
   if (!run) return failure;
-  const fs::path file = run->directory / "results.h5";
+  const fs::path file = run->directory / name;
   if (!is_terminal(run->state) || !fs::exists(file)) {
     return problem(404, "results-not-ready", "No results yet",
-                   "run " + run->id + " is " + std::string(state_name(run->state)) +
-                       "; results.h5 is written when it ends");
+                   "run " + run->id + " is " + std::string(state_name(run->state)) + "; " + name +
+                       " is written when it ends");
   }
-  return file_response(file, "application/x-hdf5")
-      .with_header("Content-Disposition", "attachment; filename=\"" + run->id + "-results.h5\"");
+  return file_response(file, std::move(content_type));
+}
+
+Response Api::results(const PathParams& params) const {
+  Response response = ended_run_file(params, "results.h5", "application/x-hdf5");
+  if (response.status == 200) {
+    response.with_header("Content-Disposition",
+                         "attachment; filename=\"" + params.at("id") + "-results.h5\"");
+  }
+  return response;
+}
+
+Response Api::results_summary(const PathParams& params) const {
+  return ended_run_file(params, "results.json", "application/json");
 }
 
 Response Api::snapshots(const PathParams& params) const {

@@ -119,6 +119,7 @@ Json run_document(const RunRecord& run, bool with_case) {
                    {"stream", self + "/stream"},
                    {"series", self + "/series"},
                    {"results", self + "/results.h5"},
+                   {"results_summary", self + "/results.json"},
                    {"snapshots", self + "/snapshots"}};
   if (with_case) json["case"] = Json::parse(run.case_json);
   return json;

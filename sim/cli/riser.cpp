@@ -315,8 +315,9 @@ void print_summary(const riser::RunOutcome& outcome, const riser::Case& c,
   }
   std::fprintf(stderr, "  files: %s (%zu snapshots, gas.xdmf, particles.xdmf, series.csv)\n",
                dir.string().c_str(), outcome.snapshots);
-  if (!outcome.results_file.empty())
-    std::fprintf(stderr, "  results: %s\n", outcome.results_file.string().c_str());
+  if (!outcome.results_file.empty() && outcome.status != riser::RunStatus::stopped)
+    std::fprintf(stderr, "  results: %s (its summary for a browser: %s)\n",
+                 outcome.results_file.string().c_str(), (dir / "results.json").string().c_str());
   if (outcome.status == riser::RunStatus::stopped)
     std::fprintf(stderr, "  continue with: riser run ... --dir %s --resume\n",
                  dir.string().c_str());

@@ -37,11 +37,13 @@ struct AttributeGroup {
 };
 
 // A dataset outside /series, e.g. /residence/residence_s, in a group of `groups` listed before
-// it; row-major in `shape` (empty: one dimension).
+// it; row-major in `shape` (empty: one dimension). A list with one value per particle is marked:
+// results.json (sim/run/results_summary.hpp) leaves it to results.h5.
 struct Dataset {
   std::string path, unit, description;
   std::vector<double> values;
   std::vector<std::size_t> shape;
+  bool per_particle = false;
 };
 
 struct Results {

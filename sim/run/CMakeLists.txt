@@ -5,6 +5,7 @@ add_library(riser_run STATIC
   checkpoint_file.cpp
   frame.cpp
   progress_file.cpp
+  results_summary.cpp
   run_directory.cpp
   series_csv.cpp
   steady_state_output.cpp

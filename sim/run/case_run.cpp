@@ -13,6 +13,7 @@
 #include "sim/output/results.hpp"
 #include "sim/output/xdmf_index.hpp"
 #include "sim/run/checkpoint_file.hpp"
+#include "sim/run/results_summary.hpp"
 #include "sim/run/run_directory.hpp"
 #include "sim/run/series_csv.hpp"
 #include "sim/run/snapshot_of.hpp"
@@ -191,9 +192,11 @@ class RunDriver {
     if (options_.on_frame && outcome.status != RunStatus::failed) publish_frame();
     if (outcome.status != RunStatus::stopped) {
       outcome.steady = analyse_steady_state(diagnostics_.series(), diagnostics_.residences());
-      output::write_results(
-          outcome.results_file,
-          results_of(sim_, diagnostics_, snapshots_, case_json_, outcome, options_.directory));
+      const output::Results results =
+          results_of(sim_, diagnostics_, snapshots_, case_json_, outcome, options_.directory);
+      output::write_results(outcome.results_file, results);
+      output::write_text_atomically(options_.directory / "results.json",
+                                    results_summary_json(results));
     }
     return outcome;
   }

@@ -7,6 +7,7 @@
 //   series.csv                 the scalar diagnostic series, a line per record
 //   checkpoint.bin             the complete state at the last checkpoint
 //   results.h5                 (or --out) series, snapshot list and the resolved case, at the end
+//   results.json               what a browser shows of results.h5 (sim/run/results_summary.hpp)
 // The CLI and the daemon drive it the same way; control (stop requests) takes effect at step
 // boundaries, progress is reported through a callback.
 

@@ -66,11 +66,18 @@ void add_steady_state(const SteadyState& state, const DiagnosticsRecorder::Resid
   if (state.stationary)
     residence.number_attributes.emplace_back("variance_s2", state.residence.variance);
   results.groups.push_back(std::move(residence));
-  results.datasets.push_back({"/residence/exit_s", "s",
+  results.datasets.push_back({"/residence/exit_s",
+                              "s",
                               "when each particle that entered through an opening left",
-                              residences.exit_s});
-  results.datasets.push_back(
-      {"/residence/residence_s", "s", "how long it had been in the riser", residences.residence_s});
+                              residences.exit_s,
+                              {},
+                              true});
+  results.datasets.push_back({"/residence/residence_s",
+                              "s",
+                              "how long it had been in the riser",
+                              residences.residence_s,
+                              {},
+                              true});
   results.datasets.push_back({"/residence/distribution", "1/s",
                               "E(t): the residence time distribution of the particles that "
                               "left after the transient, the response to a pulse of tracer",

@@ -2,8 +2,8 @@
 // Chromium by playwright-core (label browser). Each check asserts what a user would see.
 //   node viewer_test.mjs RISERD VIEWER_ROOT NODE_MODULES ARTIFACT_DIR
 // Screenshots are written to ARTIFACT_DIR (viewer_submit_error.png, viewer_live.png,
-// viewer_final.png, viewer_speed_arrows.png, viewer_failed.png, viewer_runs.png, study.png,
-// studies.png).
+// viewer_final.png, viewer_speed_arrows.png, viewer_failed.png, viewer_steady.png,
+// viewer_runs.png, study.png, studies.png).
 
 import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -234,6 +234,43 @@ await check("a failed run shows why", async () => {
   await page.screenshot({ path: path.join(artifactDir, "viewer_failed.png") });
 });
 
+// A closed loop of 588 particles (0.4 kg per metre of depth) for 0.2 s, its time means from
+// 0.05 s: about 2 s of work. Too short to be stationary, which the panel must say.
+await check("an ended closed loop shows its steady state, profiles and wall layers", async () => {
+  const loop = await api("POST", "/runs", {
+    preset: "closed_loop",
+    overrides: {
+      time: { end_s: 0.2 },
+      output: { snapshot_interval_s: 0.1 },
+      diagnostics: { time_mean_from_s: 0.05, time_mean_block_s: 0.01 },
+      initial_particles: { random_beds: [{ mass_kg_per_m: 0.4, velocity_disturbance_m_s: 0.05,
+        region: { x_min_m: 0, x_max_m: 0.07, y_min_m: 0, y_max_m: 0.05 } }] },
+    },
+  });
+  assert.equal(loop.status, 201);
+  assert.ok(loop.body.links.results_summary.endsWith("/results.json"));
+  await page.goto(`${base()}/#/runs/${loop.body.id}`);
+  const status = page.getByTestId("steady-status");
+  await status.waitFor({ timeout: 60000 });
+  const text = await status.textContent();
+  assert.match(text, /^Not stationary: the start-up transient does not end within the run/);
+  assert.match(text, /Time means over 0\.05 to 0\.2 s \(15 blocks, from diagnostics\.time_mean_from_s\)/);
+  const summary = (await api("GET", `/runs/${loop.body.id}/results.json`)).body;
+  const rows = summary.datasets["/profiles/axial/height_m"].values.length;
+  // Every cell row of the axial profile, and the five heights of the lateral ones.
+  assert.equal(Number(await page.getByTestId("profile-pressure").getAttribute("data-points")), rows);
+  const heights = await page.getByTestId("profile-flux").locator(".u-legend .u-series:not(.band-edge)")
+    .allTextContents();
+  assert.equal(heights.filter((label) => /m \(wall layers \d+(\.\d+)? and \d+(\.\d+)? mm\)/.test(label)).length,
+               5, heights.join(" | "));
+  assert.deepEqual(await page.locator("[data-testid=steady] .u-title").allTextContents(), [
+    "Axial profile: time-mean pressure", "Axial profile: solids fraction",
+    "Lateral profiles: net vertical solids flux", "Lateral profiles: vertical solids velocity"]);
+  // Not stationary: no steady means are reported, so there is no table of them.
+  assert.equal(await page.getByTestId("steady-means").count(), 0);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_steady.png"), fullPage: true });
+});
+
 await check("the run list shows states, progress and controls", async () => {
   const queued = await api("POST", "/runs", { preset: "inelastic", overrides: { time: { end_s: 1 } } });
   await page.goto(`${base()}/#/runs`);
@@ -288,7 +325,9 @@ await check("a study shows its members, runs, summary and mean curves", async ()
   assert.match(await page.getByTestId("counts").textContent(), /^6 succeeded$/);
   // Every member, with a mean ± error in every statistic the daemon's summary has for it.
   const summary = (await api("GET", `/studies/${study.id}/summary`)).body;
-  assert.equal(await page.locator("[data-testid=summary] tbody tr").count(), summary.members.length);
+  // The table follows the study's state within one poll.
+  await page.waitForFunction((n) => document.querySelectorAll("[data-testid=summary] tbody tr").length === n,
+                             summary.members.length, { timeout: 10000 });
   for (const member of summary.members) {
     const cells = page.locator(`[data-testid=summary] tr[data-member="${member.name}"] .mean-error`);
     await page.waitForFunction(([name, n]) => document.querySelectorAll(

@@ -63,6 +63,12 @@ head -1 "$work/series.csv" | grep -q '^time_s,particles_in_riser\[1\]' || fail "
 # Results and snapshots, opened with h5py.
 (cd "$work" && curl -sS -OJ "$base/api/v1/runs/$id/results.h5")
 [[ -f $work/$id-results.h5 ]] || fail "results.h5 was not saved as $id-results.h5"
+# The browser's part of results.h5: the steady state of a 5 ms run is "not stationary", and the
+# steady mean of Gs is left out where the run has none.
+expect_status 200 "$base/api/v1/runs/$id/results.json"
+[[ $(jq -r '.groups["/steady"].stationary' <<<"$body") == no ]] || fail "results.json: $body"
+[[ $(jq '.groups["/steady/solids_circulation_rate"] | {mean, standard_error} | .mean' <<<"$body") == null ]] ||
+  fail "a steady mean of a run that is not stationary: $body"
 expect_status 200 "$base/api/v1/runs/$id/snapshots"
 snapshot=$(jq -r '.snapshots[-1].name' <<<"$body")
 (cd "$work" && curl -sS -O "$base/api/v1/runs/$id/snapshots/$snapshot")

@@ -67,6 +67,8 @@ export const streamUrl = (id) => {
   return `${scheme}//${location.host}${apiBase}/runs/${encodeURIComponent(id)}/stream`;
 };
 export const resultsUrl = (id) => `${apiBase}/runs/${encodeURIComponent(id)}/results.h5`;
+export const getResultsSummary = (id) =>
+  request("GET", `/runs/${encodeURIComponent(id)}/results.json`);
 
 export const terminalStates = new Set(["succeeded", "failed", "cancelled"]);
 

@@ -150,21 +150,24 @@ export class ProfilePlot extends FittedPlot {
   }
 }
 
-// Mean curves over simulated time, each in a band of one standard error either side (a study's
-// members over their seeds). members: [{label, colour}] with six-digit hex colours; set() takes
-// one table per member, [time, lower, upper, mean] (study_stats.js bandColumns), on time axes
-// that may differ (each member is cut to its shortest run).
+// Mean curves, each in a band (`spread`, by default one standard error) either side: a study's
+// members over their seeds against simulated time, or a run's steady profiles against height or
+// x (xLabel). members: [{label, colour}] with six-digit hex colours; set() takes one table per
+// member, [x, lower, upper, mean] (study_stats.js bandColumns), on x axes that may differ (each
+// member is cut to its shortest run).
 export class BandPlot extends FittedPlot {
-  constructor(container, { title, members, yLabel, yRange = null, yWhole = false, height = 260 }) {
-    const series = [{ label: "t (s)" }];
+  constructor(container, { title, members, yLabel, xLabel = "simulated time (s)",
+                           spread = "one standard error", yRange = null, yWhole = false,
+                           height = 260 }) {
+    const series = [{ label: xLabel }];
     const bands = [];
     members.forEach((member, k) => {
       // The edges are faint lines whose legend rows the stylesheet hides (class band-edge):
       // the legend names each member once, by its mean.
       const edge = { stroke: member.colour + "66", width: 0.5, points: { show: false },
                      class: "band-edge" };
-      series.push({ ...edge, label: `${member.label} − one standard error` },
-                  { ...edge, label: `${member.label} + one standard error` },
+      series.push({ ...edge, label: `${member.label} − ${spread}` },
+                  { ...edge, label: `${member.label} + ${spread}` },
                   { label: member.label, stroke: member.colour, width: 2, points: { show: false } });
       const lower = 1 + 3 * k;
       bands.push({ series: [lower + 1, lower], fill: member.colour + "33" });
@@ -173,7 +176,7 @@ export class BandPlot extends FittedPlot {
     if (yRange) scales.y = { range: () => yRange };
     super({
       title, scales, series, bands,
-      axes: [{ label: "simulated time (s)", values: tickValues, space: 70 },
+      axes: [{ label: xLabel, values: tickValues, space: 70 },
              { label: yLabel, values: tickValues, ...(yWhole ? { incrs: wholeIncrements } : {}) }],
     }, [[], ...series.slice(1).map(() => [])], container, height);
     this.container = container;

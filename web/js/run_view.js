@@ -9,6 +9,7 @@ import { matrixRows, scalarValues } from "./frame.js";
 import { ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
 import { RiserCanvas } from "./riser_canvas.js";
 import { RunStream } from "./stream.js";
+import { SteadyView } from "./steady_view.js";
 import { Poller, element, runControls, stateBadge } from "./ui.js";
 
 const pollMs = 1000;
@@ -326,6 +327,7 @@ export class RunView {
       this.showRun(run);
       if (!hadCase) this.applyCase();
       await this.pollSeries();
+      await this.loadSteadyState();
       if (this.message.dataset.kind === "unreachable") this.setMessage("", "");
     } catch (error) {
       if (error instanceof api.ApiError && error.status === 404) {
@@ -337,7 +339,29 @@ export class RunView {
         this.setMessage("The daemon does not answer; retrying.", "unreachable");
       }
     }
-    return !(this.run && api.terminalStates.has(this.run.state) && this.seriesDone);
+    return !(this.run && api.terminalStates.has(this.run.state) && this.seriesDone &&
+             this.steadyLoaded);
+  }
+
+  // Once the run has ended and its last series records are in: its steady state, from
+  // results.json (a cancelled run has none).
+  async loadSteadyState() {
+    if (this.steadyLoaded || !this.seriesDone || !api.terminalStates.has(this.run?.state)) return;
+    let summary;
+    try {
+      summary = await api.getResultsSummary(this.id);
+    } catch (error) {
+      if (error instanceof api.ApiError && error.status === 404) {
+        this.steadyLoaded = true;
+        return;
+      }
+      throw error;
+    }
+    this.steadyLoaded = true;
+    if (!summary?.groups?.["/steady"] || this.closed) return;
+    const section = element("section", { class: "steady", "data-testid": "steady" });
+    this.plots.append(section);
+    this.steadyView = new SteadyView(section, summary, (plot) => this.keep(plot));
   }
 
   async pollSeries() {

@@ -1,7 +1,7 @@
 // A run with its files (sim/run/case_run.cpp): a run stopped at a step boundary and resumed from
 // its checkpoint file ends bit for bit where an uninterrupted run ends (docs/design.md
-// section 4.3), a failing run ends as failed with its reason in results.h5, and a checkpoint of
-// another case is refused.
+// section 4.3), a failing run ends as failed with its reason in results.h5 and results.json, and a
+// checkpoint of another case is refused.
 
 #include "sim/run/case_run.hpp"
 
@@ -10,6 +10,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
+#include "sim/core/text_file.hpp"
 #include "sim/output/snapshot.hpp"
 #include "tests/support/scene.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -96,6 +99,13 @@ TEST(CaseRun, FailingRunEndsAsFailedWithItsReason) {
   EXPECT_NE(outcome.reason.find("SIMPLE did not converge"), std::string::npos) << outcome.reason;
   EXPECT_TRUE(fs::exists(options.directory / "results.h5"));
   EXPECT_EQ(outcome.steps, 1);  // the step that failed
+  // Its summary for the browser says the same, beside it.
+  const std::optional<std::string> summary = read_text_file(options.directory / "results.json");
+  ASSERT_TRUE(summary);
+  const nlohmann::json json = nlohmann::json::parse(*summary);
+  EXPECT_EQ(json["attributes"]["status"], "failed");
+  EXPECT_EQ(json["attributes"]["reason"], outcome.reason);
+  EXPECT_EQ(json["groups"]["/steady"]["stationary"], "no");
 }
 
 }  // namespace

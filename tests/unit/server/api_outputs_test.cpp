@@ -2,7 +2,7 @@
 // known series.csv (sim/run/series_csv): the series as JSON and as CSV carry every record exactly
 // as written, a non-finite value becomes null in JSON, a line still being written is left out,
 // `columns` and `since` select, bad queries are 400 naming the parameter, and a run without
-// series or results says which is missing.
+// series or results says which is missing, and results.json is served as the run wrote it.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "server/api.hpp"
+#include "sim/core/text_file.hpp"
 #include "sim/run/series_csv.hpp"
 #include "tests/support/scene.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -25,6 +26,10 @@ using Json = nlohmann::json;
 
 const std::vector<SeriesCsvColumn> kColumns{{"particles_in_riser", "1"}, {"pressure_drop", "Pa"}};
 
+const std::string kSummary =
+    R"({"format": "riser results summary", "version": 1, "attributes": {}, "groups": {}, )"
+    R"("datasets": {}})";
+
 // Ends every run at once, leaving series.csv with three records and half of a fourth line.
 class SeriesExecutor final : public RunExecutor {
  public:
@@ -34,6 +39,7 @@ class SeriesExecutor final : public RunExecutor {
         << series_csv_heading(kColumns) << series_csv_line(0.0, {748, 1.0 / 3.0})
         << series_csv_line(0.1, {760, std::numeric_limits<double>::quiet_NaN()})
         << series_csv_line(0.2, {771, 2.5e-17}) << "0.3,78";
+    std::ofstream(options.directory / "results.json") << kSummary;
     RunOutcome outcome;
     outcome.time_s = c.time.end_s;
     return outcome;
@@ -150,6 +156,26 @@ TEST(ApiOutputs, ARunWithoutSeriesOrResultsSaysSo) {
   results.method = "GET";
   results.path = "/api/v1/runs/" + id + "/results.h5";
   EXPECT_EQ(Json::parse(f.api.handle(results).body)["type"], "/problems/results-not-ready");
+  results.path = "/api/v1/runs/" + id + "/results.json";
+  const Response summary = f.api.handle(results);
+  EXPECT_EQ(summary.status, 404);
+  EXPECT_EQ(Json::parse(summary.body)["type"], "/problems/results-not-ready");
+}
+
+TEST(ApiOutputs, TheResultsSummaryIsServedAsTheRunWroteIt) {
+  Fixture f("results_summary", std::make_shared<SeriesExecutor>());
+  const std::string id = f.finished_run();
+  Request request;
+  request.method = "GET";
+  request.path = "/api/v1/runs/" + id + "/results.json";
+  const Response response = f.api.handle(request);
+  ASSERT_EQ(response.status, 200) << response.body;
+  EXPECT_EQ(response.content_type, "application/json");
+  const std::optional<std::string> served = read_text_file(response.file);
+  ASSERT_TRUE(served);
+  EXPECT_EQ(Json::parse(*served), Json::parse(kSummary));
+  request.path = "/api/v1/runs/run-000999/results.json";
+  EXPECT_EQ(Json::parse(f.api.handle(request).body)["type"], "/problems/run-not-found");
 }
 
 }  // namespace
