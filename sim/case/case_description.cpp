@@ -661,8 +661,10 @@ void describe_diagnostics(FieldVisitor& v, Diagnostics& d) {
   v.optional_number("time_mean_block_s", d.time_mean_block_s,
                     duration_rule("the time-mean fields are summed in blocks this long, at least "
                                   "interval_s (default: 0.1 s, at least interval_s, and long "
-                                  "enough for at most 8e6 block-cells); the spread of the block "
-                                  "means gives their error bars"));
+                                  "enough for at most 8e6 block-cells); past 128 blocks "
+                                  "neighbours merge in pairs and the length doubles, so memory "
+                                  "stays bounded; the spread of the block means gives their "
+                                  "error bars"));
   v.optional_number("time_mean_from_s", d.time_mean_from_s,
                     NumberRule{.min = 0.0,
                                .max = 1e6,

@@ -3,6 +3,7 @@
 
 #include "sim/case/case_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/case/series_interval.hpp"
@@ -76,9 +77,12 @@ void CaseChecks::check_time_and_output() {
           "is shorter than the series interval; allowed: >= " + format_number(series_interval) +
               " s (diagnostics.interval_s)");
   } else if (d.time_mean_block_s && c_.gas) {
-    // The blocks of time-mean sums stay in memory and in the checkpoint.
+    // The blocks of time-mean sums stay in memory and in the checkpoint, at most
+    // kMaxTimeMeanBlocks of them.
     const double cells = static_cast<double>(c_.gas->grid.nx * c_.gas->grid.ny);
-    const double values = (std::floor(time.end_s / *d.time_mean_block_s) + 1.0) * cells;
+    const double blocks = std::min(std::floor(time.end_s / *d.time_mean_block_s) + 1.0,
+                                   static_cast<double>(kMaxTimeMeanBlocks));
+    const double values = blocks * cells;
     if (values > kMaxTimeMeanBlockCells) {
       error("/diagnostics/time_mean_block_s",
             "would keep " + format_number(values) +

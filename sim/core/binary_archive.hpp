@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <ostream>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,12 @@ namespace riser {
 
 class BinaryWriter {
  public:
+  // Into memory (bytes()).
+  BinaryWriter() = default;
+  // Straight into a stream, so that a checkpoint costs no image of itself in memory; the caller
+  // checks the stream when done.
+  explicit BinaryWriter(std::ostream& sink) : sink_(&sink) {}
+
   template <typename T>
   requires std::is_trivially_copyable_v<T>
   void value(const T& v) { append(&v, sizeof(T)); }
@@ -38,11 +45,16 @@ class BinaryWriter {
  private:
   void append(const void* data, std::size_t size) {
     if (size == 0) return;
+    if (sink_ != nullptr) {
+      sink_->write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+      return;
+    }
     const std::size_t end = bytes_.size();
     bytes_.resize(end + size);
     std::memcpy(bytes_.data() + end, data, size);
   }
 
+  std::ostream* sink_ = nullptr;
   std::vector<std::byte> bytes_;
 };
 

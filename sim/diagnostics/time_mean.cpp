@@ -1,5 +1,6 @@
 #include "sim/diagnostics/time_mean.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/step/particle_drag.hpp"
@@ -17,14 +18,19 @@ std::size_t block_of(double time_s, double block_s) {
 
 }  // namespace
 
-TimeMeanFields::TimeMeanFields(const Simulation& sim, double block_s) : block_s_(block_s) {
+TimeMeanFields::TimeMeanFields(const Simulation& sim, double block_s, std::size_t max_blocks)
+    : max_blocks_(std::max<std::size_t>(max_blocks, 2)), block_s_(block_s) {
   if (!sim.has_gas()) return;
   cells_ = static_cast<std::size_t>(sim.gas().grid().cell_count());
 }
 
 void TimeMeanFields::sample(const Simulation& sim) {
   if (!active()) return;
-  const std::size_t b = block_of(sim.time(), block_s_);
+  std::size_t b = block_of(sim.time(), block_s_);
+  while (b >= max_blocks_) {
+    merge_block_pairs();
+    b = block_of(sim.time(), block_s_);
+  }
   if (b >= block_samples_.size()) {
     block_samples_.resize(b + 1, 0);
     sums_.resize((b + 1) * kMeanQuantities * cells_, 0.0);
@@ -58,6 +64,25 @@ void TimeMeanFields::sample(const Simulation& sim) {
     add(MeanQuantity::solids_flux_x, cell, density * p.velocity[k].x);
     add(MeanQuantity::solids_flux_y, cell, density * p.velocity[k].y);
   }
+}
+
+void TimeMeanFields::merge_block_pairs() {
+  const std::size_t merged = (block_samples_.size() + 1) / 2;
+  const std::size_t block_values = kMeanQuantities * cells_;
+  for (std::size_t k = 0; k < merged; ++k) {
+    const std::size_t first = 2 * k;
+    const std::size_t second = first + 1;
+    for (std::size_t v = 0; v < block_values; ++v) {
+      const double pair = sums_[first * block_values + v] +
+                          (second < block_samples_.size() ? sums_[second * block_values + v] : 0.0);
+      sums_[k * block_values + v] = pair;
+    }
+    block_samples_[k] =
+        block_samples_[first] + (second < block_samples_.size() ? block_samples_[second] : 0);
+  }
+  block_samples_.resize(merged);
+  sums_.resize(merged * block_values);
+  block_s_ *= 2.0;
 }
 
 double TimeMeanFields::block_start_s(std::size_t b) const {

@@ -2,17 +2,21 @@
 
 // Time-mean fields per gas cell (docs/operation.md): the gas porosity, velocity and pressure, and
 // the solids' area fraction, density, velocity and net mass flux, sampled at every record of the
-// diagnostic series. The samples are summed in blocks of fixed simulated time, so that the mean
-// can start where the start-up transient is found to end once the run is over, and so that the
+// diagnostic series. The samples are summed in blocks of simulated time, so that the mean can
+// start where the start-up transient is found to end once the run is over, and so that the
 // spread of the block means gives each cell's error bar (block averaging over blocks, as
-// stationarity.hpp). Solids density and flux are per slab cell volume dx dy d, d each particle's
-// diameter (the slab convention of the feed, docs/case-file.md).
+// stationarity.hpp). The memory is bounded however long the run: when a sample would open block
+// max_blocks, neighbouring blocks are merged in pairs and the block length doubles (the blocking
+// step of Flyvbjerg and Petersen 1989, done as the run goes), so a mean can start on a multiple
+// of the current block length. Solids density and flux are per slab cell volume dx dy d, d each
+// particle's diameter (the slab convention of the feed, docs/case-file.md).
 
 #include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
+#include "sim/case/series_interval.hpp"
 #include "sim/core/binary_archive.hpp"
 #include "sim/diagnostics/stationarity.hpp"
 #include "sim/simulation.hpp"
@@ -54,7 +58,8 @@ class TimeMeanFields {
  public:
   // No fields: the case has no gas, so no grid.
   TimeMeanFields() = default;
-  TimeMeanFields(const Simulation& sim, double block_s);
+  TimeMeanFields(const Simulation& sim, double block_s,
+                 std::size_t max_blocks = kMaxTimeMeanBlocks);
 
   bool active() const { return cells_ > 0; }
   void sample(const Simulation& sim);
@@ -64,7 +69,8 @@ class TimeMeanFields {
 
   // The mean of quantity q in cell c over block b, for the profiles of riser_profiles.hpp.
   std::size_t block_count() const { return block_samples_.size(); }
-  double block_start_s(std::size_t b) const;  // blocks hold (start, start + block]
+  double block_start_s(std::size_t b) const;   // blocks hold (start, start + block]
+  double block_s() const { return block_s_; }  // the current block length
   std::int64_t block_samples(std::size_t b) const { return block_samples_[b]; }
   double block_mean(std::size_t b, MeanQuantity q, std::size_t cell) const;
   std::size_t cells() const { return cells_; }
@@ -75,6 +81,7 @@ class TimeMeanFields {
     archive.values(fields.sums_);
     archive.values(fields.block_samples_);
     archive.value(fields.last_sample_s_);
+    archive.value(fields.block_s_);
   }
 
  private:
@@ -82,7 +89,11 @@ class TimeMeanFields {
     return (b * kMeanQuantities + static_cast<std::size_t>(q)) * cells_ + cell;
   }
 
+  // Merges blocks 2k and 2k + 1 into block k and doubles the block length.
+  void merge_block_pairs();
+
   std::size_t cells_ = 0;
+  std::size_t max_blocks_ = kMaxTimeMeanBlocks;
   double block_s_ = 0.0;
   std::vector<double> sums_;  // block, quantity, cell
   std::vector<std::int64_t> block_samples_;

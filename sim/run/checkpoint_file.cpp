@@ -15,30 +15,29 @@ namespace riser {
 namespace {
 
 constexpr std::uint64_t kMagic = 0x31544e5043534952ULL;  // "RISCPNT1"
-constexpr std::uint32_t kLayoutVersion = 5;
+constexpr std::uint32_t kLayoutVersion = 6;
 
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& file, const std::string& case_json,
                       const CheckpointContents& contents) {
-  BinaryWriter out;
-  out.value(kMagic);
-  out.value(kLayoutVersion);
-  out.text(case_json);
-  contents.simulation.save(out);
-  contents.diagnostics.save(out);
-  out.value(static_cast<std::uint64_t>(contents.snapshots.size()));
-  for (const output::SnapshotEntry& entry : contents.snapshots) {
-    out.text(entry.file.generic_string());
-    out.value(entry.time_s);
-    out.value(entry.step);
-    out.value(static_cast<std::uint64_t>(entry.particle_count));
-  }
-  out.value(contents.wall_s);
-  output::publish_atomically(file, [&out](const std::filesystem::path& part) {
+  output::publish_atomically(file, [&](const std::filesystem::path& part) {
     std::ofstream stream(part, std::ios::binary | std::ios::trunc);
-    stream.write(reinterpret_cast<const char*>(out.bytes().data()),
-                 static_cast<std::streamsize>(out.bytes().size()));
+    BinaryWriter out(stream);
+    out.value(kMagic);
+    out.value(kLayoutVersion);
+    out.text(case_json);
+    contents.simulation.save(out);
+    contents.diagnostics.save(out);
+    out.value(static_cast<std::uint64_t>(contents.snapshots.size()));
+    for (const output::SnapshotEntry& entry : contents.snapshots) {
+      out.text(entry.file.generic_string());
+      out.value(entry.time_s);
+      out.value(entry.step);
+      out.value(static_cast<std::uint64_t>(entry.particle_count));
+    }
+    out.value(contents.wall_s);
+    stream.flush();
     if (!stream) throw output::OutputError(part, "", "cannot write the checkpoint");
   });
 }
