@@ -36,7 +36,7 @@ void check(const std::filesystem::path& file, const StudyResults& results) {
     for (const StatisticResult& s : member.statistics) {
       require_name(file, "statistic", s.name);
       require_unit(file, group + "/statistics/" + s.name, s.unit);
-      const double values[] = {s.mean, s.standard_error};
+      const double values[] = {s.mean, s.standard_error, s.within_run_standard_error.value_or(0.0)};
       require_finite(file, group + "/statistics/" + s.name, values);
     }
     check_curves(file, group + "/profiles", member.profiles);
@@ -70,13 +70,15 @@ void write_member(Writer& writer, const std::string& group, const StudyMemberRes
   writer.set_attribute(group, "runs_succeeded", static_cast<std::int32_t>(member.runs_succeeded));
   writer.set_attribute(group, "runs_failed", static_cast<std::int32_t>(member.runs_failed));
   std::vector<std::string> names, units;
-  std::vector<double> means, errors;
+  std::vector<double> means, errors, within_run_errors;
   std::vector<std::int32_t> seeds;
   for (const StatisticResult& s : member.statistics) {
     names.push_back(s.name);
     units.push_back(s.unit);
     means.push_back(s.mean);
     errors.push_back(s.standard_error);
+    // 0 marks "none": a file holds no NaN.
+    within_run_errors.push_back(s.within_run_standard_error.value_or(0.0));
     seeds.push_back(s.seeds);
   }
   const std::string statistics = group + "/statistics";
@@ -86,6 +88,7 @@ void write_member(Writer& writer, const std::string& group, const StudyMemberRes
   writer.write_strings(statistics + "/unit", units);
   writer.write<double>(statistics + "/mean", means, shape);
   writer.write<double>(statistics + "/standard_error", errors, shape);
+  writer.write<double>(statistics + "/within_run_standard_error", within_run_errors, shape);
   writer.write<std::int32_t>(statistics + "/seeds", seeds, shape);
   write_curves(writer, group + "/profiles", member.profiles);
   write_curves(writer, group + "/time_series", member.time_series);

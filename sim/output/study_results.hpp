@@ -6,6 +6,7 @@
 // in, file out; sim/study computes the numbers.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct StatisticResult {
   double mean = 0.0;
   double standard_error = 0.0;  // s / sqrt(n), 0 for one seed
   int seeds = 0;
+  // From the runs' own block-averaged error bars, sqrt(sum SE_i^2) / n; none when a run has no
+  // such error bar (a statistic read at the window's end, or blocking without a plateau).
+  std::optional<double> within_run_standard_error;
 };
 
 // mean[k] and standard_error[k] belong to axis[k].

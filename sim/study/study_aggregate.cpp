@@ -182,7 +182,8 @@ output::StudyResults aggregate_study(const Study& study, std::string_view study_
       }
     }
     for (const StatisticEstimate& e : estimate_over_seeds(statistics))
-      result.statistics.push_back({e.name, e.unit, e.mean, e.standard_error, e.seeds});
+      result.statistics.push_back(
+          {e.name, e.unit, e.mean, e.standard_error, e.seeds, e.within_run_standard_error});
     result.profiles = estimate_curves(profiles);
     result.time_series = estimate_curves(time_series);
     results.members.push_back(std::move(result));
@@ -197,11 +198,14 @@ std::string study_summary_json(const output::StudyResults& results,
     const output::StudyMemberResult& member = results.members[m];
     Json statistics = Json::array();
     for (const output::StatisticResult& s : member.statistics)
-      statistics.push_back({{"name", s.name},
-                            {"unit", s.unit},
-                            {"mean", s.mean},
-                            {"standard_error", s.standard_error},
-                            {"seeds", s.seeds}});
+      statistics.push_back(
+          {{"name", s.name},
+           {"unit", s.unit},
+           {"mean", s.mean},
+           {"standard_error", s.standard_error},
+           {"within_run_standard_error",
+            s.within_run_standard_error ? Json(*s.within_run_standard_error) : Json(nullptr)},
+           {"seeds", s.seeds}});
     Json member_runs = Json::array();
     Json failed = Json::array();
     for (const StudyRunRecord& run : runs) {
@@ -239,12 +243,15 @@ std::string csv_field(const std::string& text) {
 }  // namespace
 
 std::string study_summary_csv(const output::StudyResults& results) {
-  std::string csv = "member,statistic,unit,mean,standard_error,seeds\n";
+  std::string csv = "member,statistic,unit,mean,standard_error,seeds,within_run_standard_error\n";
   for (const output::StudyMemberResult& member : results.members)
     for (const output::StatisticResult& s : member.statistics)
       csv += csv_field(member.name) + "," + s.name + "," + s.unit + "," +
              spec::format_number(s.mean) + "," + spec::format_number(s.standard_error) + "," +
-             std::to_string(s.seeds) + "\n";
+             std::to_string(s.seeds) + "," +
+             (s.within_run_standard_error ? spec::format_number(*s.within_run_standard_error)
+                                          : std::string()) +
+             "\n";
   return csv;
 }
 

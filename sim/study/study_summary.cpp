@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "sim/diagnostics/stationarity.hpp"
+
 namespace riser {
 namespace {
 
@@ -27,6 +29,18 @@ std::optional<double> time_mean(const SeriesCsv& series, std::size_t c, double f
     integral +=
         0.5 * (points[k].second + points[k - 1].second) * (points[k].first - points[k - 1].first);
   return integral / (points.back().first - points.front().first);
+}
+
+// The block-averaged standard error of the mean of column c over the records in [from_s, to_s],
+// when the blocking reaches its plateau.
+std::optional<double> window_standard_error(const SeriesCsv& series, std::size_t c, double from_s,
+                                            double to_s) {
+  std::vector<double> values;
+  for (const std::vector<double>& row : series.rows)
+    if (row[0] >= from_s && row[0] <= to_s) values.push_back(row[c]);
+  const MeanEstimate estimate = blocked_mean(values);
+  if (!estimate.plateau) return std::nullopt;
+  return estimate.standard_error;
 }
 
 // The last record at or before to_s.
@@ -64,7 +78,8 @@ std::vector<RunStatistic> run_statistics(const SeriesCsv& series, double from_s,
     const std::optional<std::size_t> c = column_index(series, name);
     if (!c || (cluster && !has_gas)) continue;
     if (const std::optional<double> mean = time_mean(series, *c, from_s, to_s))
-      statistics.push_back({name, series.columns[*c].unit, *mean});
+      statistics.push_back(
+          {name, series.columns[*c].unit, *mean, window_standard_error(series, *c, from_s, to_s)});
   }
   const std::vector<double>* end = last_row(series, to_s);
   if (end == nullptr || series.rows.empty()) return statistics;
@@ -105,14 +120,25 @@ std::vector<StatisticEstimate> estimate_over_seeds(
   if (runs.empty()) return estimates;
   for (const RunStatistic& first : runs.front()) {
     std::vector<double> values;
+    std::vector<MeanEstimate> with_errors;
     for (const std::vector<RunStatistic>& run : runs) {
       const auto found = std::find_if(run.begin(), run.end(),
                                       [&](const RunStatistic& s) { return s.name == first.name; });
-      if (found != run.end()) values.push_back(found->value);
+      if (found == run.end()) continue;
+      values.push_back(found->value);
+      if (found->standard_error) {
+        with_errors.push_back({});
+        with_errors.back().mean = found->value;
+        with_errors.back().standard_error = *found->standard_error;
+      }
     }
     if (values.size() != runs.size()) continue;
     const auto [mean, error] = mean_and_standard_error(values);
-    estimates.push_back({first.name, first.unit, mean, error, static_cast<int>(values.size())});
+    StatisticEstimate estimate{
+        first.name, first.unit, mean, error, static_cast<int>(values.size()), std::nullopt};
+    if (with_errors.size() == values.size())
+      estimate.within_run_standard_error = combine_runs(with_errors).within_run_standard_error;
+    estimates.push_back(std::move(estimate));
   }
   return estimates;
 }

@@ -2,8 +2,10 @@
 
 // The statistics of a study: for each member and each statistic a riser engineer reads, the mean
 // over the member's seeds and its standard error, s / sqrt(n) with s the sample standard
-// deviation over the seeds (0 for one seed). Each seed's value comes from its run's series.csv
-// (sim/run/series_csv.hpp) over the study's time window:
+// deviation over the seeds (0 for one seed), and beside it, for the time means, the error the
+// runs' own block-averaged error bars give, sqrt(sum SE_i^2) / n: the two agreeing says the runs'
+// error bars are honest and the window is past the transient. Each seed's value comes from its
+// run's series.csv (sim/run/series_csv.hpp) over the study's time window:
 //   time means over [from, to] of particles_in_riser, solids_outflow_rate, solids_mass,
 //   cluster_particle_fraction, cluster_mean_vertical_velocity, dispersed_mean_vertical_velocity,
 //   mean_slip_velocity, pressure_drop, solids_circulation_rate (Gs) and, in a closed loop,
@@ -15,6 +17,7 @@
 //   particles that have left over the initial ones; left_fraction_entered_<species>, the other
 //   exits over the fed and returned ones.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,13 +31,18 @@ struct StatisticEstimate {
   double mean = 0.0;
   double standard_error = 0.0;
   int seeds = 0;
+  // sqrt(sum SE_i^2) / m from the runs' own block-averaged error bars (combine_runs,
+  // stationarity.hpp), when every run has one; to compare with standard_error.
+  std::optional<double> within_run_standard_error;
 };
 
 // One statistic's value in one run, or nothing when the run's series lacks its columns or has no
-// record in the window.
+// record in the window. A time mean carries its block-averaged standard error over the window's
+// records (stationarity.hpp) when the blocking finds its plateau.
 struct RunStatistic {
   std::string name, unit;
   double value = 0.0;
+  std::optional<double> standard_error;
 };
 
 // The mean of `values` and its standard error s / sqrt(n) (0 for fewer than two values).

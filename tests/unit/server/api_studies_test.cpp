@@ -147,7 +147,7 @@ TEST(ApiStudies, AStudyRunsAsOrdinaryRunsAndSummarisesOverSeeds) {
   const Response csv = f.call("GET", "/api/v1/studies/" + id + "/summary?format=csv");
   EXPECT_EQ(csv.content_type, "text/csv; charset=utf-8");
   EXPECT_EQ(csv.body.substr(0, csv.body.find('\n')),
-            "member,statistic,unit,mean,standard_error,seeds");
+            "member,statistic,unit,mean,standard_error,seeds,within_run_standard_error");
   EXPECT_EQ(f.call("GET", "/api/v1/studies/" + id + "/summary?format=xml").status, 400);
   const Response results = f.call("GET", "/api/v1/studies/" + id + "/results.h5");
   ASSERT_EQ(results.status, 200);

@@ -1,12 +1,15 @@
 // The statistics of a study (sim/study/study_summary.cpp) on series whose answers are known by
 // hand: time means by the trapezoidal rule over the window, the shares that left at the window's
-// end, and over seeds the mean with its standard error s / sqrt(n).
+// end, and over seeds the mean with its standard error s / sqrt(n), beside it the runs' own
+// block-averaged errors combined.
 
 #include "sim/study/study_summary.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace riser {
 namespace {
@@ -85,6 +88,37 @@ TEST(StudySummary, TheMeanOverSeedsWithItsStandardError) {
   const std::vector<StatisticEstimate> one = estimate_over_seeds({{{"a", "1", 4.0}}});
   EXPECT_EQ(one[0].standard_error, 0.0);
   EXPECT_TRUE(estimate_over_seeds({}).empty());
+}
+
+TEST(StudySummary, BesideTheSeedsTheRunsOwnBlockedErrorsCombined) {
+  // White noise of variance 1 over 4096 records: the blocked error of a window mean is the naive
+  // one, 1 / 64, within its own uncertainty (18% at 16 blocks; Flyvbjerg and Petersen 1989).
+  SeriesCsv noise;
+  noise.columns = {{"time_s", "s"}, {"pressure_drop", "Pa"}, {"particles_in_riser", "1"}};
+  std::uint64_t state = 12345;
+  const auto uniform = [&state] {  // a fixed LCG: the same numbers on every machine
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int k = 0; k < 4096; ++k) {
+    const double u = uniform();
+    noise.rows.push_back({0.001 * k, std::sqrt(12.0) * (u - 0.5), 100.0});
+  }
+  const std::vector<RunStatistic> run = run_statistics(noise, 0.0, 4.095);
+  const auto drop = std::find_if(run.begin(), run.end(),
+                                 [](const RunStatistic& s) { return s.name == "pressure_drop"; });
+  ASSERT_NE(drop, run.end());
+  ASSERT_TRUE(drop->standard_error.has_value());
+  EXPECT_NEAR(*drop->standard_error, 1.0 / 64.0, 3.0 * 0.18 / 64.0);
+  // Over seeds: sqrt(sum SE_i^2) / n, and none as soon as one run has none.
+  const std::vector<StatisticEstimate> both =
+      estimate_over_seeds({{{"a", "1", 1.0, 0.3}}, {{"a", "1", 2.0, 0.4}}});
+  ASSERT_TRUE(both[0].within_run_standard_error.has_value());
+  EXPECT_NEAR(*both[0].within_run_standard_error, 0.5 / 2.0, 1e-15);
+  EXPECT_NEAR(both[0].standard_error, 0.5, 1e-15);  // the seeds' own spread, s = 0.707 over 2
+  const std::vector<StatisticEstimate> one_missing =
+      estimate_over_seeds({{{"a", "1", 1.0, 0.3}}, {{"a", "1", 2.0, std::nullopt}}});
+  EXPECT_FALSE(one_missing[0].within_run_standard_error.has_value());
 }
 
 }  // namespace
