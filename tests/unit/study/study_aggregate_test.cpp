@@ -107,7 +107,8 @@ TEST(StudyAggregate, CurvesAreMeansOverSeedsWithTheirStandardErrors) {
   ASSERT_FALSE(member.statistics.empty());
   EXPECT_EQ(m["statistics"][0]["mean"].get<double>(), member.statistics[0].mean);
   const std::string csv = study_summary_csv(results);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "member,statistic,unit,mean,standard_error,seeds,within_run_standard_error");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "member,statistic,unit,mean,standard_error,seeds,within_run_standard_error");
   EXPECT_NE(csv.find("only,particles_in_riser,1,"), std::string::npos) << csv;
 }
 
