@@ -66,9 +66,10 @@ set(RISER_API_SOURCES
   server/stream_protocol.cpp
   server/study_manager.cpp
 )
-# What the daemon's studies read and write: the study reader, its statistics and the HDF5 output
-# they are written with.
+# What the daemon's studies read and write: the study reader, its statistics (with the block
+# averaging of stationarity.cpp) and the HDF5 output they are written with.
 set(RISER_STUDY_SOURCES
+  sim/diagnostics/stationarity.cpp
   sim/output/atomic_file.cpp
   sim/output/hdf5_file.cpp
   sim/output/output_error.cpp
