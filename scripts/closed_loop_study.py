@@ -2,9 +2,10 @@
 """The closed-loop velocity study (configs/studies/closed_loop_velocity.json) from its
 summary.csv: Gs, the particles in the riser and the pressure drop against the superficial gas
 velocity, one line per physics and inventory, each point the mean over the member's seeds with
-two standard errors (between seeds; none with one seed). Prints a Markdown table, with the
-pressure drop over the weight of the solids in the riser (one species, from the first run's
-case), and draws OUT.png (Debian's python3-h5py and python3-matplotlib). Members are named
+two standard errors (between seeds; none with one seed). Prints a Markdown table of the same
+means with two standard errors, the pressure drop over the weight of the solids in the riser
+(one species, from the first run's case), and Gs's error from the runs' own block-averaged error
+bars (within_run_standard_error, two of them; "-" where a run has none), and draws OUT.png (Debian's python3-h5py and python3-matplotlib). Members are named
 "PHYSICS N=COUNT U=VELOCITY".
 
 Usage: closed_loop_study.py DIR/summary.csv OUT.png
@@ -44,11 +45,15 @@ def weight_per_solids_mass(summary):
 def main(summary, out):
     values = collections.defaultdict(dict)
     seeds = {}
+    within_gs = {}
     for row in csv.DictReader(open(summary)):
         physics, count, velocity = row["member"].split()
         key = (physics, int(count.split("=")[1]))
         u = float(velocity.split("=")[1])
         values[(key, u)][row["statistic"]] = (float(row["mean"]), float(row["standard_error"]))
+        within = row.get("within_run_standard_error") or ""
+        if row["statistic"] == "solids_circulation_rate":
+            within_gs[(key, u)] = float(within) if within else None
         seeds[(key, u)] = int(row["seeds"])
     lines = sorted({key for key, _ in values})
     fig, axes = plt.subplots(1, len(STATISTICS), figsize=(5 * len(STATISTICS), 4.2))
@@ -67,19 +72,20 @@ def main(summary, out):
     fig.savefig(out, dpi=90)
     per_kg = weight_per_solids_mass(summary)
     print("| physics | inventory | U (m/s) | seeds | " +
-          " | ".join(label for _, label in STATISTICS) + " | drop / weight |")
-    print("| --- | --- | --- | --- | " + " | ".join("---" for _ in STATISTICS) + " | --- |")
+          " | ".join(label for _, label in STATISTICS) + " | drop / weight | Gs, runs' own 2 SE |")
+    print("| --- | --- | --- | --- | " + " | ".join("---" for _ in STATISTICS) + " | --- | --- |")
     for key in lines:
         for u in sorted(u for k, u in values if k == key):
             cells = []
             for name, _ in STATISTICS:
                 mean, error = values[(key, u)].get(name, (float("nan"), float("nan")))
-                cells.append(f"{mean:.4g} +- {error:.2g}" if seeds[(key, u)] > 1 else f"{mean:.4g}")
+                cells.append(f"{mean:.4g} ± {2 * error:.2g}" if seeds[(key, u)] > 1 else f"{mean:.4g}")
             stats = values[(key, u)]
             ratio = (stats["pressure_drop"][0] / (stats["solids_mass"][0] * per_kg)
                      if per_kg and "pressure_drop" in stats and "solids_mass" in stats else float("nan"))
+            within = within_gs.get((key, u))
             print(f"| {key[0]} | {key[1]} | {u} | {seeds[(key, u)]} | " + " | ".join(cells) +
-                  f" | {ratio:.2f} |")
+                  f" | {ratio:.2f} | " + (f"{2 * within:.2g}" if within is not None else "-") + " |")
 
 
 if __name__ == "__main__":
