@@ -68,13 +68,15 @@ void CaseChecks::check_random_bed(std::size_t index) {
   }
   const std::int64_t count = bed_particle_count(bed, c_.species);
   const std::string count_pointer = pointer + (bed.count ? "/count" : "/mass_kg_per_m");
+  const double per_particle = mean_mass_per_depth(bed.number_fractions, c_.species);
   if (!bed.count && (count < 1 || count > kMaxBedParticles)) {
-    const double per_particle = mean_mass_per_depth(bed.number_fractions, c_.species);
-    error(count_pointer,
-          "is " + std::to_string(count) + " particles of " + format_number(per_particle) +
-              " kg/m each; allowed: 1 to " + std::to_string(kMaxBedParticles) + " particles (" +
-              format_number(per_particle) + " to " +
-              format_number(per_particle * static_cast<double>(kMaxBedParticles)) + " kg/m)");
+    // The bed holds the nearest whole number of particles: [0.5, N + 0.5) of them round to 1..N.
+    error(
+        count_pointer,
+        "is " + std::to_string(count) + " particles of " + format_number(per_particle) +
+            " kg/m each; allowed: a mass that rounds to 1 to " + std::to_string(kMaxBedParticles) +
+            " particles, [" + format_number(0.5 * per_particle) + ", " +
+            format_number((static_cast<double>(kMaxBedParticles) + 0.5) * per_particle) + ") kg/m");
     return;
   }
   const std::vector<std::int64_t> counts =
@@ -89,14 +91,17 @@ void CaseChecks::check_random_bed(std::size_t index) {
     const double room = kMaxRandomBedAreaFraction * width * height - earlier;
     const auto fits =
         static_cast<std::int64_t>(std::max(0.0, room / (own_area / static_cast<double>(count))));
-    error(count_pointer,
-          std::to_string(count) + " particles" +
-              (earlier > 0.0 ? " with the earlier beds and explicit particles" : "") + " cover " +
-              format_number(area_fraction) +
-              " of the region's area; a random non-overlapping bed allows at most " +
-              format_number(kMaxRandomBedAreaFraction) + " (about " + std::to_string(fits) +
-              " particles of this bed here): enlarge the region or lower the " +
-              (bed.count ? "count" : "mass"));
+    error(
+        count_pointer,
+        std::to_string(count) + " particles" +
+            (earlier > 0.0 ? " with the earlier beds and explicit particles" : "") + " cover " +
+            format_number(area_fraction) +
+            " of the region's area; a random non-overlapping bed allows at most " +
+            format_number(kMaxRandomBedAreaFraction) + " (about " + std::to_string(fits) +
+            " particles of this bed here" +
+            (bed.count ? std::string()
+                       : ", " + format_number(static_cast<double>(fits) * per_particle) + " kg/m") +
+            "): enlarge the region or lower the " + (bed.count ? "count" : "mass"));
   }
 }
 

@@ -100,7 +100,7 @@ void CaseChecks::check_time_and_output() {
 void CaseChecks::check_particle_limit(double fed_particles) {
   std::int64_t initial = static_cast<std::int64_t>(c_.initial_particles.particles.size());
   for (const RandomBed& bed : c_.initial_particles.random_beds)
-    initial += bed_particle_count(bed, c_.species);
+    initial += std::min(bed_particle_count(bed, c_.species), kMaxBedParticles + 1);
   const auto limit = static_cast<double>(limits_.max_particles);
   if (static_cast<double>(initial) > limit) {
     error("/initial_particles", std::to_string(initial) +

@@ -10,7 +10,8 @@ namespace {
 
 // Block b holds the samples of (b B, (b + 1) B], and block 0 the one at t = 0 too, so that a run
 // that ends on a block's end ends a full block; 1e-9 of a block absorbs the rounding of
-// t = steps x dt at a block's end.
+// t = steps x dt at a block's end. A run that ends inside a block (more likely once blocks have
+// merged) ends with a partial one, whose mean counts as a full block's in the error bars.
 std::size_t block_of(double time_s, double block_s) {
   const double blocks_ended = std::ceil(time_s / block_s - 1e-9);
   return blocks_ended < 1.0 ? 0 : static_cast<std::size_t>(blocks_ended) - 1;

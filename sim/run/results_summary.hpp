@@ -1,6 +1,7 @@
 #pragma once
 
-// results.json, written beside results.h5 when a run ends: the part of results.h5 a browser
+// results.json, written in the run directory when a run ends (beside results.h5 unless --out
+// puts that elsewhere): the part of results.h5 a browser
 // shows (docs/output.md), as JSON. It holds the root attributes, the attribute groups (the steady
 // state of each series, the residence times, the time-mean window, the profiles' wall layers) and
 // every one-dimensional dataset that is not a list per particle (the profiles, the residence time

@@ -67,6 +67,8 @@ head -1 "$work/series.csv" | grep -q '^time_s,particles_in_riser\[1\]' || fail "
 # steady mean of Gs is left out where the run has none.
 expect_status 200 "$base/api/v1/runs/$id/results.json"
 [[ $(jq -r '.groups["/steady"].stationary' <<<"$body") == no ]] || fail "results.json: $body"
+[[ $(jq '.groups["/steady/solids_circulation_rate"].samples' <<<"$body") != null ]] ||
+  fail "results.json has no steady state of Gs: $body"
 [[ $(jq '.groups["/steady/solids_circulation_rate"] | {mean, standard_error} | .mean' <<<"$body") == null ]] ||
   fail "a steady mean of a run that is not stationary: $body"
 expect_status 200 "$base/api/v1/runs/$id/snapshots"

@@ -13,12 +13,14 @@
 
 namespace riser::test {
 
-// <tmp>/riser_<suite>_<name>, emptied of what an earlier run left and created. It is kept after
-// the test, to be looked at when the test fails.
+// <tmp>/riser_<suite>_<test>_<name>, emptied of what an earlier run left and created: two tests
+// of one suite that ctest runs at once never share it. It is kept after the test, to be looked
+// at when the test fails.
 inline std::filesystem::path fresh_directory(const std::string& name) {
   const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("riser_" + std::string(info->test_suite_name()) + "_" + name);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("riser_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -365,7 +365,12 @@ export class RunView {
   }
 
   async pollSeries() {
-    if (!this.countPlot || this.run?.state === "queued") return;
+    if (!this.countPlot) {
+      // A case without particles has no time plots: nothing to fetch once it has ended.
+      if (this.hello?.species.length === 0) this.seriesDone = api.terminalStates.has(this.run?.state);
+      return;
+    }
+    if (this.run?.state === "queued") return;
     // Complete once a fetch sent after the run ended has come back.
     const endedBeforeFetch = api.terminalStates.has(this.run?.state);
     let columns;

@@ -23,7 +23,8 @@ function bandTable(datasets, axisPath, path) {
 }
 
 const withError = (mean, error, unit) =>
-  `${formatNumber(mean)} ± ${formatNumber(2 * error, 2)}${unit && unit !== "1" ? ` ${unit}` : ""}`;
+  `${formatNumber(mean)} ± ${error === null || error === undefined ? "–" : formatNumber(2 * error, 2)}` +
+  `${unit && unit !== "1" ? ` ${unit}` : ""}`;
 
 function statusLine(groups) {
   const steady = groups["/steady"];

@@ -54,13 +54,18 @@ TEST(RandomBedMass, ResolvesToTheNearestCountAndFitsAsTheCountWould) {
   ASSERT_EQ(crowded.errors.size(), 1U);
   EXPECT_EQ(crowded.errors[0].pointer, "/initial_particles/random_beds/0/mass_kg_per_m");
   EXPECT_NE(crowded.errors[0].message.find("lower the mass"), std::string::npos);
+  EXPECT_NE(crowded.errors[0].message.find(" kg/m): enlarge"), std::string::npos)
+      << crowded.errors[0].message;
 }
 
 TEST(RandomBedMass, LessThanHalfAParticleIsRefusedWithTheAllowedRange) {
   const CaseParseResult tiny = parse_case(bed_of_mass(R"("mass_kg_per_m": 1e-4)"));
   ASSERT_EQ(tiny.errors.size(), 1U);
   EXPECT_EQ(tiny.errors[0].pointer, "/initial_particles/random_beds/0/mass_kg_per_m");
-  EXPECT_NE(tiny.errors[0].message.find("allowed: 1 to 100000000 particles"), std::string::npos);
+  EXPECT_NE(tiny.errors[0].message.find("allowed: a mass that rounds to 1 to 100000000 particles, "
+                                        "[0.00033"),
+            std::string::npos)
+      << tiny.errors[0].message;
 }
 
 TEST(RandomBedMass, CountAndMassTogetherOrNeitherIsAnError) {
