@@ -68,18 +68,18 @@ void TimeMeanFields::sample(const Simulation& sim) {
 }
 
 void TimeMeanFields::merge_block_pairs() {
-  const std::size_t merged = (block_samples_.size() + 1) / 2;
+  const std::size_t blocks = block_samples_.size();
+  const std::size_t merged = (blocks + 1) / 2;
   const std::size_t block_values = kMeanQuantities * cells_;
   for (std::size_t k = 0; k < merged; ++k) {
-    const std::size_t first = 2 * k;
-    const std::size_t second = first + 1;
+    // Block k takes 2k and, unless 2k is the last, 2k + 1; writing k never overwrites a block
+    // still to be read.
+    const bool pair = 2 * k + 1 < blocks;
     for (std::size_t v = 0; v < block_values; ++v) {
-      const double pair = sums_[first * block_values + v] +
-                          (second < block_samples_.size() ? sums_[second * block_values + v] : 0.0);
-      sums_[k * block_values + v] = pair;
+      sums_[k * block_values + v] =
+          sums_[2 * k * block_values + v] + (pair ? sums_[(2 * k + 1) * block_values + v] : 0.0);
     }
-    block_samples_[k] =
-        block_samples_[first] + (second < block_samples_.size() ? block_samples_[second] : 0);
+    block_samples_[k] = block_samples_[2 * k] + (pair ? block_samples_[2 * k + 1] : 0);
   }
   block_samples_.resize(merged);
   sums_.resize(merged * block_values);

@@ -15,13 +15,17 @@ std::optional<std::size_t> column_index(const SeriesCsv& series, const std::stri
   return std::nullopt;
 }
 
-// The time mean of column c over the records in [from_s, to_s], by the trapezoidal rule (a
-// single record in the window is its own mean).
-std::optional<double> time_mean(const SeriesCsv& series, std::size_t c, double from_s,
-                                double to_s) {
+// The records of column c in [from_s, to_s], as (time, value).
+std::vector<std::pair<double, double>> window_points(const SeriesCsv& series, std::size_t c,
+                                                     double from_s, double to_s) {
   std::vector<std::pair<double, double>> points;
   for (const std::vector<double>& row : series.rows)
     if (row[0] >= from_s && row[0] <= to_s) points.emplace_back(row[0], row[c]);
+  return points;
+}
+
+// The time mean of a window's records by the trapezoidal rule (a single record is its own mean).
+std::optional<double> time_mean(const std::vector<std::pair<double, double>>& points) {
   if (points.empty()) return std::nullopt;
   if (points.size() == 1) return points.front().second;
   double integral = 0.0;
@@ -31,13 +35,13 @@ std::optional<double> time_mean(const SeriesCsv& series, std::size_t c, double f
   return integral / (points.back().first - points.front().first);
 }
 
-// The block-averaged standard error of the mean of column c over the records in [from_s, to_s],
-// when the blocking reaches its plateau.
-std::optional<double> window_standard_error(const SeriesCsv& series, std::size_t c, double from_s,
-                                            double to_s) {
+// The block-averaged standard error of the mean of a window's records, when the blocking reaches
+// its plateau.
+std::optional<double> window_standard_error(const std::vector<std::pair<double, double>>& points) {
   std::vector<double> values;
-  for (const std::vector<double>& row : series.rows)
-    if (row[0] >= from_s && row[0] <= to_s) values.push_back(row[c]);
+  values.reserve(points.size());
+  for (const auto& point : points)
+    values.push_back(point.second);
   const MeanEstimate estimate = blocked_mean(values);
   if (!estimate.plateau) return std::nullopt;
   return estimate.standard_error;
@@ -77,9 +81,9 @@ std::vector<RunStatistic> run_statistics(const SeriesCsv& series, double from_s,
     const bool cluster = name.starts_with("cluster_") || name.starts_with("dispersed_");
     const std::optional<std::size_t> c = column_index(series, name);
     if (!c || (cluster && !has_gas)) continue;
-    if (const std::optional<double> mean = time_mean(series, *c, from_s, to_s))
-      statistics.push_back(
-          {name, series.columns[*c].unit, *mean, window_standard_error(series, *c, from_s, to_s)});
+    const std::vector<std::pair<double, double>> points = window_points(series, *c, from_s, to_s);
+    if (const std::optional<double> mean = time_mean(points))
+      statistics.push_back({name, series.columns[*c].unit, *mean, window_standard_error(points)});
   }
   const std::vector<double>* end = last_row(series, to_s);
   if (end == nullptr || series.rows.empty()) return statistics;

@@ -73,14 +73,15 @@ function meansTable(groups) {
   ]);
 }
 
-// The lateral profiles' heights, with their wall layers in the legend.
+// The lateral profiles' heights, labelled with their wall layers for the flux plot.
 function lateralMembers(groups) {
   const members = [];
   for (let k = 0; groups[`/profiles/lateral_${k}`]; ++k) {
     const g = groups[`/profiles/lateral_${k}`];
     const layers = `wall layers ${formatNumber(1000 * g.wall_layer_left_m, 2)} and ` +
                    `${formatNumber(1000 * g.wall_layer_right_m, 2)} mm`;
-    members.push({ k, label: `${formatNumber(g.height_m, 2)} m (${layers})`, colour: plotColour(k) });
+    const height = `${formatNumber(g.height_m, 2)} m`;
+    members.push({ k, height, label: `${height} (${layers})`, colour: plotColour(k) });
   }
   return members;
 }
@@ -127,7 +128,7 @@ export class SteadyView {
                                           `/profiles/lateral_${m.k}/vertical_flux`)]));
     band("profile-velocity", { title: "Lateral profiles: vertical solids velocity",
                                xLabel: "x (m)", yLabel: "velocity (m/s)" },
-         heights.map((m) => [{ ...m, label: `${formatNumber(groups[`/profiles/lateral_${m.k}`].height_m, 2)} m` },
+         heights.map((m) => [{ ...m, label: m.height },
                              bandTable(datasets, `/profiles/lateral_${m.k}/x_m`,
                                        `/profiles/lateral_${m.k}/vertical_velocity`)]));
     const axis = datasets["/residence/distribution_axis"]?.values;
