@@ -3,12 +3,12 @@
 // allocations and minor page faults of a step (a step should allocate nothing once its work
 // arrays are sized).
 //
-// BM_ReferenceRiserStep/A: the reference case with gas.solver.algorithm A (0 simple, the
-// paper's, 1 simplec, 2 piso), run to 0.1 s (1300 particles in the riser), then timed over 200
-// steps; BM_ReferenceRiserStepUndisturbed the same with coupling.undisturbed_gas_velocity.
-// BM_ParticleStages/N: the initial bed of the reference case with N particles of diameter 0.7 mm
-// sqrt(748 / N) (the same area fraction), no feed, on the paper's grid, after 5 steps, timed
-// over 20.
+// BM_ReferenceRiserStep/A/T: the reference case with gas.solver.algorithm A (0 simple, the
+// paper's, 1 simplec, 2 piso) on T threads, run to 0.1 s (1300 particles in the riser), then
+// timed over 200 steps; BM_ReferenceRiserStepUndisturbed the same with
+// coupling.undisturbed_gas_velocity. BM_ParticleStages/N/T: the initial bed of the reference
+// case with N particles of diameter 0.7 mm sqrt(748 / N) (the same area fraction), no feed, on
+// the paper's grid, on T threads, after 5 steps, timed over 20.
 //
 // Allocations are counted by interposing malloc (every operator new, and Eigen, end there);
 // the counts are exact, the times medians of the machine's noise.
@@ -69,11 +69,11 @@ long minor_faults() {
   return usage.ru_minflt;
 }
 
-std::unique_ptr<riser::Simulation> simulation(const std::string& patch) {
+std::unique_ptr<riser::Simulation> simulation(const std::string& patch, int threads = 1) {
   const riser::CaseParseResult parsed =
       riser::parse_case(riser::merge_patch(riser::find_preset("inelastic")->json, patch));
   if (!parsed.ok()) return nullptr;
-  return std::make_unique<riser::Simulation>(*parsed.value);
+  return std::make_unique<riser::Simulation>(*parsed.value, threads);
 }
 
 // Times `steps` steps of `sim`, with their allocations, faults and stage times as counters.
@@ -110,7 +110,8 @@ void BM_ReferenceRiserStep(benchmark::State& state) {
   const std::string algorithm = kAlgorithms[state.range(0)];
   auto sim = simulation(algorithm == "simple"
                             ? std::string("{}")
-                            : R"({"gas": {"solver": {"algorithm": ")" + algorithm + R"("}}})");
+                            : R"({"gas": {"solver": {"algorithm": ")" + algorithm + R"("}}})",
+                        static_cast<int>(state.range(1)));
   if (!sim) {
     state.SkipWithError(("this build has no gas.solver.algorithm " + algorithm).c_str());
     return;
@@ -119,7 +120,11 @@ void BM_ReferenceRiserStep(benchmark::State& state) {
     sim->step();
   measure(state, *sim, 200);
 }
-BENCHMARK(BM_ReferenceRiserStep)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_ReferenceRiserStep)
+    ->ArgsProduct({{0, 1, 2}, {1}})
+    ->Args({2, 2})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 // The reference case (SIMPLE) with coupling.undisturbed_gas_velocity, beside
 // BM_ReferenceRiserStep/0: what the estimate of each particle's own disturbance costs.
@@ -145,7 +150,8 @@ void BM_ParticleStages(benchmark::State& state) {
       "initial_particles": {"random_beds": [{"count": )" +
                         std::to_string(n) + R"(,
           "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03},
-          "velocity_m_s": [0, 0], "velocity_disturbance_m_s": 0.05}]}})");
+          "velocity_m_s": [0, 0], "velocity_disturbance_m_s": 0.05}]}})",
+                        static_cast<int>(state.range(1)));
   if (!sim) {
     state.SkipWithError("the bed does not validate");
     return;
@@ -155,9 +161,7 @@ void BM_ParticleStages(benchmark::State& state) {
   measure(state, *sim, 20);
 }
 BENCHMARK(BM_ParticleStages)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -6,7 +6,12 @@ target_compile_options(riser_compiler_options INTERFACE
   -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
   -Wimplicit-fallthrough
   # Designated initializers leave members at their defaults on purpose; GCC 12 warns anyway.
-  -Wno-missing-field-initializers)
+  -Wno-missing-field-initializers
+  # riser never reads errno after a math call nor the floating-point exception flags. Without
+  # these two, every sqrt carries a branch to libm for the errno of a negative argument, and a
+  # select between two computed values stays a branch (either arm might raise a flag), so no loop
+  # with either vectorises. Neither changes a computed value.
+  -fno-math-errno -fno-trapping-math)
 if(RISER_WERROR)
   target_compile_options(riser_compiler_options INTERFACE -Werror)
 endif()

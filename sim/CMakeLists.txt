@@ -1,5 +1,6 @@
-# The physics library. It knows no HTTP, threads or sockets: the CLI, the daemon and the tests
-# drive it the same way.
+# The physics library. It knows no HTTP or sockets: the CLI, the daemon and the tests drive it
+# the same way. Its loops over particles may share the cores of a run through OpenMP
+# (sim/core/parallel_chunks.hpp), except under ThreadSanitizer, which cannot see into libgomp.
 
 list(TRANSFORM RISER_PRESET_FILES PREPEND ${PROJECT_SOURCE_DIR}/configs/ OUTPUT_VARIABLE preset_paths)
 set(presets_source ${CMAKE_CURRENT_BINARY_DIR}/presets_embedded.cpp)
@@ -53,6 +54,10 @@ target_compile_definitions(riser_sim PUBLIC RISER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(riser_sim
   PUBLIC riser_compiler_options
   PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+if(NOT "thread" IN_LIST RISER_SANITIZER)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(riser_sim PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 add_subdirectory(output)
 add_subdirectory(run)

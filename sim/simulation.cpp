@@ -17,10 +17,10 @@ StageTimes& StageTimes::operator+=(const StageTimes& other) {
   return *this;
 }
 
-Simulation::Simulation(const Case& c)
-    : case_(c), scene_(c), porosity_settings_(porosity_settings(c)) {
+Simulation::Simulation(const Case& c, int threads)
+    : case_(c), threads_(threads), scene_(c), porosity_settings_(porosity_settings(c)) {
   if (!c.gas) return;
-  gas_.emplace(c);
+  gas_.emplace(c, threads);
   const StaggeredGrid& grid = gas_->grid();
   faces_.emplace(grid, c.boundaries);
   drag_ = drag_settings(c);
@@ -69,7 +69,7 @@ StepReport Simulation::step() {
     ParticleStore& store = scene_.mutable_particles();
     if (drag) {
       apply_drag_and_gravity(store, *gas_, porosity_, drag_porosity_function_, *faces_, drag_, dt(),
-                             ledger_, depths_, drag_work_);
+                             threads_, ledger_, depths_, drag_work_);
     } else {
       ledger_.clear();
       if (gravity) apply_gravity(store, case_.gravity_m_s2, dt());

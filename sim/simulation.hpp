@@ -54,8 +54,9 @@ struct StepReport {
 class Simulation {
  public:
   // Places the initial particles and sets the gas up; throws SimulationError when the case
-  // cannot start (a bed that cannot be placed).
-  explicit Simulation(const Case& c);
+  // cannot start (a bed that cannot be placed). The stages share `threads` threads where they
+  // can (sim/core/parallel_chunks.hpp); the results are the same for any count.
+  explicit Simulation(const Case& c, int threads = 1);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -95,6 +96,7 @@ class Simulation {
   void update_porosity(StepReport& report);
 
   Case case_;
+  int threads_ = 1;
   ParticleScene scene_;
   std::optional<GasPhase> gas_;
   std::optional<FaceInterpolation> faces_;

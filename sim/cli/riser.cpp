@@ -5,6 +5,7 @@
 #include <charconv>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -34,12 +35,14 @@ constexpr std::string_view kUsage = R"(usage: riser COMMAND [OPTIONS]
 
 commands:
   run [LIMITS] CASE [--set JSON] [--dir DIR] [--out FILE] [--resume] [--quiet]
-      [--progress-file FILE]
+      [--progress-file FILE] [--threads N]
                               run the case: snapshots, XDMF indexes, series.csv and checkpoints
                               in DIR (default runs/NAME), the consolidated results in FILE
                               (default DIR/results.h5); --resume continues from DIR's checkpoint;
                               --progress-file keeps FILE's JSON of the run's progress up to date
-                              (twice a second and at the end).
+                              (twice a second and at the end); --threads N (1 to 64, default 1)
+                              shares the particle and gas loops among N threads, with results
+                              bit for bit those of one.
                               Ctrl-C stops at the next step with a checkpoint. Exit 0 when the
                               run succeeds, 3 when it fails (the reason is printed and kept in
                               the results), 4 when stopped
@@ -330,6 +333,7 @@ int run(std::vector<std::string_view> args) {
   std::optional<std::string_view> dir;
   std::optional<std::string_view> out;
   std::optional<std::string_view> progress_file;
+  std::optional<std::string_view> threads;
   bool resume = false;
   bool quiet = false;
   std::vector<std::string_view> cases;
@@ -338,6 +342,8 @@ int run(std::vector<std::string_view> args) {
     bool good = true;
     if (a == "--set") {
       good = take_value(args, i, patch);
+    } else if (a == "--threads") {
+      good = take_value(args, i, threads);
     } else if (a == "--dir") {
       good = take_value(args, i, dir);
     } else if (a == "--out") {
@@ -360,9 +366,21 @@ int run(std::vector<std::string_view> args) {
     std::cerr << "riser run: give exactly one CASE\n";
     return kExitUsage;
   }
+  int thread_count = 1;
+  if (threads) {
+    const std::string text(*threads);
+    char* end = nullptr;
+    const long n = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || n < 1 || n > 64) {
+      std::cerr << "riser run: --threads " << text << ": expected an integer in [1, 64]\n";
+      return kExitUsage;
+    }
+    thread_count = static_cast<int>(n);
+  }
   const std::optional<riser::Case> c = resolved_case(cases.front(), patch, limits);
   if (!c) return kExitInvalid;
   riser::RunOptions options;
+  options.threads = thread_count;
   const std::string name = c->name.empty() ? "case" : c->name;
   options.directory = dir ? std::filesystem::path(*dir) : std::filesystem::path("runs") / name;
   if (out) options.results_file = std::filesystem::path(*out);

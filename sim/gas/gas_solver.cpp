@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "sim/core/parallel_chunks.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "sim/gas/boundary_faces.hpp"
 #include "sim/models/boundary/inflow_profile.hpp"
@@ -46,13 +47,14 @@ void check_momentum_solve(const LinearSolveReport& report) {
 
 }  // namespace
 
-GasPhase::GasPhase(const Case& c)
+GasPhase::GasPhase(const Case& c, int threads)
     : case_(c),
       gas_(c.gas.value()),
       grid_(grid_of(c)),
       u_equation_(grid_),
       v_equation_(grid_),
-      pressure_(grid_) {
+      pressure_(grid_),
+      threads_(threads) {
   state_.u = grid_.u_field(gas_.initial_velocity_m_s.x);
   state_.v = grid_.v_field(gas_.initial_velocity_m_s.y);
   state_.p = grid_.cell_field(0.0);
@@ -155,14 +157,25 @@ void GasPhase::predict_velocities(double dt, bool update_d) {
   const MomentumSettings settings = momentum_settings();
   const double tolerance = gas_.solver.linear_relative_tolerance;
   // Both components are assembled from the same iterate before either is solved.
-  u_equation_.assemble(settings,
-                       {state_.u, u_old_, state_.v, sources_.u_explicit, sources_.u_implicit},
-                       state_, dt, update_d);
-  v_equation_.assemble(settings,
-                       {state_.v, v_old_, state_.u, sources_.v_explicit, sources_.v_implicit},
-                       state_, dt, update_d);
-  check_momentum_solve(u_equation_.solve(state_.u, tolerance));
-  check_momentum_solve(v_equation_.solve(state_.v, tolerance));
+  parallel_pair(
+      threads_,
+      [&] {
+        u_equation_.assemble(
+            settings, {state_.u, u_old_, state_.v, sources_.u_explicit, sources_.u_implicit},
+            state_, dt, update_d);
+      },
+      [&] {
+        v_equation_.assemble(
+            settings, {state_.v, v_old_, state_.u, sources_.v_explicit, sources_.v_implicit},
+            state_, dt, update_d);
+      });
+  LinearSolveReport u_solve;
+  LinearSolveReport v_solve;
+  parallel_pair(
+      threads_, [&] { u_solve = u_equation_.solve(state_.u, tolerance); },
+      [&] { v_solve = v_equation_.solve(state_.v, tolerance); });
+  check_momentum_solve(u_solve);
+  check_momentum_solve(v_solve);
 }
 
 PressureCorrectionReport GasPhase::correct_pressure(double dt, double relaxation,

@@ -40,8 +40,9 @@ struct GasStepReport {
 
 class GasPhase {
  public:
-  // The case must have a gas.
-  explicit GasPhase(const Case& c);
+  // The case must have a gas. The two momentum equations are assembled and solved at once when
+  // threads > 1 (they are independent; the result is the same).
+  explicit GasPhase(const Case& c, int threads = 1);
 
   const StaggeredGrid& grid() const { return grid_; }
   GasState& state() { return state_; }
@@ -94,6 +95,7 @@ class GasPhase {
   MomentumEquation<YFaces> v_equation_;
   PressureCorrection pressure_;
   double u_ref_ = 1.0;
+  int threads_ = 1;
   std::int64_t steps_ = 0;
   std::array<std::int32_t, 2> worst_cell_{};  // where continuity was worst, for messages
 };

@@ -117,7 +117,7 @@ class RunDriver {
   RunDriver(const Case& c, const RunOptions& options)
       : options_(options),
         case_json_(write_case_json(c)),
-        sim_(c),
+        sim_(c, options.threads),
         diagnostics_(sim_),
         snapshot_every_(steps_per(c.output.snapshot_interval_s, c.time.dt_s)),
         checkpoint_every_(steps_per(c.output.checkpoint_interval_s, c.time.dt_s)) {

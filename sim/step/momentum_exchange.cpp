@@ -84,20 +84,48 @@ void DragLedger::clear() {
   self_disturbance_limited = 0;
 }
 
+void DragLedger::resize(std::size_t count) {
+  id.resize(count);
+  u_weights.resize(count);
+  v_weights.resize(count);
+  mass.resize(count);
+  diameter.resize(count);
+  gain.resize(count);
+  offset.resize(count);
+  gas_velocity.resize(count);
+  side_velocity.resize(count);
+  held.resize(count);
+  survivor.resize(count);
+}
+
+void DragLedger::start(std::size_t count) {
+  resize(count);
+  self_disturbance_sum_m_s = 0.0;
+  self_disturbance_limited = 0;
+}
+
+void DragLedger::set_place(std::size_t k, std::uint64_t particle_id,
+                           const FaceWeights<UFaceIdx>& u_w, const FaceWeights<VFaceIdx>& v_w,
+                           double particle_mass, double particle_diameter) {
+  id[k] = particle_id;
+  u_weights[k] = u_w;
+  v_weights[k] = v_w;
+  mass[k] = particle_mass;
+  diameter[k] = particle_diameter;
+  gain[k] = 0.0;
+  offset[k] = {};
+  gas_velocity[k] = {};
+  side_velocity[k] = {};
+  held[k] = 0;
+  survivor[k] = -1;
+}
+
 void DragLedger::place(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,
                        const FaceWeights<VFaceIdx>& v_w, double particle_mass,
                        double particle_diameter) {
-  id.push_back(particle_id);
-  u_weights.push_back(u_w);
-  v_weights.push_back(v_w);
-  mass.push_back(particle_mass);
-  diameter.push_back(particle_diameter);
-  gain.push_back(0.0);
-  offset.push_back({});
-  gas_velocity.push_back({});
-  side_velocity.push_back({});
-  held.push_back(0);
-  survivor.push_back(-1);
+  const std::size_t k = size();
+  resize(k + 1);
+  set_place(k, particle_id, u_w, v_w, particle_mass, particle_diameter);
 }
 
 void DragLedger::set_drag(std::size_t k, double drag_gain, Vec2 drag_offset,

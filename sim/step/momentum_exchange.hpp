@@ -43,7 +43,14 @@ struct DragLedger {
 
   std::size_t size() const { return id.size(); }
   void clear();
-  // A particle's entry with its place on the faces; its drag comes later (set_drag).
+  // Starts a step's ledger of `count` entries, keeping its storage; each is then set by
+  // set_place.
+  void start(std::size_t count);
+  // Entry k's particle and its place on the faces, not held and not yet matched; its drag comes
+  // later (set_drag).
+  void set_place(std::size_t k, std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,
+                 const FaceWeights<VFaceIdx>& v_w, double particle_mass, double particle_diameter);
+  // Appends an entry (set_place on a new last one).
   void place(std::uint64_t particle_id, const FaceWeights<UFaceIdx>& u_w,
              const FaceWeights<VFaceIdx>& v_w, double particle_mass, double particle_diameter);
   void set_drag(std::size_t k, double drag_gain, Vec2 drag_offset, Vec2 gas_velocity_at_particle,
@@ -54,6 +61,9 @@ struct DragLedger {
     self_disturbance_sum_m_s += speed_m_s;
     self_disturbance_limited += limited ? 1 : 0;
   }
+
+ private:
+  void resize(std::size_t count);
 };
 
 struct ExchangeReport {

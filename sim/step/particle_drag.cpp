@@ -6,6 +6,7 @@
 #include <numbers>
 #include <utility>
 
+#include "sim/core/parallel_chunks.hpp"
 #include "sim/models/collision/sleep.hpp"
 #include "sim/models/coupling/self_disturbance.hpp"
 
@@ -168,6 +169,60 @@ void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const 
   }
 }
 
+// The arrays the drag pass reads and writes, one element per particle.
+struct DragArrays {
+  const Vec2* velocity;
+  const Vec2* seen;  // the gas velocity at the particle
+  const double* mass;
+  const double* diameter;
+  const double* eps;
+  const double* porosity_function;
+  double* relaxation_time;
+  double* gain;
+  double* lag;
+};
+
+// The drag updates of particles [begin, end): two passes of arithmetic over contiguous arrays,
+// which vectorise (the relaxation times, then the updates for a short step). Kept out of line,
+// so that the one copy the chunks share is the vectorised one.
+[[gnu::noinline]] void short_step_drag_updates(const DragArrays& a, const GasProperties& gas,
+                                               double dt, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    // By component: the vectoriser loads no Vec2 whole.
+    const double slip =
+        std::sqrt((a.seen[i].x - a.velocity[i].x) * (a.seen[i].x - a.velocity[i].x) +
+                  (a.seen[i].y - a.velocity[i].y) * (a.seen[i].y - a.velocity[i].y));
+    a.relaxation_time[i] =
+        a.mass[i] / drag_per_slip_with(a.eps[i], a.porosity_function[i], slip, a.diameter[i], gas);
+  }
+  for (std::size_t i = begin; i < end; ++i) {
+    const DragUpdate update = short_step_drag_update(a.relaxation_time[i], dt);
+    a.gain[i] = update.gain;
+    a.lag[i] = update.lag_s;
+  }
+}
+
+// Every particle's drag update at the gas velocity the ledger holds for it, into work.gain and
+// work.lag_s; the particles whose step is not short against their relaxation time once more
+// with expm1.
+void drag_updates(const ParticleStore& store, const DragLedger& ledger,
+                  const DragSettings& settings, double dt, int threads, DragWork& work) {
+  const DragArrays arrays{store.velocity.data(),      ledger.gas_velocity.data(),
+                          ledger.mass.data(),         ledger.diameter.data(),
+                          work.porosity.data(),       work.porosity_function.data(),
+                          work.relaxation_time_s.data(), work.gain.data(),
+                          work.lag_s.data()};
+  parallel_chunks(store.size(), threads, [&](std::size_t begin, std::size_t end) {
+    short_step_drag_updates(arrays, settings.gas, dt, begin, end);
+  });
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    if (dt < kShortDragStep * work.relaxation_time_s[i]) continue;
+    const DragUpdate update = exponential_drag_update(work.relaxation_time_s[i], dt);
+    work.gain[i] = update.gain;
+    work.lag_s[i] = update.lag_s;
+  }
+}
+
 }  // namespace
 
 DragSettings drag_settings(const Case& c) {
@@ -194,17 +249,30 @@ void drag_porosity_functions(const CellField& porosity, double porosity_exponent
 
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
                             const CellField& porosity_function, const FaceInterpolation& faces,
-                            const DragSettings& settings, double dt, DragLedger& ledger,
-                            FaceDepths& depths, DragWork& work) {
-  ledger.clear();
-  for (std::size_t i = 0; i < store.size(); ++i) {
-    const Vec2 position = store.position[i];
-    ledger.place(store.id[i], faces.u_weights(position.x, position.y),
-                 faces.v_weights(position.x, position.y), store.mass_of(i), 2.0 * store.radius[i]);
-  }
+                            const DragSettings& settings, double dt, int threads,
+                            DragLedger& ledger, FaceDepths& depths, DragWork& work) {
+  const std::size_t n = store.size();
   const StaggeredGrid& grid = gas.grid();
-  compute_slab_depths(ledger, grid, depths);
   const GasState& state = gas.state();
+  ledger.start(n);
+  for (std::vector<double>* array :
+       {&work.porosity, &work.porosity_function, &work.relaxation_time_s, &work.gain, &work.lag_s})
+    array->resize(n);
+  // Where each particle is: its faces, the gas velocity there and its cell's porosity.
+  parallel_chunks(n, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec2 position = store.position[i];
+      const FaceWeights<UFaceIdx> u_w = faces.u_weights(position.x, position.y);
+      const FaceWeights<VFaceIdx> v_w = faces.v_weights(position.x, position.y);
+      ledger.set_place(i, store.id[i], u_w, v_w, store.mass_of(i), 2.0 * store.radius[i]);
+      ledger.set_drag(i, 0.0, {}, {interpolate(state.u, u_w), interpolate(state.v, v_w)},
+                      {side_part(state.u, u_w), side_part(state.v, v_w)});
+      const CellIdx cell = cell_of(grid, position);
+      work.porosity[i] = porosity[cell];
+      work.porosity_function[i] = porosity_function[cell];
+    }
+  });
+  compute_slab_depths(ledger, grid, depths);
   Buoyancy per_volume;
   if (settings.pressure_gradient_force)
     per_volume = buoyancy(ledger, grid, depths, porosity, state.p);
@@ -221,42 +289,35 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
   };
   // The drag over the step at gas velocity u*: dv = gain u* + offset (offset includes the
   // particle's own velocity and the lag of the acceleration).
-  const auto drag_at = [&](std::size_t i, Vec2 gas_velocity, Vec2 acceleration) {
-    const CellIdx cell = cell_of(grid, store.position[i]);
-    const double per_slip = drag_per_slip_with(porosity[cell], porosity_function[cell],
-                                               norm(gas_velocity - store.velocity[i]),
-                                               ledger.diameter[i], settings.gas);
-    const DragUpdate update = exponential_drag_update(ledger.mass[i] / per_slip, dt);
-    return std::pair{update, -update.gain * store.velocity[i] + update.lag_s * acceleration};
+  const auto drag_offset_of = [&](std::size_t i, Vec2 acceleration) {
+    return -work.gain[i] * store.velocity[i] + work.lag_s[i] * acceleration;
   };
-  for (std::size_t i = 0; i < store.size(); ++i) {
-    const auto& u_w = ledger.u_weights[i];
-    const auto& v_w = ledger.v_weights[i];
-    ledger.set_drag(i, 0.0, {}, {interpolate(state.u, u_w), interpolate(state.v, v_w)},
-                    {side_part(state.u, u_w), side_part(state.v, v_w)});
-  }
   if (settings.undisturbed_gas_velocity) {
-    for (std::size_t i = 0; i < store.size(); ++i) {
-      const auto [update, drag_offset] = drag_at(i, ledger.gas_velocity[i], acceleration_of(i));
-      ledger.set_drag(i, update.gain, drag_offset, ledger.gas_velocity[i], ledger.side_velocity[i]);
+    drag_updates(store, ledger, settings, dt, threads, work);
+    for (std::size_t i = 0; i < n; ++i) {
+      ledger.set_drag(i, work.gain[i], drag_offset_of(i, acceleration_of(i)),
+                      ledger.gas_velocity[i], ledger.side_velocity[i]);
     }
     add_self_disturbance(ledger, store, porosity, grid, depths, settings, dt, work);
   }
-  for (std::size_t i = 0; i < store.size(); ++i) {
-    const Vec2 acceleration = acceleration_of(i);
-    const Vec2 gas_velocity = ledger.gas_velocity[i];
-    const auto [update, drag_offset] = drag_at(i, gas_velocity, acceleration);
-    const Vec2 change = update.gain * gas_velocity + drag_offset + dt * acceleration;
-    // A sleeper's supports hold it while the force on it leans into them; the gas still takes
-    // the drag of the particle at rest.
-    if (store.asleep[i] != 0 && !within_support_cone(change, down)) store.asleep[i] = 0;
-    if (store.asleep[i] == 0) {
-      store.velocity[i] += change;
-    } else {
-      ledger.hold(i);
+  drag_updates(store, ledger, settings, dt, threads, work);
+  parallel_chunks(n, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec2 acceleration = acceleration_of(i);
+      const Vec2 gas_velocity = ledger.gas_velocity[i];
+      const Vec2 drag_offset = drag_offset_of(i, acceleration);
+      const Vec2 change = work.gain[i] * gas_velocity + drag_offset + dt * acceleration;
+      // A sleeper's supports hold it while the force on it leans into them; the gas still takes
+      // the drag of the particle at rest.
+      if (store.asleep[i] != 0 && !within_support_cone(change, down)) store.asleep[i] = 0;
+      if (store.asleep[i] == 0) {
+        store.velocity[i] += change;
+      } else {
+        ledger.hold(i);
+      }
+      ledger.set_drag(i, work.gain[i], drag_offset, gas_velocity, ledger.side_velocity[i]);
     }
-    ledger.set_drag(i, update.gain, drag_offset, gas_velocity, ledger.side_velocity[i]);
-  }
+  });
 }
 
 }  // namespace riser

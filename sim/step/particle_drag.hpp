@@ -31,9 +31,16 @@ struct DragSettings {
 
 DragSettings drag_settings(const Case& c);
 
-// Work arrays of the stage, kept between steps so that a step allocates nothing: with
-// coupling.undisturbed_gas_velocity, the particles' implicit drag coefficient on each face.
+// Work arrays of the stage, kept between steps so that a step allocates nothing: each
+// particle's cell porosity, porosity function and drag update, gathered into contiguous arrays
+// for the vectorised drag pass; with coupling.undisturbed_gas_velocity, the particles' implicit
+// drag coefficient on each face.
 struct DragWork {
+  std::vector<double> porosity;
+  std::vector<double> porosity_function;
+  std::vector<double> relaxation_time_s;
+  std::vector<double> gain;
+  std::vector<double> lag_s;
   UFaceField u_coupling;
   VFaceField v_coupling;
 };
@@ -46,10 +53,11 @@ void drag_porosity_functions(const CellField& porosity, double porosity_exponent
 
 // `porosity` is the cell porosity the drag sees (the gas's own, two-way), `porosity_function`
 // its eps^(2-n) by drag_porosity_functions. Fills the ledger (every particle's place and drag)
-// and this step's slab depths (compute_slab_depths), for stage 3.
+// and this step's slab depths (compute_slab_depths), for stage 3. The per-particle passes share
+// `threads` threads, with the same result for any count.
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
                             const CellField& porosity_function, const FaceInterpolation& faces,
-                            const DragSettings& settings, double dt, DragLedger& ledger,
-                            FaceDepths& depths, DragWork& work);
+                            const DragSettings& settings, double dt, int threads,
+                            DragLedger& ledger, FaceDepths& depths, DragWork& work);
 
 }  // namespace riser

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/core/branch_free_math.hpp"
+
 namespace riser {
 
 struct GasProperties {
@@ -21,12 +23,14 @@ inline double particle_reynolds(double eps, double slip_speed_m_s, double diamet
 
 // C_d |u - v| (m/s) for an isolated sphere (eq 15), finite as the slip goes to zero where C_d
 // alone is not: 24 mu / (eps rho d) (1 + 0.15 Re^0.687) below Re = 1000, 0.44 |u - v| above.
+// Written as a select, with the branch-free power, so that a loop over particles vectorises.
 inline double drag_coefficient_times_slip(double eps, double slip_speed_m_s, double diameter_m,
                                           const GasProperties& gas) {
   const double re = particle_reynolds(eps, slip_speed_m_s, diameter_m, gas);
-  if (re >= 1000.0) return 0.44 * slip_speed_m_s;
-  return 24.0 * gas.viscosity_pa_s / (eps * gas.density_kg_m3 * diameter_m) *
-         (1.0 + 0.15 * std::pow(re, 0.687));
+  const double schiller_naumann = 24.0 * gas.viscosity_pa_s /
+                                  (eps * gas.density_kg_m3 * diameter_m) *
+                                  (1.0 + 0.15 * power_of_nonnegative(re, 0.687));
+  return re >= 1000.0 ? 0.44 * slip_speed_m_s : schiller_naumann;
 }
 
 // The exponent the drag's porosity function takes. Eq 13 with Wen and Yu's n (4.7) is the whole
@@ -70,14 +74,19 @@ struct DragUpdate {
   double lag_s = 0.0;
 };
 
+// The update for a step short against the relaxation time, h = dt / tau below
+// kShortDragStep: h - gain = h^2/2 - h^3/6 + ..., to h^6 / 720 < 1.4e-21, exact in double
+// precision and for the small h of a riser (dt / tau ~ 1e-4) cheaper than expm1.
+inline constexpr double kShortDragStep = 1e-3;
+inline DragUpdate short_step_drag_update(double relaxation_time_s, double dt_s) {
+  const double h = dt_s / relaxation_time_s;
+  const double h_minus_gain = h * h * (0.5 - h * (1.0 / 6.0 - h * (1.0 / 24.0 - h / 120.0)));
+  return {h - h_minus_gain, -relaxation_time_s * h_minus_gain};
+}
+
 inline DragUpdate exponential_drag_update(double relaxation_time_s, double dt_s) {
   const double h = dt_s / relaxation_time_s;
-  if (h < 1e-3) {
-    // h - gain = h^2/2 - h^3/6 + ..., to h^6 / 720 < 1.4e-21: exact in double precision, and
-    // for the small h of a riser (dt / tau ~ 1e-4) cheaper than expm1.
-    const double h_minus_gain = h * h * (0.5 - h * (1.0 / 6.0 - h * (1.0 / 24.0 - h / 120.0)));
-    return {h - h_minus_gain, -relaxation_time_s * h_minus_gain};
-  }
+  if (h < kShortDragStep) return short_step_drag_update(relaxation_time_s, dt_s);
   const double gain = -std::expm1(-h);
   return {gain, -relaxation_time_s * (h - gain)};
 }

@@ -38,7 +38,7 @@ struct Stage {
   }
 
   void run(double dt) {
-    apply_drag_and_gravity(store, gas, porosity, porosity_function, faces, settings, dt, ledger,
+    apply_drag_and_gravity(store, gas, porosity, porosity_function, faces, settings, dt, 1, ledger,
                            depths, work);
   }
 
