@@ -146,9 +146,9 @@ void BM_ParticleStages(benchmark::State& state) {
       riser::spec::format_number(0.0007 * std::sqrt(748.0 / static_cast<double>(n)));
   auto sim = simulation(R"({"feed": null,
       "species": [{"name": "sand", "diameter_m": )" +
-                        diameter + R"(, "density_kg_m3": 2650}],
+                            diameter + R"(, "density_kg_m3": 2650}],
       "initial_particles": {"random_beds": [{"count": )" +
-                        std::to_string(n) + R"(,
+                            std::to_string(n) + R"(,
           "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.03},
           "velocity_m_s": [0, 0], "velocity_disturbance_m_s": 0.05}]}})",
                         static_cast<int>(state.range(1)));

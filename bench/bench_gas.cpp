@@ -1,8 +1,10 @@
 // Cost of one gas step for the empty riser of the paper (7 cm x 37.8 cm, 6.5 m/s of the gas of
-// Table 1, dt = 5e-5 s) on 22 x 44 cells and refined by 2, 4 and 8 (up to 176 x 352), after 5
-// steps from rest, for each gas.solver.algorithm (second argument: 0 simple, the paper's, to the
-// case's tolerance; 1 simplec; 2 piso). Counters: outer iterations per step and cells;
-// bench/fit_exponent.py fits the cost exponent against the cells.
+// Table 1, dt = 5e-5 s) on 22 x 44 cells and refined by 2, 4, 8 and 10 (up to 220 x 440, 96 800
+// cells), after 5 steps from rest, timed over 40 steps (10 on the two finest grids, so that the
+// pressure solver's factor lives as long as it would in a run), for each gas.solver.algorithm
+// (second argument: 0 simple, the paper's, to the case's tolerance; 1 simplec; 2 piso). Counters:
+// outer iterations per step and cells; bench/fit_exponent.py fits the cost exponent against the
+// cells.
 
 #include <benchmark/benchmark.h>
 
@@ -42,11 +44,11 @@ void BM_EmptyRiserGasStep(benchmark::State& state) {
 }
 BENCHMARK(BM_EmptyRiserGasStep)
     ->ArgsProduct({{1, 2, 4}, {0, 1, 2}})
-    ->Iterations(10)
+    ->Iterations(40)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EmptyRiserGasStep)
-    ->ArgsProduct({{8}, {0, 1, 2}})
-    ->Iterations(2)
+    ->ArgsProduct({{8, 10}, {0, 1, 2}})
+    ->Iterations(10)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -24,6 +24,12 @@ namespace riser::server {
 
 namespace net = boost::asio;
 
+int threads_per_run(const DaemonConfig& config) {
+  if (config.threads_per_run > 0) return config.threads_per_run;
+  const auto cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, config.workers));
+}
+
 std::optional<std::string> config_problem(const DaemonConfig& config) {
   boost::system::error_code error;
   const net::ip::address address = net::ip::make_address(config.address, error);
@@ -35,6 +41,8 @@ std::optional<std::string> config_problem(const DaemonConfig& config) {
   if (config.token && config.token->size() < 16)
     return "--token: a token has at least 16 characters";
   if (config.workers < 1 || config.workers > 256) return "--workers: expected 1 to 256";
+  if (config.threads_per_run < 0 || config.threads_per_run > 64)
+    return "--threads-per-run: expected 1 to 64";
   if (config.io_threads < 1 || config.io_threads > 64) return "--io-threads: expected 1 to 64";
   if (config.queue_limit < 1) return "--queue-limit: expected at least 1";
   if (config.executor != "local" && config.executor != "slurm")
@@ -111,12 +119,15 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   RunManager::Config manager;
   manager.data_dir = p.config.data_dir;
   manager.workers = p.config.workers;
+  manager.threads_per_run = threads_per_run(p.config);
   manager.queue_limit = p.config.queue_limit;
   manager.study_queue_limit = p.config.study_queue_limit;
   manager.viewers_per_run = p.config.viewers_per_run;
   manager.limits = p.config.limits;
   if (p.config.executor == "slurm") {
-    manager.executor = std::make_shared<SlurmExecutor>(p.config.slurm);
+    SlurmSettings slurm = p.config.slurm;
+    slurm.threads_per_run = manager.threads_per_run;
+    manager.executor = std::make_shared<SlurmExecutor>(slurm);
   } else {
     manager.executor = in_process_executor();
   }

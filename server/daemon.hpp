@@ -21,6 +21,9 @@ struct DaemonConfig {
   unsigned short port = 8080;  // 0: any free port (see Daemon::port)
   std::filesystem::path data_dir = "riserd-data";
   int workers = 1;
+  // Threads of each run (riser run --threads; the results are the same for any count); 0:
+  // the cores over the workers, at least 1.
+  int threads_per_run = 0;
   std::string executor = "local";  // or "slurm": each run a Slurm job (slurm_executor.hpp)
   SlurmSettings slurm;             // with executor "slurm"
   int io_threads = 2;
@@ -37,6 +40,9 @@ struct DaemonConfig {
   // registry, run files and the listener), at least 16.
   std::size_t max_connections = 0;
 };
+
+// The threads each run gets: threads_per_run, or when 0 the cores over the workers (at least 1).
+int threads_per_run(const DaemonConfig& config);
 
 // Why a configuration cannot start: listening beyond loopback without a token, and the like.
 std::optional<std::string> config_problem(const DaemonConfig& config);

@@ -23,6 +23,9 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --data DIR             registry and run directories (default ./riserd-data)
   --workers N            runs computed at once (default: the number of cores; with
                          --executor slurm, the jobs followed at once, default 32)
+  --threads-per-run N    threads of each run, 1 to 64 (default: the cores over the workers,
+                         at least 1); a run's results are bit for bit the same for any count.
+                         With --executor slurm, each job's --cpus-per-task
   --executor local|slurm where runs are computed: in riserd's worker threads (local, the
                          default), or each as a Slurm batch job that runs `riser run` into the
                          run's directory, which the cluster's nodes must see at the same path
@@ -95,6 +98,8 @@ int main(int argc, char** argv) {
       good = parse_listen(value, config);
     } else if (option == "--data") {
       config.data_dir = std::string(value);
+    } else if (option == "--threads-per-run") {
+      good = parse_number(value, config.threads_per_run) && config.threads_per_run > 0;
     } else if (option == "--workers") {
       good = parse_number(value, config.workers);
       workers_given = true;
@@ -163,11 +168,13 @@ int main(int argc, char** argv) {
   }
   try {
     riser::server::Daemon daemon(config);
-    std::printf("riserd: listening on http://%s:%u (data %s, %d workers, %s executor%s)\n",
-                config.address.find(':') != std::string::npos ? ("[" + config.address + "]").c_str()
-                                                              : config.address.c_str(),
-                daemon.port(), config.data_dir.c_str(), config.workers, config.executor.c_str(),
-                config.token ? ", token required" : "");
+    std::printf(
+        "riserd: listening on http://%s:%u (data %s, %d workers of %d threads, %s executor%s)\n",
+        config.address.find(':') != std::string::npos ? ("[" + config.address + "]").c_str()
+                                                      : config.address.c_str(),
+        daemon.port(), config.data_dir.c_str(), config.workers,
+        riser::server::threads_per_run(config), config.executor.c_str(),
+        config.token ? ", token required" : "");
     std::fflush(stdout);
     daemon.wait();
     std::printf(config.executor == "slurm"

@@ -373,6 +373,7 @@ void RunManager::work() {
     apply(run, RunEvent::start);
     RunOptions options;
     options.directory = run.status.directory;
+    options.threads = config_.threads_per_run;
     options.resume = run.resume;
     options.on_progress = [&run](const RunProgress& p) {
       const std::lock_guard guard(run.progress_mutex);

@@ -102,6 +102,7 @@ class RunManager {
   struct Config {
     std::filesystem::path data_dir;  // registry.sqlite and runs/<id>/
     int workers = 1;
+    int threads_per_run = 1;       // RunOptions::threads of every run
     std::size_t queue_limit = 16;  // runs waiting (queued), beyond which submissions are refused
     // Runs of studies waiting, beyond which a study is refused; they do not count against
     // queue_limit, so a study does not shut single runs out, but they queue behind it.

@@ -53,8 +53,9 @@ SeriesTable table_of(const SeriesCsv& csv) {
 
 std::string SlurmExecutor::submit(const Case& c, const fs::path& directory, bool resume) const {
   output::write_text_atomically(directory / "case.json", write_case_json(c));
-  output::write_text_atomically(directory / "job.sh",
-                                slurm_job_script(settings_.riser, directory, resume));
+  output::write_text_atomically(
+      directory / "job.sh",
+      slurm_job_script(settings_.riser, directory, resume, settings_.threads_per_run));
   fs::remove(directory / "exit-code");
   fs::remove(directory / "progress.json");
   std::vector<std::string> argv = {"sbatch",
@@ -62,7 +63,8 @@ std::string SlurmExecutor::submit(const Case& c, const fs::path& directory, bool
                                    "--job-name=riser-" + directory.filename().string(),
                                    "--chdir=" + directory.string(),
                                    "--output=" + (directory / "slurm.out").string(),
-                                   "--ntasks=1"};
+                                   "--ntasks=1",
+                                   "--cpus-per-task=" + std::to_string(settings_.threads_per_run)};
   argv.insert(argv.end(), settings_.sbatch_options.begin(), settings_.sbatch_options.end());
   argv.push_back((directory / "job.sh").string());
   const CommandResult result = run_command(argv, settings_.command_timeout);

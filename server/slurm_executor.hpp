@@ -27,6 +27,7 @@ struct SlurmSettings {
   std::vector<std::string> sbatch_options;           // e.g. --partition=debug, --time=60
   std::chrono::milliseconds poll{500};               // how often a job is looked at
   std::chrono::milliseconds command_timeout{30000};  // for each sbatch, squeue, ... call
+  int threads_per_run = 1;  // riser run --threads, and the job's --cpus-per-task
 };
 
 class SlurmExecutor final : public RunExecutor {

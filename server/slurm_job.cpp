@@ -35,13 +35,14 @@ std::string slurm_words(const std::string& job_id, const SlurmJobInfo& job) {
 }  // namespace
 
 std::string slurm_job_script(const std::filesystem::path& riser,
-                             const std::filesystem::path& directory, bool resume) {
+                             const std::filesystem::path& directory, bool resume, int threads) {
   const std::string dir = shell_quoted(directory.string());
   std::string script = "#!/bin/bash\n";
   script += "# riserd's job for the run in " + directory.string() + "\n";
   script += "trap 'true' TERM\n";
   script += shell_quoted(riser.string()) + " run --quiet " + dir + "/case.json --dir " + dir +
-            " --progress-file " + dir + "/progress.json" + (resume ? " --resume" : "") + "\n";
+            " --progress-file " + dir + "/progress.json" + " --threads " + std::to_string(threads) +
+            (resume ? " --resume" : "") + "\n";
   script += "echo $? > " + dir + "/exit-code.part && mv " + dir + "/exit-code.part " + dir +
             "/exit-code\n";
   return script;

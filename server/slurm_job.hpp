@@ -19,11 +19,11 @@
 
 namespace riser::server {
 
-// The batch script of a run in `directory`, with riser at `riser`. The script ignores SIGTERM
-// itself, so that when Slurm signals the job (scancel, a time limit) riser run stops at its next
-// step with a checkpoint and the script still records its exit status.
+// The batch script of a run in `directory`, with riser at `riser` on `threads` threads. The
+// script ignores SIGTERM itself, so that when Slurm signals the job (scancel, a time limit) riser
+// run stops at its next step with a checkpoint and the script still records its exit status.
 std::string slurm_job_script(const std::filesystem::path& riser,
-                             const std::filesystem::path& directory, bool resume);
+                             const std::filesystem::path& directory, bool resume, int threads);
 
 // The job id `sbatch --parsable` printed ("42" or "42;cluster"); none when it printed none.
 std::optional<std::string> job_id_from_sbatch(std::string_view out);

@@ -55,8 +55,8 @@ inline double log_of_positive(double x) {
 inline double exp_of_bounded(double y) {
   using namespace branch_free;
   const double shifted = y * 0x1.71547652b82fep0 + kRoundingShift;  // y / ln 2 + 1.5 2^52
-  const double k = shifted - kRoundingShift;                          // round(y / ln 2)
-  const double r = (y - k * kLn2High) - k * kLn2Low;                  // |r| <= 0.347
+  const double k = shifted - kRoundingShift;                        // round(y / ln 2)
+  const double r = (y - k * kLn2High) - k * kLn2Low;                // |r| <= 0.347
   // Taylor to r^13 / 13!: the rest is below 2^-55 of e^r.
   double series = 1.0 / 6227020800.0;
   series = series * r + 1.0 / 479001600.0;

@@ -23,8 +23,8 @@ void parallel_chunks(std::size_t n, int threads, const Body& body) {
 #if defined(_OPENMP)
   if (threads > 1 && n >= kSmallestParallelLoop) {
     const auto teams = static_cast<std::int64_t>(threads);
-    const std::size_t chunk = (n + static_cast<std::size_t>(teams) - 1) /
-                              static_cast<std::size_t>(teams);
+    const std::size_t chunk =
+        (n + static_cast<std::size_t>(teams) - 1) / static_cast<std::size_t>(teams);
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
     for (std::int64_t t = 0; t < teams; ++t) {
       const std::size_t begin = static_cast<std::size_t>(t) * chunk;

@@ -160,14 +160,14 @@ void GasPhase::predict_velocities(double dt, bool update_d) {
   parallel_pair(
       threads_,
       [&] {
-        u_equation_.assemble(
-            settings, {state_.u, u_old_, state_.v, sources_.u_explicit, sources_.u_implicit},
-            state_, dt, update_d);
+        u_equation_.assemble(settings,
+                             {state_.u, u_old_, state_.v, sources_.u_explicit, sources_.u_implicit},
+                             state_, dt, update_d);
       },
       [&] {
-        v_equation_.assemble(
-            settings, {state_.v, v_old_, state_.u, sources_.v_explicit, sources_.v_implicit},
-            state_, dt, update_d);
+        v_equation_.assemble(settings,
+                             {state_.v, v_old_, state_.u, sources_.v_explicit, sources_.v_implicit},
+                             state_, dt, update_d);
       });
   LinearSolveReport u_solve;
   LinearSolveReport v_solve;
@@ -333,10 +333,12 @@ void GasPhase::transfer(Archive& archive, Phase& phase) {
 
 void GasPhase::save(BinaryWriter& out) const {
   transfer(out, *this);
+  pressure_.save(out);
 }
 
 void GasPhase::restore(BinaryReader& in) {
   transfer(in, *this);
+  pressure_.restore(in);
 }
 
 }  // namespace riser

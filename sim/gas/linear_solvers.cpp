@@ -165,6 +165,24 @@ struct SymmetricStencil5Solver::Factorization {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
       ldlt;
   bool factorized = false;
+  // What a factorisation costs in iterations of conjugate gradients (one substitution, one
+  // product with the matrix), from the flop counts of the factor's columns: a deterministic
+  // price, so that when to factorise again does not depend on the machine's load.
+  double iterations_per_factorization = 0.0;
+  std::vector<double> residual, preconditioned, direction, image;  // of conjugate gradients
+
+  void price() {
+    const auto& factor = ldlt.matrixL().nestedExpression();
+    double factorization_flops = 0.0;
+    for (Eigen::Index j = 0; j < factor.outerSize(); ++j) {
+      const auto below =
+          static_cast<double>(factor.outerIndexPtr()[j + 1] - factor.outerIndexPtr()[j]);
+      factorization_flops += below * (below + 3.0);
+    }
+    const auto unknowns = static_cast<double>(factor.outerSize());
+    const double iteration_flops = 4.0 * static_cast<double>(factor.nonZeros()) + 24.0 * unknowns;
+    iterations_per_factorization = factorization_flops / iteration_flops;
+  }
 
   void analyse(Eigen::Index size) {
     Eigen::SparseMatrix<double> lower(size, size);
@@ -224,6 +242,7 @@ bool SymmetricStencil5Solver::factorize(const Stencil5System& a) {
   if (shape != f.shape) {
     f.analyse(size);
     f.shape = shape;
+    f.iterations_per_factorization = 0.0;
   }
   double* values = f.matrix.valuePtr();
   std::fill(values, values + f.matrix.nonZeros(), 0.0);
@@ -231,23 +250,135 @@ bool SymmetricStencil5Solver::factorize(const Stencil5System& a) {
     values[f.slots[e]] += f.entries[e].value();
   f.ldlt.factorize(f.matrix);
   f.factorized = f.ldlt.info() == Eigen::Success;
+  factored_ = a;
+  extra_iterations_ = 0;
+  ++factorizations_;
+  if (f.factorized && f.iterations_per_factorization == 0.0) f.price();
   return f.factorized;
 }
 
-LinearSolveReport SymmetricStencil5Solver::solve(const Stencil5System& a,
-                                                 std::vector<double>& x) const {
-  Factorization& f = *factorization_;
-  if (!f.factorized) {
-    LinearSolveReport report;
+void stencil5_apply(const Stencil5System& a, const std::vector<double>& x,
+                    std::vector<double>& out) {
+  out.resize(a.rows.size());
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j * a.nx + i);
+      const Stencil5& row = a.rows[k];
+      out[k] = row.p * x[k] - neighbour_sum(row, neighbours(a, i, j), x);
+    }
+  }
+}
+
+void SymmetricStencil5Solver::update(const Stencil5System& a) {
+  const Factorization& f = *factorization_;
+  const bool same_shape = f.shape == std::make_tuple(a.nx, a.ny, a.periodic_x, a.periodic_y);
+  if (!f.factorized || !same_shape || extra_iterations_ >= f.iterations_per_factorization) {
+    factorize(a);
+  }
+}
+
+LinearSolveReport SymmetricStencil5Solver::solve(const Stencil5System& a, std::vector<double>& x) {
+  LinearSolveReport report;
+  if (!factorization_->factorized) {
     report.residual = stencil5_residual(a, x);
     return report;
   }
-  for (std::size_t k = 0; k < a.rows.size(); ++k)
-    f.rhs[f.position[k]] = a.rows[k].b;
-  f.solution = f.ldlt.solve(f.rhs);
-  for (std::size_t k = 0; k < a.rows.size(); ++k)
-    f.rhs[static_cast<Eigen::Index>(k)] = f.solution[f.position[k]];
-  return finish(a, x, f.rhs);
+  int iterations = conjugate_gradients(a, x);
+  if (iterations > kMaxIterations) {
+    // The factor has drifted too far from the matrix: make it again, after which one iteration
+    // solves to round-off.
+    if (!factorize(a)) {
+      report.residual = stencil5_residual(a, x);
+      return report;
+    }
+    iterations = conjugate_gradients(a, x);
+  }
+  extra_iterations_ += std::max(0, iterations - 1);
+  report.iterations = iterations;
+  report.residual = stencil5_residual(a, x);
+  report.converged = iterations <= kMaxIterations && std::isfinite(report.residual);
+  return report;
+}
+
+void SymmetricStencil5Solver::save(BinaryWriter& out) const {
+  const std::uint8_t has_factor = factorization_->factorized ? 1 : 0;
+  out.value(has_factor);
+  if (has_factor == 0) return;
+  out.value(factored_.nx);
+  out.value(factored_.ny);
+  out.value(factored_.periodic_x);
+  out.value(factored_.periodic_y);
+  out.values(factored_.rows);
+  out.value(extra_iterations_);
+}
+
+void SymmetricStencil5Solver::restore(BinaryReader& in) {
+  if (in.value<std::uint8_t>() == 0) {
+    factorization_->factorized = false;
+    return;
+  }
+  Stencil5System factored;
+  in.value(factored.nx);
+  in.value(factored.ny);
+  in.value(factored.periodic_x);
+  in.value(factored.periodic_y);
+  in.values(factored.rows);
+  const double extra_iterations = in.value<double>();
+  factorize(factored);
+  extra_iterations_ = extra_iterations;
+}
+
+// Conjugate gradients on the present coefficients from x = 0, preconditioned with the kept
+// factor: the number of iterations to kRelativeTolerance, or kMaxIterations + 1 when it does not
+// get there (or the matrix is not positive definite, where p.q <= 0).
+int SymmetricStencil5Solver::conjugate_gradients(const Stencil5System& a, std::vector<double>& x) {
+  Factorization& f = *factorization_;
+  const std::size_t n = a.rows.size();
+  const auto precondition = [&f, n](const std::vector<double>& r, std::vector<double>& z) {
+    for (std::size_t k = 0; k < n; ++k)
+      f.rhs[f.position[k]] = r[k];
+    f.solution = f.ldlt.solve(f.rhs);
+    for (std::size_t k = 0; k < n; ++k)
+      z[k] = f.solution[f.position[k]];
+  };
+  const auto dot = [n](const std::vector<double>& u, const std::vector<double>& v) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      sum += u[k] * v[k];
+    return sum;
+  };
+  std::vector<double>& r = f.residual;
+  std::vector<double>& z = f.preconditioned;
+  std::vector<double>& p = f.direction;
+  std::vector<double>& q = f.image;
+  for (std::vector<double>* v : {&r, &z, &p, &q})
+    v->resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    r[k] = a.rows[k].b;
+  x.assign(n, 0.0);
+  const double target = kRelativeTolerance * std::sqrt(dot(r, r));
+  if (target == 0.0) return 0;
+  precondition(r, z);
+  p = z;
+  double rz = dot(r, z);
+  for (int iteration = 1; iteration <= kMaxIterations; ++iteration) {
+    stencil5_apply(a, p, q);
+    const double curvature = dot(p, q);
+    if (!(curvature > 0.0)) break;
+    const double alpha = rz / curvature;
+    for (std::size_t k = 0; k < n; ++k) {
+      x[k] += alpha * p[k];
+      r[k] -= alpha * q[k];
+    }
+    if (std::sqrt(dot(r, r)) <= target) return iteration;
+    precondition(r, z);
+    const double next = dot(r, z);
+    const double beta = next / rz;
+    rz = next;
+    for (std::size_t k = 0; k < n; ++k)
+      p[k] = z[k] + beta * p[k];
+  }
+  return kMaxIterations + 1;
 }
 
 void pin_to_zero(Stencil5System& a, std::int32_t i, std::int32_t j) {

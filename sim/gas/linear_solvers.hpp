@@ -5,11 +5,14 @@
 // on an nx x ny block of unknowns, with neighbours wrapping along periodic axes. Three solvers:
 // a direct sparse LU (Eigen), Patankar's line-by-line TDMA, alternating sweeps along rows and
 // columns until the residual falls below the tolerance, and for symmetric systems (the pressure
-// correction) a sparse LDLT whose ordering and symbolic factorisation are kept between solves.
+// correction) conjugate gradients preconditioned with a sparse LDLT factor that is kept while it
+// pays.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "sim/core/binary_archive.hpp"
 
 namespace riser {
 
@@ -78,30 +81,64 @@ double stencil5_residual(const Stencil5System& system, const std::vector<double>
 // it (a known zero contributes nothing), so a symmetric system stays symmetric.
 void pin_to_zero(Stencil5System& system, std::int32_t i, std::int32_t j);
 
-// A direct solver for symmetric positive definite five-point systems, a_E of a cell being a_W of
-// its east neighbour and a_N that of its north neighbour's a_S: the SIMPLE pressure correction.
-// Sparse LDLT (Eigen, approximate minimum degree ordering); the ordering and the symbolic
-// factorisation depend only on the grid's shape, so they are made on the first factorisation and
-// reused while the shape stays, and later factorisations refill the permuted matrix in place. Only
+// (A x)_k = a_P x_P - sum a_nb x_nb of every row: the matrix of the system times x.
+void stencil5_apply(const Stencil5System& system, const std::vector<double>& x,
+                    std::vector<double>& out);
+
+// A solver for symmetric positive definite five-point systems, a_E of a cell being a_W of its
+// east neighbour and a_N that of its north neighbour's a_S: the pressure correction. Conjugate
+// gradients preconditioned with a sparse LDLT factor (Eigen, approximate minimum degree
+// ordering) of a recent matrix, which a slowly changing matrix (the pressure correction's, from
+// one time step to the next) lets serve many solves: with the factor of the present matrix one
+// iteration solves to round-off, with an older one a few more. The factor is made again when
+// the iterations it has cost beyond the first since it was made add up to what a factorisation
+// costs (counted in flops, so the choice is the same on every machine): a factorisation is paid
+// for only when it pays, which on 22 x 44 cells is every step or two and on finer grids far
+// less often. The ordering and the symbolic factorisation depend only on the grid's shape, so
+// they are made once per shape and later factorisations refill the permuted matrix in place. Only
 // the coefficients to lower-numbered neighbours are read, the others being their mirror images.
 class SymmetricStencil5Solver {
  public:
+  // Relative 2-norm residual at which conjugate gradients stop, and the iterations after which
+  // a solve factorises the present matrix and starts again.
+  static constexpr double kRelativeTolerance = 1e-12;
+  static constexpr int kMaxIterations = 30;
+
   SymmetricStencil5Solver();
   ~SymmetricStencil5Solver();
   SymmetricStencil5Solver(SymmetricStencil5Solver&&) noexcept;
   SymmetricStencil5Solver& operator=(SymmetricStencil5Solver&&) noexcept;
 
-  // Factorises the coefficients (p, e, w, n, s) of `system`; false when it is not positive
+  // Factorises the coefficients (p, e, w, n, s) of `system` now; false when it is not positive
   // definite.
   bool factorize(const Stencil5System& system);
 
-  // Solves for the right-hand sides b of `system`, whose coefficients must be those of the last
-  // factorize(); converged is false when there is no factorisation.
-  LinearSolveReport solve(const Stencil5System& system, std::vector<double>& x) const;
+  // The coefficients of `system` are those of the next solves: factorises them when there is no
+  // factor of this shape yet or when a new one pays (above).
+  void update(const Stencil5System& system);
+
+  // Solves for the right-hand sides b of `system` with its present coefficients, from x = 0;
+  // iterations counts those of conjugate gradients; converged is false when the matrix cannot
+  // be factorised.
+  LinearSolveReport solve(const Stencil5System& system, std::vector<double>& x);
+
+  // Factorisations made so far (update, solve and restore count alike).
+  std::int64_t factorizations() const { return factorizations_; }
+
+  // The factor's state for a checkpoint: the coefficients it was made from and the iterations
+  // it has cost since, so that a resumed run factorises the same matrix again and goes on bit
+  // for bit as if it had not stopped.
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
 
  private:
   struct Factorization;
+  int conjugate_gradients(const Stencil5System& system, std::vector<double>& x);
+
   std::unique_ptr<Factorization> factorization_;
+  Stencil5System factored_;        // the coefficients of the present factor
+  double extra_iterations_ = 0.0;  // beyond one per solve, since the last factorisation
+  std::int64_t factorizations_ = 0;
 };
 
 }  // namespace riser

@@ -27,7 +27,8 @@ PressureCorrection::PressureCorrection(const StaggeredGrid& grid)
 
 PressureCorrectionReport PressureCorrection::correct(GasState& state, const UFaceField& d_u,
                                                      const VFaceField& d_v, double dt,
-                                                     double pressure_relaxation, bool refactorize) {
+                                                     double pressure_relaxation,
+                                                     bool new_coefficients) {
   const StaggeredGrid& g = grid_;
   const std::int32_t nx = g.nx();
   const std::int32_t ny = g.ny();
@@ -55,7 +56,7 @@ PressureCorrectionReport PressureCorrection::correct(GasState& state, const UFac
     }
   }
   pin_to_zero(system_, 0, 0);
-  if (refactorize) solver_.factorize(system_);
+  if (new_coefficients) solver_.update(system_);
   const LinearSolveReport solved = solver_.solve(system_, correction_);
   report.solved = solved.converged;
   report.residual = solved.residual;

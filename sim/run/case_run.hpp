@@ -37,8 +37,8 @@ struct RunProgress {
 
 struct RunOptions {
   std::filesystem::path directory;
-  std::filesystem::path results_file;                   // empty: <directory>/results.h5
-  bool resume = false;                                  // continue from <directory>/checkpoint.bin
+  std::filesystem::path results_file;  // empty: <directory>/results.h5
+  bool resume = false;                 // continue from <directory>/checkpoint.bin
   int threads = 1;  // the stages' threads (Simulation); the results are the same for any count
   std::function<void(const RunProgress&)> on_progress;  // after every step
   std::function<bool()> should_stop;                    // checked after every step

@@ -207,11 +207,10 @@ struct DragArrays {
 // with expm1.
 void drag_updates(const ParticleStore& store, const DragLedger& ledger,
                   const DragSettings& settings, double dt, int threads, DragWork& work) {
-  const DragArrays arrays{store.velocity.data(),      ledger.gas_velocity.data(),
-                          ledger.mass.data(),         ledger.diameter.data(),
-                          work.porosity.data(),       work.porosity_function.data(),
-                          work.relaxation_time_s.data(), work.gain.data(),
-                          work.lag_s.data()};
+  const DragArrays arrays{
+      store.velocity.data(),         ledger.gas_velocity.data(), ledger.mass.data(),
+      ledger.diameter.data(),        work.porosity.data(),       work.porosity_function.data(),
+      work.relaxation_time_s.data(), work.gain.data(),           work.lag_s.data()};
   parallel_chunks(store.size(), threads, [&](std::size_t begin, std::size_t end) {
     short_step_drag_updates(arrays, settings.gas, dt, begin, end);
   });

@@ -80,6 +80,22 @@ cp "$work/short.h5" "$work/run/results.h5"
 if ! /usr/bin/python3 "$source_dir/tests/output/check_output.py" --run-dir "$work/run" >"$work/out" 2>&1; then
   echo "FAIL: h5py check of the run:"; cat "$work/out"; failures=$((failures + 1))
 fi
+check "the same run on two threads succeeds" 0 "$riser" run preset:inelastic --set "$short_run" \
+  --dir "$work/run2" --threads 2 --quiet
+# Every dataset of the results alike, bit for bit (the attributes hold wall times).
+if ! /usr/bin/python3 - "$work/short.h5" "$work/run2/results.h5" >"$work/out" 2>&1 <<'PY'
+import sys, h5py, numpy as np
+one, two = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+names = []
+one.visititems(lambda name, item: names.append(name) if isinstance(item, h5py.Dataset) else None)
+differ = [n for n in names if not np.array_equal(np.asarray(one[n][()]), np.asarray(two[n][()]))]
+assert names and not differ, f"{len(differ)} of {len(names)} datasets differ: {differ[:5]}"
+PY
+then
+  echo "FAIL: two threads made other results than one:"; cat "$work/out"; failures=$((failures + 1))
+fi
+check "threads out of range are a usage error" 1 "$riser" run preset:inelastic --threads 0
+contains "threads error names the range" "$work/err" "--threads 0: expected an integer in [1, 64]"
 check "a bad run case exits 2 before running" 2 "$riser" run preset:inelastic --set '{"time": {"dt_s": 0}}' \
   --dir "$work/bad"
 contains "run error names the field" "$work/err" "/time/dt_s"

@@ -85,6 +85,35 @@ TEST(Simulation, CheckpointContinuesBitForBit) {
   EXPECT_EQ(straight.tally().fed, resumed.tally().fed);
 }
 
+TEST(Simulation, ResultsAreBitForBitTheSameOnOneTwoAndThreeThreads) {
+  // The reference case with a bed of 3000 (so that every parallel loop has work for a team), 200
+  // steps: the whole state (a checkpoint image: particles, gas, porosity, the pressure solver's
+  // factor) and the reports of every step, byte for byte.
+  const Case c = test::preset_case("inelastic", R"({"time": {"end_s": 0.01},
+      "initial_particles": {"random_beds": [{"count": 3000,
+          "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.1}}]}})");
+  const auto run = [&c](int threads) {
+    Simulation sim(c, threads);
+    std::vector<double> reported;
+    for (int k = 0; k < 200; ++k) {
+      const StepReport report = sim.step();
+      reported.push_back(report.gas->mass_residual);
+      reported.push_back(report.gas->momentum_residual);
+      reported.push_back(report.exchange.particle_impulse.y);
+      reported.push_back(static_cast<double>(report.sequence.pair_collisions));
+    }
+    BinaryWriter image;
+    sim.save(image);
+    return std::pair{image.bytes(), reported};
+  };
+  const auto [one_state, one_reports] = run(1);
+  for (const int threads : {2, 3}) {
+    const auto [state, reports] = run(threads);
+    EXPECT_TRUE(state == one_state) << threads << " threads";
+    EXPECT_TRUE(same_bits(reports, one_reports)) << threads << " threads";
+  }
+}
+
 TEST(Simulation, SceneWithoutGasHasNoGasStages) {
   Simulation sim(test::preset_case("granular_gas_cooling", R"({"time": {"end_s": 0.001}})"));
   EXPECT_FALSE(sim.has_gas());

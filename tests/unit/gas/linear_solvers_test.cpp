@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -193,6 +194,86 @@ TEST(SymmetricSolver, KeepsOneFactorisationForManyRightHandSidesAndFollowsAShape
       EXPECT_LT(max_error(ldlt, lu), 1e-10) << nx << " x " << ny << " right-hand side " << k;
     }
   }
+}
+
+// The pressure correction's matrix drifts by a fraction of a percent per step; `drift` scales
+// every face coefficient of `a` by 1 + drift u, u uniform in [-1, 1], keeping it symmetric.
+void drift_coefficients(Stencil5System& a, double drift, std::uint64_t seed) {
+  Rng rng(seed, 3);
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      if (i + 1 < a.nx) {
+        const double factor = 1.0 + drift * rng.uniform(-1.0, 1.0);
+        a.at(i, j).e *= factor;
+        a.at(i + 1, j).w *= factor;
+      }
+      if (j + 1 < a.ny) {
+        const double factor = 1.0 + drift * rng.uniform(-1.0, 1.0);
+        a.at(i, j).n *= factor;
+        a.at(i, j + 1).s *= factor;
+      }
+    }
+  }
+  for (Stencil5& row : a.rows)
+    row.p = (row.e + row.w + row.n + row.s) * 1.05;
+}
+
+TEST(SymmetricSolver, AnOlderFactorStillSolvesToTheToleranceInAFewIterations) {
+  Stencil5System a = symmetric_system(22, 44, false, false, 0.05);
+  SymmetricStencil5Solver solver;
+  solver.update(a);
+  drift_coefficients(a, 0.01, 1);
+  solver.update(a);  // a new factor does not pay yet: the old one preconditions
+  EXPECT_EQ(solver.factorizations(), 1);
+  std::vector<double> cg(a.rows.size(), 0.0);
+  const LinearSolveReport report = solver.solve(a, cg);
+  std::vector<double> lu(a.rows.size(), 0.0);
+  solve_stencil5(a, lu, LinearSolver::sparse_lu);
+  EXPECT_TRUE(report.converged);
+  EXPECT_GT(report.iterations, 1);
+  EXPECT_LE(report.iterations, 8);
+  EXPECT_LT(max_error(cg, lu), 1e-9);
+}
+
+TEST(SymmetricSolver, FactorisesAgainWhenTheIterationsHaveCostAFactorisation) {
+  // A matrix drifting by 1% per update: the factor ages, its solves take more iterations, and a
+  // new factor is made once their extra iterations add up to its price, so that over many
+  // updates there are several factorisations but far fewer than updates.
+  Stencil5System a = symmetric_system(22, 44, false, false, 0.05);
+  SymmetricStencil5Solver solver;
+  int most_iterations = 0;
+  for (std::uint64_t step = 0; step < 200; ++step) {
+    drift_coefficients(a, 0.01, step);
+    solver.update(a);
+    std::vector<double> x(a.rows.size(), 0.0);
+    const LinearSolveReport report = solver.solve(a, x);
+    ASSERT_TRUE(report.converged) << step;
+    most_iterations = std::max(most_iterations, report.iterations);
+  }
+  EXPECT_GT(solver.factorizations(), 5);
+  EXPECT_LT(solver.factorizations(), 150);
+  EXPECT_LE(most_iterations, SymmetricStencil5Solver::kMaxIterations);
+}
+
+TEST(SymmetricSolver, ARestoredSolverSolvesBitForBitAsTheOneItWasSavedFrom) {
+  Stencil5System a = symmetric_system(22, 44, false, false, 0.05);
+  SymmetricStencil5Solver original;
+  original.update(a);
+  BinaryWriter out;
+  original.save(out);
+  SymmetricStencil5Solver restored;
+  BinaryReader in(out.bytes());
+  restored.restore(in);
+  drift_coefficients(a, 0.01, 8);
+  original.update(a);
+  restored.update(a);
+  std::vector<double> x_original(a.rows.size(), 0.0);
+  std::vector<double> x_restored(a.rows.size(), 0.0);
+  const LinearSolveReport first = original.solve(a, x_original);
+  const LinearSolveReport second = restored.solve(a, x_restored);
+  EXPECT_GT(first.iterations, 1);  // the old factor, on both sides
+  EXPECT_EQ(first.iterations, second.iterations);
+  EXPECT_EQ(x_original, x_restored);
 }
 
 TEST(SymmetricSolver, RefusesAnIndefiniteSystemAndSaysSoOnSolve) {

@@ -30,7 +30,7 @@ TEST(SlurmJob, TheScriptRecordsRiserRunsExitStatusAfterASigterm) {
                           "trap 'exit 4' TERM\ntouch \"$(dirname \"$0\")/started\"\n"
                           "for i in $(seq 100); do sleep 0.1; done\nexit 0\n";
   fs::permissions(riser, fs::perms::owner_all);
-  std::ofstream(dir / "job.sh") << slurm_job_script(riser, dir, true);
+  std::ofstream(dir / "job.sh") << slurm_job_script(riser, dir, true, 2);
   // As Slurm signals a job: SIGTERM to every process of it.
   const CommandResult result =
       run_command({"bash", "-c",
@@ -43,8 +43,9 @@ TEST(SlurmJob, TheScriptRecordsRiserRunsExitStatusAfterASigterm) {
   EXPECT_EQ(read_text_file(dir / "exit-code"), "4\n") << "the script outlived the signal";
   const std::string args = read_text_file(dir.parent_path() / "args").value_or("");
   EXPECT_EQ(args, "run --quiet " + (dir / "case.json").string() + " --dir " + dir.string() +
-                      " --progress-file " + (dir / "progress.json").string() + " --resume\n");
-  EXPECT_EQ(slurm_job_script(riser, dir, false).find("--resume"), std::string::npos);
+                      " --progress-file " + (dir / "progress.json").string() +
+                      " --threads 2 --resume\n");
+  EXPECT_EQ(slurm_job_script(riser, dir, false, 1).find("--resume"), std::string::npos);
 }
 
 TEST(SlurmJob, SbatchAndScontrolAnswersRead) {
