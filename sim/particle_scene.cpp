@@ -4,8 +4,8 @@
 
 namespace riser {
 
-ParticleScene::ParticleScene(const Case& c)
-    : model_(c), sequence_(model_), feed_(c), return_leg_(c), dt_(c.time.dt_s) {
+ParticleScene::ParticleScene(const Case& c, int threads)
+    : model_(c), sequence_(model_, threads), feed_(c), return_leg_(c), dt_(c.time.dt_s) {
   place_initial_particles(c, store_);
   tally_.fed.assign(c.species.size(), 0);
   tally_.left.assign(c.species.size(), {});

@@ -44,7 +44,8 @@ class ParticleScene {
   static constexpr std::int64_t kSortInterval = 20;
 
   // Places the initial particles; throws SimulationError when a bed cannot be placed.
-  explicit ParticleScene(const Case& c);
+  // `threads`: those the collision sequence may use (CollisionSequence).
+  explicit ParticleScene(const Case& c, int threads = 1);
   // The collision sequence refers to the model, so a scene stays where it was built.
   ParticleScene(const ParticleScene&) = delete;
   ParticleScene& operator=(const ParticleScene&) = delete;

@@ -18,7 +18,7 @@ StageTimes& StageTimes::operator+=(const StageTimes& other) {
 }
 
 Simulation::Simulation(const Case& c, int threads)
-    : case_(c), threads_(threads), scene_(c), porosity_settings_(porosity_settings(c)) {
+    : case_(c), threads_(threads), scene_(c, threads), porosity_settings_(porosity_settings(c)) {
   if (!c.gas) return;
   gas_.emplace(c, threads);
   const StaggeredGrid& grid = gas_->grid();
@@ -49,7 +49,7 @@ void Simulation::update_porosity(StepReport& report) {
   }
   report.porosity = compute_porosity(scene_.particles(), gas_->grid(), porosity_settings_,
                                      solids_area_fraction_, porosity_);
-  drag_porosity_functions(porosity_, drag_.porosity_exponent, drag_porosity_function_);
+  drag_porosity_factors(porosity_, drag_.porosity_exponent, drag_porosity_factor_);
   if (gas_sees_particles()) gas_->state().eps = porosity_;
 }
 
@@ -68,7 +68,7 @@ StepReport Simulation::step() {
     const StageTimer timer(report.times.forces_s);
     ParticleStore& store = scene_.mutable_particles();
     if (drag) {
-      apply_drag_and_gravity(store, *gas_, porosity_, drag_porosity_function_, *faces_, drag_, dt(),
+      apply_drag_and_gravity(store, *gas_, porosity_, drag_porosity_factor_, *faces_, drag_, dt(),
                              threads_, ledger_, depths_, drag_work_);
     } else {
       ledger_.clear();
@@ -143,7 +143,7 @@ void Simulation::restore(BinaryReader& in) {
   in.values(porosity_.values());
   in.values(solids_area_fraction_.values());
   if (case_.coupling.mode != CouplingMode::none)
-    drag_porosity_functions(porosity_, drag_.porosity_exponent, drag_porosity_function_);
+    drag_porosity_factors(porosity_, drag_.porosity_exponent, drag_porosity_factor_);
 }
 
 }  // namespace riser

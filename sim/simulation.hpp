@@ -104,7 +104,7 @@ class Simulation {
   PorositySettings porosity_settings_;
   DragLedger ledger_;
   CellField porosity_;
-  CellField drag_porosity_function_;  // eps^(2-n) of porosity_, for the drag
+  CellField drag_porosity_factor_;  // eps^(1-n) of porosity_, for the drag
   CellField solids_area_fraction_;
   FaceDepths depths_;
   DragWork drag_work_;

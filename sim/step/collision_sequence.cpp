@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/core/parallel_chunks.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "sim/models/collision/collision_operator.hpp"
 #include "sim/models/collision/collision_time.hpp"
@@ -38,8 +39,9 @@ constexpr double kRestingApproach = 1e-9;
 
 }  // namespace
 
-CollisionSequence::CollisionSequence(const ParticleModel& model)
+CollisionSequence::CollisionSequence(const ParticleModel& model, int threads)
     : model_(model),
+      threads_(threads),
       grid_(model.box(), search_cell_size(model)),
       resting_approach_(model.sleep ? kRestingApproach * model.sleep->speed_m_s : 0.0) {}
 
@@ -135,8 +137,10 @@ Event CollisionSequence::earliest_event(ParticleStore& s, std::size_t i, double 
 void CollisionSequence::predict_all_by_pairs(ParticleStore& s) {
   const std::size_t n = s.size();
   first_events_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    first_events_[i] = s.removed[i] == 0 ? earliest_own_event(s, i, 0.0) : Event{};
+  parallel_chunks(n, threads_, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      first_events_[i] = s.removed[i] == 0 ? earliest_own_event(s, i, 0.0) : Event{};
+  });
   // All particles are at their positions of time 0, so a pair's contact time is the same from
   // either side: each pair of the search is met once, from the particle whose cell's forward
   // half holds the other's (or the one earlier in a shared cell), and offered to both.

@@ -53,7 +53,9 @@ struct SequenceReport {
 
 class CollisionSequence {
  public:
-  explicit CollisionSequence(const ParticleModel& model);
+  // `threads` share the predictions of each particle's own events at the start of a step (the
+  // rest of the sequence is serial); the result is the same for any count.
+  explicit CollisionSequence(const ParticleModel& model, int threads = 1);
 
   // Orders the particles by search cell, so that neighbours sit near each other in memory.
   void sort_by_cell(ParticleStore& store);
@@ -140,6 +142,7 @@ class CollisionSequence {
   void resolve_contact_group(ParticleStore& s, std::size_t i, double now, double run_time);
 
   const ParticleModel& model_;
+  int threads_ = 1;
   NeighbourGrid grid_;
   EventQueue queue_;
   std::vector<std::int64_t> collisions_in_step_;

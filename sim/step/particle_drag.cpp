@@ -173,17 +173,18 @@ void add_self_disturbance(DragLedger& ledger, const ParticleStore& store, const 
 struct DragArrays {
   const Vec2* velocity;
   const Vec2* seen;  // the gas velocity at the particle
-  const double* mass;
+  const double* inverse_mass;
   const double* diameter;
   const double* eps;
-  const double* porosity_function;
-  double* relaxation_time;
+  const double* porosity_factor;
+  double* step_over_relaxation_time;
   double* gain;
   double* lag;
 };
 
 // The drag updates of particles [begin, end): two passes of arithmetic over contiguous arrays,
-// which vectorise (the relaxation times, then the updates for a short step). Kept out of line,
+// which vectorise (dt over each relaxation time, dt m^-1 F_d / (u - v), then the updates for a
+// short step). Kept out of line,
 // so that the one copy the chunks share is the vectorised one.
 [[gnu::noinline]] void short_step_drag_updates(const DragArrays& a, const GasProperties& gas,
                                                double dt, std::size_t begin, std::size_t end) {
@@ -192,11 +193,12 @@ struct DragArrays {
     const double slip =
         std::sqrt((a.seen[i].x - a.velocity[i].x) * (a.seen[i].x - a.velocity[i].x) +
                   (a.seen[i].y - a.velocity[i].y) * (a.seen[i].y - a.velocity[i].y));
-    a.relaxation_time[i] =
-        a.mass[i] / drag_per_slip_with(a.eps[i], a.porosity_function[i], slip, a.diameter[i], gas);
+    a.step_over_relaxation_time[i] =
+        dt * a.inverse_mass[i] *
+        drag_per_slip_with(a.eps[i], a.porosity_factor[i], slip, a.diameter[i], gas);
   }
   for (std::size_t i = begin; i < end; ++i) {
-    const DragUpdate update = short_step_drag_update(a.relaxation_time[i], dt);
+    const DragUpdate update = short_step_drag_update(a.step_over_relaxation_time[i], dt);
     a.gain[i] = update.gain;
     a.lag[i] = update.lag_s;
   }
@@ -207,16 +209,22 @@ struct DragArrays {
 // with expm1.
 void drag_updates(const ParticleStore& store, const DragLedger& ledger,
                   const DragSettings& settings, double dt, int threads, DragWork& work) {
-  const DragArrays arrays{
-      store.velocity.data(),         ledger.gas_velocity.data(), ledger.mass.data(),
-      ledger.diameter.data(),        work.porosity.data(),       work.porosity_function.data(),
-      work.relaxation_time_s.data(), work.gain.data(),           work.lag_s.data()};
+  const DragArrays arrays{store.velocity.data(),
+                          ledger.gas_velocity.data(),
+                          store.inverse_mass.data(),
+                          ledger.diameter.data(),
+                          work.porosity.data(),
+                          work.porosity_factor.data(),
+                          work.step_over_relaxation_time.data(),
+                          work.gain.data(),
+                          work.lag_s.data()};
   parallel_chunks(store.size(), threads, [&](std::size_t begin, std::size_t end) {
     short_step_drag_updates(arrays, settings.gas, dt, begin, end);
   });
   for (std::size_t i = 0; i < store.size(); ++i) {
-    if (dt < kShortDragStep * work.relaxation_time_s[i]) continue;
-    const DragUpdate update = exponential_drag_update(work.relaxation_time_s[i], dt);
+    const double h = work.step_over_relaxation_time[i];
+    if (h < kShortDragStep) continue;
+    const DragUpdate update = exponential_drag_update(dt / h, dt);
     work.gain[i] = update.gain;
     work.lag_s[i] = update.lag_s;
   }
@@ -240,22 +248,22 @@ CellIdx cell_of(const StaggeredGrid& grid, Vec2 position) {
   return grid.cell(i, j);
 }
 
-void drag_porosity_functions(const CellField& porosity, double porosity_exponent, CellField& out) {
+void drag_porosity_factors(const CellField& porosity, double porosity_exponent, CellField& out) {
   out.values().resize(porosity.size());
   for (std::size_t c = 0; c < porosity.size(); ++c)
-    out.values()[c] = drag_porosity_function(porosity.values()[c], porosity_exponent);
+    out.values()[c] = drag_porosity_factor(porosity.values()[c], porosity_exponent);
 }
 
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
-                            const CellField& porosity_function, const FaceInterpolation& faces,
+                            const CellField& porosity_factor, const FaceInterpolation& faces,
                             const DragSettings& settings, double dt, int threads,
                             DragLedger& ledger, FaceDepths& depths, DragWork& work) {
   const std::size_t n = store.size();
   const StaggeredGrid& grid = gas.grid();
   const GasState& state = gas.state();
   ledger.start(n);
-  for (std::vector<double>* array :
-       {&work.porosity, &work.porosity_function, &work.relaxation_time_s, &work.gain, &work.lag_s})
+  for (std::vector<double>* array : {&work.porosity, &work.porosity_factor,
+                                     &work.step_over_relaxation_time, &work.gain, &work.lag_s})
     array->resize(n);
   // Where each particle is: its faces, the gas velocity there and its cell's porosity.
   parallel_chunks(n, threads, [&](std::size_t begin, std::size_t end) {
@@ -268,7 +276,7 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
                       {side_part(state.u, u_w), side_part(state.v, v_w)});
       const CellIdx cell = cell_of(grid, position);
       work.porosity[i] = porosity[cell];
-      work.porosity_function[i] = porosity_function[cell];
+      work.porosity_factor[i] = porosity_factor[cell];
     }
   });
   compute_slab_depths(ledger, grid, depths);

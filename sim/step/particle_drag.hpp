@@ -37,8 +37,8 @@ DragSettings drag_settings(const Case& c);
 // drag coefficient on each face.
 struct DragWork {
   std::vector<double> porosity;
-  std::vector<double> porosity_function;
-  std::vector<double> relaxation_time_s;
+  std::vector<double> porosity_factor;            // eps^(1-n) of the particle's cell
+  std::vector<double> step_over_relaxation_time;  // dt / tau
   std::vector<double> gain;
   std::vector<double> lag_s;
   UFaceField u_coupling;
@@ -48,15 +48,16 @@ struct DragWork {
 // Cell of the grid that holds a point (clamped into the grid).
 CellIdx cell_of(const StaggeredGrid& grid, Vec2 position);
 
-// The porosity function eps^(2-n) of every cell (eq 13), into `out` (resized to the grid).
-void drag_porosity_functions(const CellField& porosity, double porosity_exponent, CellField& out);
+// The porosity factor eps^(1-n) of every cell (drag_porosity_factor), into `out` (resized to
+// the grid).
+void drag_porosity_factors(const CellField& porosity, double porosity_exponent, CellField& out);
 
-// `porosity` is the cell porosity the drag sees (the gas's own, two-way), `porosity_function`
-// its eps^(2-n) by drag_porosity_functions. Fills the ledger (every particle's place and drag)
+// `porosity` is the cell porosity the drag sees (the gas's own, two-way), `porosity_factor`
+// its eps^(1-n) by drag_porosity_factors. Fills the ledger (every particle's place and drag)
 // and this step's slab depths (compute_slab_depths), for stage 3. The per-particle passes share
 // `threads` threads, with the same result for any count.
 void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
-                            const CellField& porosity_function, const FaceInterpolation& faces,
+                            const CellField& porosity_factor, const FaceInterpolation& faces,
                             const DragSettings& settings, double dt, int threads,
                             DragLedger& ledger, FaceDepths& depths, DragWork& work);
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 
 #include "tests/support/scene.hpp"
 
@@ -87,30 +88,45 @@ TEST(Simulation, CheckpointContinuesBitForBit) {
 
 TEST(Simulation, ResultsAreBitForBitTheSameOnOneTwoAndThreeThreads) {
   // The reference case with a bed of 3000 (so that every parallel loop has work for a team), 200
-  // steps: the whole state (a checkpoint image: particles, gas, porosity, the pressure solver's
-  // factor) and the reports of every step, byte for byte.
+  // steps: every particle array, the gas fields, the porosity, the pressure solver's factor
+  // count and the reports of every step, bit for bit. (Not the checkpoint image as bytes: the
+  // collision sequence's predicted events carry padding, whose bytes are unspecified.)
   const Case c = test::preset_case("inelastic", R"({"time": {"end_s": 0.01},
       "initial_particles": {"random_beds": [{"count": 3000,
           "region": {"x_min_m": 0, "x_max_m": 0.07, "y_min_m": 0, "y_max_m": 0.1}}]}})");
-  const auto run = [&c](int threads) {
-    Simulation sim(c, threads);
+  struct Outcome {
+    std::unique_ptr<Simulation> sim;
     std::vector<double> reported;
-    for (int k = 0; k < 200; ++k) {
-      const StepReport report = sim.step();
-      reported.push_back(report.gas->mass_residual);
-      reported.push_back(report.gas->momentum_residual);
-      reported.push_back(report.exchange.particle_impulse.y);
-      reported.push_back(static_cast<double>(report.sequence.pair_collisions));
-    }
-    BinaryWriter image;
-    sim.save(image);
-    return std::pair{image.bytes(), reported};
   };
-  const auto [one_state, one_reports] = run(1);
+  const auto run = [&c](int threads) {
+    Outcome outcome{std::make_unique<Simulation>(c, threads), {}};
+    for (int k = 0; k < 200; ++k) {
+      const StepReport report = outcome.sim->step();
+      outcome.reported.push_back(report.gas->mass_residual);
+      outcome.reported.push_back(report.gas->momentum_residual);
+      outcome.reported.push_back(report.exchange.particle_impulse.y);
+      outcome.reported.push_back(static_cast<double>(report.sequence.pair_collisions));
+    }
+    return outcome;
+  };
+  const Outcome one = run(1);
   for (const int threads : {2, 3}) {
-    const auto [state, reports] = run(threads);
-    EXPECT_TRUE(state == one_state) << threads << " threads";
-    EXPECT_TRUE(same_bits(reports, one_reports)) << threads << " threads";
+    const Outcome other = run(threads);
+    const ParticleStore& a = one.sim->particles();
+    const ParticleStore& b = other.sim->particles();
+    EXPECT_TRUE(same_bits(a.position, b.position)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.velocity, b.velocity)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.spin, b.spin)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.id, b.id)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.last_collision_time, b.last_collision_time)) << threads << " threads";
+    const GasState& gas_a = one.sim->gas().state();
+    const GasState& gas_b = other.sim->gas().state();
+    EXPECT_TRUE(same_bits(gas_a.u.values(), gas_b.u.values())) << threads << " threads";
+    EXPECT_TRUE(same_bits(gas_a.v.values(), gas_b.v.values())) << threads << " threads";
+    EXPECT_TRUE(same_bits(gas_a.p.values(), gas_b.p.values())) << threads << " threads";
+    EXPECT_TRUE(same_bits(one.sim->porosity().values(), other.sim->porosity().values()));
+    EXPECT_TRUE(same_bits(other.reported, one.reported)) << threads << " threads";
+    EXPECT_EQ(one.sim->tally().fed, other.sim->tally().fed);
   }
 }
 

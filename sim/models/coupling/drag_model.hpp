@@ -43,24 +43,33 @@ inline double drag_porosity_exponent(double porosity_exponent, bool pressure_gra
   return pressure_gradient_force ? porosity_exponent - 1.0 : porosity_exponent;
 }
 
-// The porosity function eps^(2-n) of the Wen and Yu drag (eq 13), a property of the cell: the
-// stages take it once per cell, not once per particle.
-inline double drag_porosity_function(double eps, double porosity_exponent) {
-  return std::pow(eps, 2.0 - porosity_exponent);
+// eps^(1-n): the Wen and Yu porosity function eps^(2-n) (eq 13) over the 1/eps that
+// C_d |u - v| carries at low Reynolds numbers, a property of the cell: the stages take it once
+// per cell, not once per particle.
+inline double drag_porosity_factor(double eps, double porosity_exponent) {
+  return std::pow(eps, 1.0 - porosity_exponent);
 }
 
-// Drag per unit slip velocity, F_d / (u - v) (kg/s): pi/8 d^2 C_d eps^(2-n) rho_g |u - v|
-// (eqs 13-14), with eps^(2-n) given.
-inline double drag_per_slip_with(double eps, double porosity_function, double slip_speed_m_s,
+// Drag per unit slip velocity, F_d / (u - v) (kg/s) of eqs 13-15, pi/8 d^2 C_d eps^(2-n)
+// rho_g |u - v|, with `porosity_factor` eps^(1-n) given. Below Re = 1000 it is the Stokes drag
+// times Schiller and Naumann's correction, 3 pi mu d eps^(1-n) (1 + 0.15 Re^0.687) (the same
+// product with C_d = 24 / Re (1 + 0.15 Re^0.687)); above, pi/8 d^2 rho eps^(2-n) 0.44 |u - v|.
+// Written without a division per particle and as a select, so that a loop over particles
+// vectorises.
+inline double drag_per_slip_with(double eps, double porosity_factor, double slip_speed_m_s,
                                  double diameter_m, const GasProperties& gas) {
-  return std::numbers::pi / 8.0 * diameter_m * diameter_m *
-         drag_coefficient_times_slip(eps, slip_speed_m_s, diameter_m, gas) * porosity_function *
-         gas.density_kg_m3;
+  const double re =
+      eps * slip_speed_m_s * diameter_m * (gas.density_kg_m3 / gas.viscosity_pa_s);  // eq 16
+  const double viscous = 3.0 * std::numbers::pi * gas.viscosity_pa_s * diameter_m *
+                         porosity_factor * (1.0 + 0.15 * power_of_nonnegative(re, 0.687));
+  const double inertial = std::numbers::pi / 8.0 * 0.44 * gas.density_kg_m3 * diameter_m *
+                          diameter_m * eps * porosity_factor * slip_speed_m_s;
+  return re >= 1000.0 ? inertial : viscous;
 }
 
 inline double drag_per_slip(double eps, double slip_speed_m_s, double diameter_m,
                             double porosity_exponent, const GasProperties& gas) {
-  return drag_per_slip_with(eps, drag_porosity_function(eps, porosity_exponent), slip_speed_m_s,
+  return drag_per_slip_with(eps, drag_porosity_factor(eps, porosity_exponent), slip_speed_m_s,
                             diameter_m, gas);
 }
 
@@ -74,19 +83,20 @@ struct DragUpdate {
   double lag_s = 0.0;
 };
 
-// The update for a step short against the relaxation time, h = dt / tau below
-// kShortDragStep: h - gain = h^2/2 - h^3/6 + ..., to h^6 / 720 < 1.4e-21, exact in double
-// precision and for the small h of a riser (dt / tau ~ 1e-4) cheaper than expm1.
+// The update for a step short against the relaxation time, given h = dt / tau below
+// kShortDragStep: h - gain = h^2 (1/2 - h/6 + h^2/24 - h^3/120), to h^6 / 720 < 1.4e-21, exact
+// in double precision and for the small h of a riser (dt / tau ~ 1e-4) cheaper than expm1; the
+// lag tau (gain - h) is then -dt h (1/2 - h/6 + ...), without a division.
 inline constexpr double kShortDragStep = 1e-3;
-inline DragUpdate short_step_drag_update(double relaxation_time_s, double dt_s) {
-  const double h = dt_s / relaxation_time_s;
-  const double h_minus_gain = h * h * (0.5 - h * (1.0 / 6.0 - h * (1.0 / 24.0 - h / 120.0)));
-  return {h - h_minus_gain, -relaxation_time_s * h_minus_gain};
+inline DragUpdate short_step_drag_update(double step_over_relaxation_time, double dt_s) {
+  const double h = step_over_relaxation_time;
+  const double series = 0.5 - h * (1.0 / 6.0 - h * (1.0 / 24.0 - h / 120.0));
+  return {h - h * h * series, -dt_s * h * series};
 }
 
 inline DragUpdate exponential_drag_update(double relaxation_time_s, double dt_s) {
   const double h = dt_s / relaxation_time_s;
-  if (h < kShortDragStep) return short_step_drag_update(relaxation_time_s, dt_s);
+  if (h < kShortDragStep) return short_step_drag_update(h, dt_s);
   const double gain = -std::expm1(-h);
   return {gain, -relaxation_time_s * (h - gain)};
 }

@@ -30,7 +30,7 @@ struct Stage {
         faces(gas.grid(), c.boundaries),
         settings(drag_settings(c)),
         porosity(gas.grid().cell_field(kEps)) {
-    drag_porosity_functions(porosity, settings.porosity_exponent, porosity_function);
+    drag_porosity_factors(porosity, settings.porosity_exponent, porosity_factor);
     for (double& u : gas.state().u.values())
       u = 0.0;
     for (double& v : gas.state().v.values())
@@ -38,7 +38,7 @@ struct Stage {
   }
 
   void run(double dt) {
-    apply_drag_and_gravity(store, gas, porosity, porosity_function, faces, settings, dt, 1, ledger,
+    apply_drag_and_gravity(store, gas, porosity, porosity_factor, faces, settings, dt, 1, ledger,
                            depths, work);
   }
 
@@ -47,7 +47,7 @@ struct Stage {
   FaceInterpolation faces;
   DragSettings settings;
   CellField porosity;
-  CellField porosity_function;
+  CellField porosity_factor;
   ParticleStore store;
   DragLedger ledger;
   FaceDepths depths;

@@ -33,6 +33,21 @@ TEST(DragModel, NewtonRegimeAndContinuityAtReynolds1000) {
   EXPECT_NEAR(below / above, 1.0, 5e-3);
 }
 
+TEST(DragModel, TheDivisionFreeFormIsEqs13To15ByWayOfTheDragCoefficient) {
+  // pi/8 d^2 C_d |u - v| eps^(2-n) rho (eqs 13-14) against the Stokes-times-correction form the
+  // particle loop evaluates, over Re from 1e-6 to beyond the switch at 1000: round-off apart.
+  const double d = 0.7e-3;
+  for (const double eps : {0.4, 0.7, 1.0}) {
+    for (double slip = 1e-9; slip < 400.0; slip *= 1.7) {
+      const double by_coefficient = std::numbers::pi / 8.0 * d * d *
+                                    drag_coefficient_times_slip(eps, slip, d, kTable1Gas) *
+                                    std::pow(eps, 2.0 - 4.7) * kTable1Gas.density_kg_m3;
+      EXPECT_NEAR(drag_per_slip(eps, slip, d, 4.7, kTable1Gas) / by_coefficient, 1.0, 1e-13)
+          << "eps " << eps << ", slip " << slip << " m/s";
+    }
+  }
+}
+
 TEST(DragModel, PorosityFactorIsEpsToTwoMinusN) {
   const double d = 0.7e-3;
   const double dense = drag_per_slip(0.5, 0.0, d, 4.7, kTable1Gas);
