@@ -24,9 +24,9 @@ RUN --mount=type=secret,id=ca_bundle \
  && cmake --build --preset release --target riserd riser riser_web
 
 FROM ${BASE}
-# Runtime libraries of what riserd links: HDF5 (results and snapshots) and SQLite (the registry).
-# Beast, Asio and nlohmann::json are header-only.
-RUN apt-get update && apt-get install -y --no-install-recommends libhdf5-103-1 libsqlite3-0 \
+# Runtime libraries of what riserd links: HDF5 (results and snapshots), SQLite (the registry)
+# and GCC's OpenMP runtime (a run's threads). Beast, Asio and nlohmann::json are header-only.
+RUN apt-get update && apt-get install -y --no-install-recommends libhdf5-103-1 libsqlite3-0 libgomp1 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --create-home riser \
  && mkdir -p /var/lib/riser && chown riser /var/lib/riser
