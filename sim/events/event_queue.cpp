@@ -1,28 +1,35 @@
 #include "sim/events/event_queue.hpp"
 
-#include <numeric>
 #include <utility>
 
 namespace riser {
 
-void EventQueue::reset(std::size_t n) {
+void EventQueue::reset(std::size_t n, double horizon) {
   events_.assign(n, Event{});
-  heap_.resize(n);
-  slot_.resize(n);
-  std::iota(heap_.begin(), heap_.end(), std::size_t{0});
-  std::iota(slot_.begin(), slot_.end(), std::size_t{0});
+  horizon_ = horizon;
+  order();
 }
 
-void EventQueue::advance_clock(double elapsed) {
+void EventQueue::advance_clock(double elapsed, double horizon) {
   for (Event& event : events_)
     event.time -= elapsed;
-  // Subtracting one number from all keeps their order (rounding to nearest is monotone); the
-  // heap is ordered again all the same, in O(n), so that no rounding of the times can leave it
-  // out of (time, particle) order.
+  horizon_ = horizon;
+  // The heap is made again, in O(n): the horizon has moved, and so no rounding of the times can
+  // leave it out of (time, particle) order.
   order();
 }
 
 void EventQueue::order() {
+  heap_.clear();
+  slot_.resize(events_.size());
+  for (std::size_t particle = 0; particle < events_.size(); ++particle) {
+    if (events_[particle].time <= horizon_) {
+      slot_[particle] = heap_.size();
+      heap_.push_back(particle);
+    } else {
+      slot_[particle] = kOutside;
+    }
+  }
   for (std::size_t slot = heap_.size() / 2; slot-- > 0;)
     sift_down(slot);
 }
@@ -30,11 +37,33 @@ void EventQueue::order() {
 void EventQueue::set(std::size_t particle, const Event& event) {
   const double old_time = events_[particle].time;
   events_[particle] = event;
-  if (event.time < old_time) {
-    sift_up(slot_[particle]);
+  const bool due = event.time <= horizon_;
+  const std::size_t slot = slot_[particle];
+  if (slot == kOutside) {
+    if (!due) return;
+    slot_[particle] = heap_.size();
+    heap_.push_back(particle);
+    sift_up(heap_.size() - 1);
+  } else if (!due) {
+    remove_slot(slot);
+  } else if (event.time < old_time) {
+    sift_up(slot);
   } else {
-    sift_down(slot_[particle]);
+    sift_down(slot);
   }
+}
+
+// Takes the particle at `slot` out of the heap: the last one moves into its place and is sifted
+// the way its time says.
+void EventQueue::remove_slot(std::size_t slot) {
+  slot_[heap_[slot]] = kOutside;
+  const std::size_t last = heap_.back();
+  heap_.pop_back();
+  if (slot == heap_.size()) return;
+  heap_[slot] = last;
+  slot_[last] = slot;
+  sift_up(slot);
+  sift_down(slot_[last]);
 }
 
 void EventQueue::swap_slots(std::size_t a, std::size_t b) {

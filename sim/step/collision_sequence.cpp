@@ -583,7 +583,7 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
   }
   if (velocities_changed || !predictions_kept_ || queue_.size() != n) {
     // Every particle afresh: the events are written first and ordered once, in O(n).
-    queue_.reset(n);
+    queue_.reset(n, dt);
     std::fill(s.local_time.begin(), s.local_time.end(), 0.0);
     if (model_.collisions && grid_.halves_cover_each_pair_once()) {
       predict_all_by_pairs(s);
@@ -594,13 +594,13 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
     }
     queue_.order();
   } else {
-    queue_.advance_clock(dt_of_kept_);
+    queue_.advance_clock(dt_of_kept_, dt);
   }
   // All events of the step (collisions, stale events, cell crossings) are bounded too, by the
   // guard times the particle count, so that no step can run for hours.
   const auto event_budget = static_cast<std::int64_t>(n) * model_.max_collisions_per_particle;
   std::int64_t events = 0;
-  while (n > 0) {
+  while (!queue_.empty()) {
     const std::size_t i = queue_.top();
     const Event event = queue_.event(i);
     if (!(event.time <= dt)) break;

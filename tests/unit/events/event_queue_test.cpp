@@ -53,6 +53,43 @@ TEST(EventQueue, AgreesWithTheReferenceOnRandomUpdates) {
   }
 }
 
+// With a horizon the heap holds only the events at or before it: on the same random stream the
+// first event is the reference's whenever that one is at or before the horizon, and the queue is
+// empty otherwise; moving the clock and the horizon on brings later events in.
+TEST(EventQueue, AHorizonLeavesLaterEventsOutWithoutChangingWhichComesFirst) {
+  for (const std::size_t n : {1U, 2U, 7U, 100U, 1000U}) {
+    EventQueue queue;
+    ReferenceQueue reference;
+    queue.reset(n, 10.0);
+    reference.reset(n);
+    Rng rng(n, 1);
+    for (int k = 0; k < 20000; ++k) {
+      const auto particle = static_cast<std::size_t>(rng.next() % n);
+      Event event;
+      if (rng.uniform() < 0.9) event.time = static_cast<double>(rng.next() % 50);
+      queue.set(particle, event);
+      reference.set(particle, event);
+      const double first = reference.event(reference.top()).time;
+      ASSERT_EQ(queue.empty(), !(first <= 10.0)) << "n = " << n << ", update " << k;
+      if (!queue.empty()) ASSERT_EQ(queue.top(), reference.top()) << "n = " << n << ", " << k;
+    }
+    queue.advance_clock(20.0, 10.0);  // the events of 20 to 30 are now due
+    std::size_t due = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      due += queue.event(i).time <= 10.0 ? 1 : 0;
+    std::size_t popped = 0;
+    double previous = -std::numeric_limits<double>::infinity();
+    while (!queue.empty()) {
+      const std::size_t i = queue.top();
+      EXPECT_GE(queue.event(i).time, previous);
+      previous = queue.event(i).time;
+      queue.set(i, Event{});
+      ++popped;
+    }
+    EXPECT_EQ(popped, due) << "n = " << n;
+  }
+}
+
 TEST(EventQueue, PoppingInOrderGivesSortedTimes) {
   EventQueue queue;
   const std::size_t n = 500;
