@@ -31,6 +31,17 @@ class ReferenceQueue {
   std::vector<Event> events_;
 };
 
+// One update of a random stream, the same to the queue and the reference: a random particle
+// gets a random whole time below 50 (coarse times make ties, which must resolve to the lower
+// index), or one time in ten no event.
+void random_update(Rng& rng, std::size_t n, EventQueue& queue, ReferenceQueue& reference) {
+  const auto particle = static_cast<std::size_t>(rng.next() % n);
+  Event event;
+  if (rng.uniform() < 0.9) event.time = static_cast<double>(rng.next() % 50);
+  queue.set(particle, event);
+  reference.set(particle, event);
+}
+
 // Drives the heap and the reference with the same random stream; they must agree at every
 // step on which event comes first and when.
 TEST(EventQueue, AgreesWithTheReferenceOnRandomUpdates) {
@@ -41,12 +52,7 @@ TEST(EventQueue, AgreesWithTheReferenceOnRandomUpdates) {
     reference.reset(n);
     Rng rng(n, 0);
     for (int k = 0; k < 20000; ++k) {
-      const auto particle = static_cast<std::size_t>(rng.next() % n);
-      Event event;
-      // Coarse times make ties, which must resolve to the lower index.
-      if (rng.uniform() < 0.9) event.time = static_cast<double>(rng.next() % 50);
-      queue.set(particle, event);
-      reference.set(particle, event);
+      random_update(rng, n, queue, reference);
       ASSERT_EQ(queue.event(queue.top()).time, reference.event(reference.top()).time);
       ASSERT_EQ(queue.top(), reference.top()) << "n = " << n << ", update " << k;
     }
@@ -64,11 +70,7 @@ TEST(EventQueue, AHorizonLeavesLaterEventsOutWithoutChangingWhichComesFirst) {
     reference.reset(n);
     Rng rng(n, 1);
     for (int k = 0; k < 20000; ++k) {
-      const auto particle = static_cast<std::size_t>(rng.next() % n);
-      Event event;
-      if (rng.uniform() < 0.9) event.time = static_cast<double>(rng.next() % 50);
-      queue.set(particle, event);
-      reference.set(particle, event);
+      random_update(rng, n, queue, reference);
       const double first = reference.event(reference.top()).time;
       ASSERT_EQ(queue.empty(), !(first <= 10.0)) << "n = " << n << ", update " << k;
       if (!queue.empty()) ASSERT_EQ(queue.top(), reference.top()) << "n = " << n << ", " << k;
