@@ -73,12 +73,14 @@ TEST(EventQueue, AHorizonLeavesLaterEventsOutWithoutChangingWhichComesFirst) {
       random_update(rng, n, queue, reference);
       const double first = reference.event(reference.top()).time;
       ASSERT_EQ(queue.empty(), !(first <= 10.0)) << "n = " << n << ", update " << k;
-      if (!queue.empty()) ASSERT_EQ(queue.top(), reference.top()) << "n = " << n << ", " << k;
+      if (!queue.empty()) {
+        ASSERT_EQ(queue.top(), reference.top()) << "n = " << n << ", update " << k;
+      }
     }
     queue.advance_clock(20.0, 10.0);  // the events of 20 to 30 are now due
     std::size_t due = 0;
     for (std::size_t i = 0; i < n; ++i)
-      due += queue.event(i).time <= 10.0 ? 1 : 0;
+      if (queue.event(i).time <= 10.0) ++due;
     std::size_t popped = 0;
     double previous = -std::numeric_limits<double>::infinity();
     while (!queue.empty()) {
