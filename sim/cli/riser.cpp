@@ -5,7 +5,6 @@
 #include <charconv>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -367,15 +366,9 @@ int run(std::vector<std::string_view> args) {
     return kExitUsage;
   }
   int thread_count = 1;
-  if (threads) {
-    const std::string text(*threads);
-    char* end = nullptr;
-    const long n = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || n < 1 || n > 64) {
-      std::cerr << "riser run: --threads " << text << ": expected an integer in [1, 64]\n";
-      return kExitUsage;
-    }
-    thread_count = static_cast<int>(n);
+  if (threads && !(parse_limit(*threads, thread_count) && thread_count <= 64)) {
+    std::cerr << "riser run: --threads " << *threads << ": expected an integer in [1, 64]\n";
+    return kExitUsage;
   }
   const std::optional<riser::Case> c = resolved_case(cases.front(), patch, limits);
   if (!c) return kExitInvalid;

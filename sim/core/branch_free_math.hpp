@@ -8,7 +8,9 @@
 // log m = 2 atanh((m - 1) / (m + 1)) as its series; e^y = 2^k e^r with |r| <= ln(2) / 2 and e^r
 // as its Taylor series.
 
+#include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 namespace riser {
@@ -17,6 +19,27 @@ namespace branch_free {
 inline constexpr double kLn2High = 0x1.62e42fefa3800p-1;  // ln 2 to 43 bits: k ln2_high is exact
 inline constexpr double kLn2Low = 0x1.ef35793c76730p-45;  // ln 2 - kLn2High
 inline constexpr double kRoundingShift = 0x1.8p52;        // adding it rounds to an integer
+
+// 2 atanh(s) = 2 s sum s^(2j) / (2j + 1): the coefficients 1/23 .. 1/3 of the sum after its 1,
+// in s^2, highest first; the terms after s^22 are below 2^-56 of the sum.
+inline constexpr std::array<double, 11> kAtanhSeries = {
+    1.0 / 23.0, 1.0 / 21.0, 1.0 / 19.0, 1.0 / 17.0, 1.0 / 15.0, 1.0 / 13.0,
+    1.0 / 11.0, 1.0 / 9.0,  1.0 / 7.0,  1.0 / 5.0,  1.0 / 3.0};
+// e^r = 1 + r + r^2 sum r^j / (j + 2)!: the coefficients 1/13! .. 1/2! of the sum, highest
+// first; the rest is below 2^-55 of e^r for |r| <= 0.347.
+inline constexpr std::array<double, 12> kExpSeries = {
+    1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
+    1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,
+    1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,        0.5};
+
+// The polynomial with these coefficients (highest power first) at x, by Horner's rule.
+template <std::size_t N>
+constexpr double horner(double x, const std::array<double, N>& coefficients) {
+  double value = coefficients[0];
+  for (std::size_t k = 1; k < N; ++k)
+    value = value * x + coefficients[k];
+  return value;
+}
 
 }  // namespace branch_free
 
@@ -34,19 +57,7 @@ inline double log_of_positive(double x) {
   const double k = biased_exponent - 1023.0 + (high ? 1.0 : 0.0);
   const double s = (m - 1.0) / (m + 1.0);  // |s| <= 0.1716, s^2 <= 0.0295
   const double s2 = s * s;
-  // 2 atanh(s) = 2 s sum s^(2j) / (2j + 1); the terms after s^22 are below 2^-56 of the sum.
-  double series = 1.0 / 23.0;
-  series = series * s2 + 1.0 / 21.0;
-  series = series * s2 + 1.0 / 19.0;
-  series = series * s2 + 1.0 / 17.0;
-  series = series * s2 + 1.0 / 15.0;
-  series = series * s2 + 1.0 / 13.0;
-  series = series * s2 + 1.0 / 11.0;
-  series = series * s2 + 1.0 / 9.0;
-  series = series * s2 + 1.0 / 7.0;
-  series = series * s2 + 1.0 / 5.0;
-  series = series * s2 + 1.0 / 3.0;
-  const double log_m = 2.0 * s + 2.0 * s * s2 * series;
+  const double log_m = 2.0 * s + 2.0 * s * s2 * horner(s2, kAtanhSeries);
   return k * kLn2High + (log_m + k * kLn2Low);
 }
 
@@ -57,20 +68,7 @@ inline double exp_of_bounded(double y) {
   const double shifted = y * 0x1.71547652b82fep0 + kRoundingShift;  // y / ln 2 + 1.5 2^52
   const double k = shifted - kRoundingShift;                        // round(y / ln 2)
   const double r = (y - k * kLn2High) - k * kLn2Low;                // |r| <= 0.347
-  // Taylor to r^13 / 13!: the rest is below 2^-55 of e^r.
-  double series = 1.0 / 6227020800.0;
-  series = series * r + 1.0 / 479001600.0;
-  series = series * r + 1.0 / 39916800.0;
-  series = series * r + 1.0 / 3628800.0;
-  series = series * r + 1.0 / 362880.0;
-  series = series * r + 1.0 / 40320.0;
-  series = series * r + 1.0 / 5040.0;
-  series = series * r + 1.0 / 720.0;
-  series = series * r + 1.0 / 120.0;
-  series = series * r + 1.0 / 24.0;
-  series = series * r + 1.0 / 6.0;
-  series = series * r + 0.5;
-  const double exp_r = 1.0 + r + r * r * series;
+  const double exp_r = 1.0 + r + r * r * horner(r, kExpSeries);
   // 2^k from the low bits of `shifted`, which hold k as a two's-complement integer.
   const std::uint64_t power_bits = (std::bit_cast<std::uint64_t>(shifted) + 1023ULL) << 52;
   const double value = exp_r * std::bit_cast<double>(power_bits);

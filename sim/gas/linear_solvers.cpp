@@ -46,6 +46,21 @@ double neighbour_sum(const Stencil5& row, const Neighbours& n, const std::vector
          row.s * value(n.south);
 }
 
+// out[k] = value(row k, x_k, its neighbours' sum a_E x_E + a_W x_W + a_N x_N + a_S x_S) of
+// every row.
+template <typename RowValue>
+void each_row(const Stencil5System& a, const std::vector<double>& x, std::vector<double>& out,
+              RowValue value) {
+  out.resize(a.rows.size());
+  for (std::int32_t j = 0; j < a.ny; ++j) {
+    for (std::int32_t i = 0; i < a.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j * a.nx + i);
+      const Stencil5& row = a.rows[k];
+      out[k] = value(row, x[k], neighbour_sum(row, neighbours(a, i, j), x));
+    }
+  }
+}
+
 // Thomas algorithm for -lower x[k-1] + diagonal x[k] - upper x[k+1] = rhs. With periodic
 // lines the wrap-around terms are moved to the right-hand side (they lag by one sweep).
 // `c` and `d` are scratch of the line's length.
@@ -259,14 +274,9 @@ bool SymmetricStencil5Solver::factorize(const Stencil5System& a) {
 
 void stencil5_apply(const Stencil5System& a, const std::vector<double>& x,
                     std::vector<double>& out) {
-  out.resize(a.rows.size());
-  for (std::int32_t j = 0; j < a.ny; ++j) {
-    for (std::int32_t i = 0; i < a.nx; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j * a.nx + i);
-      const Stencil5& row = a.rows[k];
-      out[k] = row.p * x[k] - neighbour_sum(row, neighbours(a, i, j), x);
-    }
-  }
+  each_row(a, x, out, [](const Stencil5& row, double own, double neighbours_part) {
+    return row.p * own - neighbours_part;
+  });
 }
 
 void SymmetricStencil5Solver::update(const Stencil5System& a) {
@@ -417,14 +427,9 @@ double stencil5_residual(const Stencil5System& a, const std::vector<double>& x) 
 
 void stencil5_neighbour_average(const Stencil5System& a, const std::vector<double>& x,
                                 std::vector<double>& out) {
-  out.resize(a.rows.size());
-  for (std::int32_t j = 0; j < a.ny; ++j) {
-    for (std::int32_t i = 0; i < a.nx; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j * a.nx + i);
-      const Stencil5& row = a.rows[k];
-      out[k] = neighbour_sum(row, neighbours(a, i, j), x) / row.p;
-    }
-  }
+  each_row(a, x, out, [](const Stencil5& row, double, double neighbours_part) {
+    return neighbours_part / row.p;
+  });
 }
 
 void LineTdmaSolver::Scratch::resize(std::size_t length) {

@@ -69,19 +69,7 @@ double gas_force(const Field<Face>& explicit_part, const Field<Face>& implicit_p
 }  // namespace
 
 void DragLedger::clear() {
-  id.clear();
-  u_weights.clear();
-  v_weights.clear();
-  mass.clear();
-  diameter.clear();
-  gain.clear();
-  offset.clear();
-  gas_velocity.clear();
-  side_velocity.clear();
-  held.clear();
-  survivor.clear();
-  self_disturbance_sum_m_s = 0.0;
-  self_disturbance_limited = 0;
+  start(0);
 }
 
 void DragLedger::resize(std::size_t count) {

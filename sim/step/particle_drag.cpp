@@ -184,8 +184,7 @@ struct DragArrays {
 
 // The drag updates of particles [begin, end): two passes of arithmetic over contiguous arrays,
 // which vectorise (dt over each relaxation time, dt m^-1 F_d / (u - v), then the updates for a
-// short step). Kept out of line,
-// so that the one copy the chunks share is the vectorised one.
+// short step). Kept out of line, so that the one copy the chunks share is the vectorised one.
 [[gnu::noinline]] void short_step_drag_updates(const DragArrays& a, const GasProperties& gas,
                                                double dt, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {
@@ -272,8 +271,8 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
       const FaceWeights<UFaceIdx> u_w = faces.u_weights(position.x, position.y);
       const FaceWeights<VFaceIdx> v_w = faces.v_weights(position.x, position.y);
       ledger.set_place(i, store.id[i], u_w, v_w, store.mass_of(i), 2.0 * store.radius[i]);
-      ledger.set_drag(i, 0.0, {}, {interpolate(state.u, u_w), interpolate(state.v, v_w)},
-                      {side_part(state.u, u_w), side_part(state.v, v_w)});
+      ledger.gas_velocity[i] = {interpolate(state.u, u_w), interpolate(state.v, v_w)};
+      ledger.side_velocity[i] = {side_part(state.u, u_w), side_part(state.v, v_w)};
       const CellIdx cell = cell_of(grid, position);
       work.porosity[i] = porosity[cell];
       work.porosity_factor[i] = porosity_factor[cell];
