@@ -8,7 +8,8 @@
 // timed over 200 steps; BM_ReferenceRiserStepUndisturbed the same with
 // coupling.undisturbed_gas_velocity. BM_ParticleStages/N/T: the initial bed of the reference
 // case with N particles of diameter 0.7 mm sqrt(748 / N) (the same area fraction), no feed, on
-// the paper's grid, on T threads, after 5 steps, timed over 20.
+// the paper's grid, on T threads, after 5 steps, timed over 20. BM_SleepingPackedBed: the packed
+// bed of preset packed_bed_rising_gas below minimum fluidisation with collisions.sleep.
 //
 // Allocations are counted by interposing malloc (every operator new, and Eigen, end there);
 // the counts are exact, the times medians of the machine's noise.
@@ -69,9 +70,10 @@ long minor_faults() {
   return usage.ru_minflt;
 }
 
-std::unique_ptr<riser::Simulation> simulation(const std::string& patch, int threads = 1) {
+std::unique_ptr<riser::Simulation> simulation(const std::string& patch, int threads = 1,
+                                              const char* preset = "inelastic") {
   const riser::CaseParseResult parsed =
-      riser::parse_case(riser::merge_patch(riser::find_preset("inelastic")->json, patch));
+      riser::parse_case(riser::merge_patch(riser::find_preset(preset)->json, patch));
   if (!parsed.ok()) return nullptr;
   return std::make_unique<riser::Simulation>(*parsed.value, threads);
 }
@@ -139,6 +141,23 @@ void BM_ReferenceRiserStepUndisturbed(benchmark::State& state) {
   measure(state, *sim, 200);
 }
 BENCHMARK(BM_ReferenceRiserStepUndisturbed)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The packed bed of preset packed_bed_rising_gas held below minimum fluidisation (0.12 m/s)
+// with collisions.sleep, settled for 0.1 s: what a resting bed costs per particle, and that its
+// steps allocate nothing once the resting contacts' work arrays have grown.
+void BM_SleepingPackedBed(benchmark::State& state) {
+  auto sim = simulation(R"({"collisions": {"sleep": {}},
+      "boundaries": {"bottom": {"inflow_velocity_m_s": 0.12}}})",
+                        1, "packed_bed_rising_gas");
+  if (!sim) {
+    state.SkipWithError("this build has no collisions.sleep");
+    return;
+  }
+  while (sim->time() < 0.1 - 1e-12)
+    sim->step();
+  measure(state, *sim, 200);
+}
+BENCHMARK(BM_SleepingPackedBed)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_ParticleStages(benchmark::State& state) {
   const std::int64_t n = state.range(0);

@@ -30,14 +30,14 @@ void BM_EmptyRiserGasStep(benchmark::State& state) {
     state.SkipWithError(("this build has no gas.solver.algorithm " + algorithm).c_str());
     return;
   }
-  riser::GasPhase gas(*parsed.value);
+  riser::GasSolver gas(*parsed.value);
   const double dt = parsed.value->time.dt_s;
   for (int k = 0; k < 5; ++k)
     gas.step(dt);  // past the impulsive start
   double iterations = 0.0;
   for (auto _ : state)
-    iterations += gas.step(dt).simple_iterations;
-  state.counters["simple_iterations_per_step"] =
+    iterations += gas.step(dt).outer_iterations;
+  state.counters["outer_iterations_per_step"] =
       iterations / static_cast<double>(state.iterations());
   state.counters["cells"] = static_cast<double>(gas.grid().cell_count());
   state.SetComplexityN(gas.grid().cell_count());

@@ -6,8 +6,8 @@ Usage: compare_builds.py RISER_BEFORE RISER_AFTER [--case preset:inelastic] [--e
                          [--variant LABEL=JSON ...]
 --variant: one more row, the after build with a merge patch the before build does not know,
 e.g. --variant 'piso={"gas": {"solver": {"algorithm": "piso"}}}'; every row takes its turn.
-Prints a Markdown table: median wall time, simulated seconds per wall second, SIMPLE
-iterations per step and the share of each stage, for each build, and the ratio."""
+Prints a Markdown table: median wall time, simulated seconds per wall second, pressure
+corrections per step and the share of each stage, for each build, and the ratio."""
 import argparse
 import json
 import statistics
@@ -30,6 +30,16 @@ def merged(patch, extra):
     return out
 
 
+def pressure_corrections(attributes):
+    """Mean pressure corrections per step; builds before the rename report only SIMPLE's
+    iterations (mean_simple_iterations, 1 under PISO) and PISO's correctors apart."""
+    if "mean_pressure_corrections" in attributes:
+        return float(attributes["mean_pressure_corrections"])
+    if float(attributes.get("mean_piso_correctors", 0.0)) > 0.0:
+        return float(attributes["mean_piso_correctors"])
+    return float(attributes["mean_simple_iterations"])
+
+
 def run(riser, case, end_s, directory, extra):
     patch = merged({"time": {"end_s": end_s},
                     "output": {"snapshot_interval_s": end_s, "checkpoint_interval_s": end_s}}, extra)
@@ -39,7 +49,7 @@ def run(riser, case, end_s, directory, extra):
         a = f.attrs
         stages = {s: float(a[f"stage_{s}_s"]) for s in STAGES}
         return {"wall_s": float(a["wall_time_s"]), "simulated_s": float(a["simulated_time_s"]),
-                "iterations": float(a["mean_simple_iterations"]), "stages": stages}
+                "pressure_corrections": pressure_corrections(a), "stages": stages}
 
 
 def main():
@@ -64,7 +74,7 @@ def main():
     for variant in args.variant:
         print(f"- variant {variant}")
     print()
-    print("| build | wall s (median) | sim-s per wall-s | SIMPLE its/step | " + " | ".join(STAGES) + " |")
+    print("| build | wall s (median) | sim-s per wall-s | pressure corrections/step | " + " | ".join(STAGES) + " |")
     print("|---|---|---|---|" + "---|" * len(STAGES))
     medians = {}
     for label, runs in results.items():
@@ -73,7 +83,7 @@ def main():
         total = {s: statistics.median(r["stages"][s] for r in runs) for s in STAGES}
         whole = sum(total.values())
         shares = " | ".join(f"{100 * total[s] / whole:.1f}% ({total[s]:.2f} s)" for s in STAGES)
-        print(f"| {label} | {wall:.2f} | {runs[0]['simulated_s'] / wall:.4f} | {runs[0]['iterations']:.2f} | {shares} |")
+        print(f"| {label} | {wall:.2f} | {runs[0]['simulated_s'] / wall:.4f} | {runs[0]['pressure_corrections']:.2f} | {shares} |")
     print()
     for label in medians:
         if label != "before":

@@ -146,7 +146,7 @@ def scene_section(scene, out, lines):
         error = fmt(r["error"]) + (f" ± {fmt(r['error_scatter'])}" if r.get("seeds", 1) > 1 else "")
         lines.append(
             f"| {knob_text(r['knobs'])}{' (preset)' if is_preset(r['knobs'], defaults) else ''} | {error} | {fmt(r['wall_s'])} | {r['steps']} | "
-            f"{fmt(per_step)} | {r['simple_iterations_per_step']:.1f} | {'yes' if i in front else ''} |"
+            f"{fmt(per_step)} | {r['outer_iterations_per_step']:.1f} | {'yes' if i in front else ''} |"
         )
     for r in failed:
         lines.append(f"| {knob_text(r['knobs'])} | failed: {failure_text(r['failed'])} | | | | | |")
@@ -194,7 +194,7 @@ def riser_summary(run):
         "wall_s": float(np.median([s["wall_s"] for s in samples])),
         "steps": samples[0]["steps"],
         "stages": {k: float(np.mean([s["stages"][k] for s in samples])) for k in samples[0]["stages"]},
-        "iterations": float(np.mean([s["simple_iterations_per_step"] for s in samples])),
+        "iterations": float(np.mean([s["outer_iterations_per_step"] for s in samples])),
         "holdup_mean": holdups.mean(axis=0),
         "holdup_se": holdups.std(axis=0, ddof=1) / math.sqrt(len(samples)) if len(samples) > 1 else 0 * holdups[0],
         "seeds": len(samples),

@@ -25,6 +25,8 @@ add_library(riser_sim STATIC
   diagnostics/riser_profiles.cpp
   events/event_queue.cpp
   gas/gas_solver.cpp
+  gas/piso_algorithm.cpp
+  gas/simple_algorithm.cpp
   gas/momentum_equation.cpp
   gas/pressure_correction.cpp
   gas/linear_solvers.cpp
@@ -42,6 +44,7 @@ add_library(riser_sim STATIC
   particles/return_leg.cpp
   particles/solids_feed.cpp
   step/collision_sequence.cpp
+  step/resting_contacts.cpp
   step/momentum_exchange.cpp
   step/particle_drag.cpp
   step/particle_forces.cpp

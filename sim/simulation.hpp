@@ -8,7 +8,7 @@
 //   2. collisions   feed, free flight with the collision sequence, outflow (ParticleScene)
 //   3. sources      particles -> gas: porosity (porosity_field) and momentum sources
 //                   (momentum_exchange)
-//   4. gas          one SIMPLE step of the gas (GasPhase), then each particle's drag with the
+//   4. gas          one SIMPLE step of the gas (GasSolver), then each particle's drag with the
 //                   new gas velocity (momentum_exchange), so that the exchange balances
 // Observers (diagnostics, output, frames) come after the step and are driven by the caller, who
 // times them into StageTimes::observers_s.
@@ -78,7 +78,7 @@ class Simulation {
   const ReturnLeg& return_leg() const { return scene_.return_leg(); }
   const ParticleModel& model() const { return scene_.model(); }
   bool has_gas() const { return gas_.has_value(); }
-  const GasPhase& gas() const { return *gas_; }  // only when has_gas()
+  const GasSolver& gas() const { return *gas_; }  // only when has_gas()
   // Porosity seen by the drag (and, two-way, by the gas) and the solids area fraction, per cell.
   const CellField& porosity() const { return porosity_; }
   const CellField& solids_area_fraction() const { return solids_area_fraction_; }
@@ -98,7 +98,7 @@ class Simulation {
   Case case_;
   int threads_ = 1;
   ParticleScene scene_;
-  std::optional<GasPhase> gas_;
+  std::optional<GasSolver> gas_;
   std::optional<FaceInterpolation> faces_;
   DragSettings drag_;
   PorositySettings porosity_settings_;

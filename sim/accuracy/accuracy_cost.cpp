@@ -34,7 +34,7 @@ json cost_json(const Measurement& m) {
   return {{"wall_s", m.wall_s},
           {"steps", m.steps},
           {"stages", stages_json(m.stages)},
-          {"simple_iterations_per_step", m.simple_iterations_per_step}};
+          {"outer_iterations_per_step", m.outer_iterations_per_step}};
 }
 
 std::string describe(const std::vector<Knob>& knobs) {

@@ -27,7 +27,7 @@ struct Measurement {
   std::int64_t steps = 0;
   double wall_s = 0.0;  // the time stepping, without building the case's initial state
   StageTimes stages;    // zero for particle-only scenes, which have one stage
-  double simple_iterations_per_step = 0.0;
+  double outer_iterations_per_step = 0.0;
 };
 
 // The JSON merge patch that sets every knob, e.g. {"time": {"dt_s": 0.0001}}.
@@ -53,12 +53,12 @@ void run_to_end(Simulation& sim, Measurement& m, Observe observe) {
   while (!sim.finished()) {
     const StepReport report = sim.step();
     m.stages += report.times;
-    if (report.gas) iterations += report.gas->simple_iterations;
+    if (report.gas) iterations += report.gas->outer_iterations;
     ++m.steps;
     observe(sim, report);
   }
   m.wall_s = clock.seconds();
-  m.simple_iterations_per_step = m.steps > 0 ? iterations / static_cast<double>(m.steps) : 0.0;
+  m.outer_iterations_per_step = m.steps > 0 ? iterations / static_cast<double>(m.steps) : 0.0;
 }
 
 }  // namespace riser

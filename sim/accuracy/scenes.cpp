@@ -178,17 +178,17 @@ Measurement measure_granular_cooling(const Case& c) {
 namespace {
 
 // The gas alone, stepped to the case's end.
-GasPhase run_gas(const Case& c, Measurement& m) {
-  GasPhase gas(c);
+GasSolver run_gas(const Case& c, Measurement& m) {
+  GasSolver gas(c);
   const std::int64_t steps = step_count(c.time);
   const WallClock clock;
   double iterations = 0.0;
   for (std::int64_t k = 0; k < steps; ++k)
-    iterations += gas.step(c.time.dt_s).simple_iterations;
+    iterations += gas.step(c.time.dt_s).outer_iterations;
   m.wall_s = clock.seconds();
   m.stages.gas_s = m.wall_s;
   m.steps = steps;
-  m.simple_iterations_per_step = steps > 0 ? iterations / static_cast<double>(steps) : 0.0;
+  m.outer_iterations_per_step = steps > 0 ? iterations / static_cast<double>(steps) : 0.0;
   return gas;
 }
 
@@ -197,7 +197,7 @@ GasPhase run_gas(const Case& c, Measurement& m) {
 // Largest deviation of the u profile from the analytic one, over the centreline velocity.
 Measurement measure_poiseuille(const Case& c) {
   Measurement m;
-  const GasPhase gas = run_gas(c, m);
+  const GasSolver gas = run_gas(c, m);
   const double h = c.domain.height_m;
   const double nu = c.gas->viscosity_pa_s / c.gas->density_kg_m3;
   const double g = c.gravity_m_s2.x;
@@ -212,7 +212,7 @@ Measurement measure_poiseuille(const Case& c) {
   return m;
 }
 
-GhiaDeviation ghia_deviation(const GasPhase& gas, const Case& c, const GhiaCentrelines& ghia) {
+GhiaDeviation ghia_deviation(const GasSolver& gas, const Case& c, const GhiaCentrelines& ghia) {
   const StaggeredGrid& g = gas.grid();
   const double lid = c.boundaries.top.wall_tangential_velocity_m_s;
   // u faces of column nx/2 lie on x = W/2 at y = (j + 1/2) dy; v faces of row ny/2 on y = H/2.
@@ -244,7 +244,7 @@ double cavity_re400_deviation(int cells, const std::string& convection) {
       "lid_driven_cavity", R"({"gas": {"viscosity_pa_s": 0.0025, "grid": {"nx": )" + n +
                                R"(, "ny": )" + n + R"(}, "solver": {"convection": ")" + convection +
                                R"("}}, "time": {"dt_s": 0.2}})");
-  GasPhase gas(c);
+  GasSolver gas(c);
   for (int k = 0; k < 200; ++k)
     gas.step(c.time.dt_s);
   const GhiaDeviation deviation = ghia_deviation(gas, c, ghia_re400());
@@ -260,7 +260,7 @@ Measurement measure_cavity(const Case& c) {
 }
 
 double bed_pressure_drop(const Simulation& sim) {
-  const GasPhase& gas = sim.gas();
+  const GasSolver& gas = sim.gas();
   const StaggeredGrid& grid = gas.grid();
   const auto row_mean = [&](std::int32_t j) {
     double sum = 0.0;

@@ -31,7 +31,7 @@ std::vector<Scene> verification_scenes();
 // error when the result does not validate.
 Case preset_case_with(std::string_view name, std::string_view patch);
 
-class GasPhase;
+class GasSolver;
 class Simulation;
 
 // Largest deviation of u on the vertical and of v on the horizontal centreline of a lid-driven
@@ -41,7 +41,7 @@ struct GhiaDeviation {
   double u = 0.0;
   double v = 0.0;
 };
-GhiaDeviation ghia_deviation(const GasPhase& gas, const Case& c, const GhiaCentrelines& ghia);
+GhiaDeviation ghia_deviation(const GasSolver& gas, const Case& c, const GhiaCentrelines& ghia);
 
 // The lid-driven cavity at Re = 400 (preset lid_driven_cavity with a viscosity of 0.0025 Pa s) on
 // cells x cells with the convection scheme `convection` ("upwind", "van_leer"), run 40 s (40

@@ -90,7 +90,7 @@ enum class TimeScheme { crank_nicolson, implicit_euler };
 enum class PressureVelocityAlgorithm { simple, simplec, piso };
 enum class ConvectionScheme { upwind, van_leer };
 
-struct GasSolver {
+struct GasSolverSettings {
   PressureVelocityAlgorithm algorithm = PressureVelocityAlgorithm::simple;
   std::int64_t piso_correctors = 2;
   std::int64_t max_piso_correctors = 10;
@@ -109,7 +109,7 @@ struct Gas {
   double viscosity_pa_s = 0.0;
   GasGrid grid{};
   Vec2 initial_velocity_m_s{};
-  GasSolver solver{};
+  GasSolverSettings solver{};
 };
 
 struct Species {

@@ -171,7 +171,7 @@ void describe_boundaries(FieldVisitor& v, Boundaries& boundaries) {
   }
 }
 
-void describe_solver(FieldVisitor& v, GasSolver& solver) {
+void describe_solver(FieldVisitor& v, GasSolverSettings& solver) {
   spec::enumeration(v, "algorithm", solver.algorithm, kAlgorithmChoices,
                     "pressure-velocity coupling of each gas step");
   v.integer(

@@ -105,7 +105,7 @@ void CaseChecks::check_gas() {
                            " cells (nx * ny) exceed the limit; allowed: at most " +
                            std::to_string(limits_.max_cells));
   }
-  const GasSolver& solver = c_.gas->solver;
+  const GasSolverSettings& solver = c_.gas->solver;
   if (solver.max_piso_correctors < solver.piso_correctors) {
     error("/gas/solver/max_piso_correctors",
           std::to_string(solver.max_piso_correctors) + " is fewer than piso_correctors (" +

@@ -293,24 +293,34 @@ void print_summary(const riser::RunOutcome& outcome, const riser::Case& c,
   }
   std::fprintf(stderr, "  particles in the riser at the end: %zu\n", outcome.particles);
   print_steady_state(outcome.steady);
-  std::fprintf(stderr, "  collisions: %lld pair, %lld wall\n",
+  std::fprintf(stderr, "  collisions: %lld pair, %lld wall",
                static_cast<long long>(outcome.totals.pair_collisions),
                static_cast<long long>(outcome.totals.wall_collisions));
+  if (c.collisions.collapse_remedy.kind != riser::CollapseRemedyKind::none) {
+    const auto all = outcome.totals.pair_collisions + outcome.totals.wall_collisions;
+    std::fprintf(stderr, "; %lld made elastic by the collapse remedy (%.1f%%)",
+                 static_cast<long long>(outcome.totals.remedy_collisions),
+                 all > 0 ? 100.0 * static_cast<double>(outcome.totals.remedy_collisions) /
+                               static_cast<double>(all)
+                         : 0.0);
+  }
+  std::fprintf(stderr, "\n");
   if (c.gas) {
     const double steps = static_cast<double>(std::max<std::int64_t>(outcome.totals.steps, 1));
-    const riser::GasSolver& solver = c.gas->solver;
+    const riser::GasSolverSettings& solver = c.gas->solver;
     if (solver.algorithm == riser::PressureVelocityAlgorithm::piso) {
       std::fprintf(stderr,
                    "  gas: PISO, one predictor and %.2f pressure correctors per step (most %d), "
                    "worst momentum residual after them %.2g;",
-                   outcome.totals.piso_correctors_sum / steps, outcome.totals.most_piso_correctors,
+                   outcome.totals.pressure_corrections_sum / steps,
+                   outcome.totals.most_pressure_corrections,
                    outcome.totals.worst_piso_momentum_residual);
     } else {
       std::fprintf(
           stderr, "  gas: %.1f %s iterations per step (most %d);",
-          outcome.totals.simple_iterations_sum / steps,
+          outcome.totals.outer_iterations_sum / steps,
           solver.algorithm == riser::PressureVelocityAlgorithm::simplec ? "SIMPLEC" : "SIMPLE",
-          outcome.totals.most_simple_iterations);
+          outcome.totals.most_outer_iterations);
     }
     std::fprintf(stderr, " worst continuity residual %.2g; worst drag momentum imbalance %.2g\n",
                  outcome.totals.worst_continuity_residual, outcome.totals.worst_momentum_imbalance);

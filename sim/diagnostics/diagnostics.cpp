@@ -84,6 +84,13 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
       t.add_column("pair_collisions", "1", "particle-particle collisions in the last interval");
   wall_collisions_ =
       t.add_column("wall_collisions", "1", "particle-wall collisions in the last interval");
+  remedies_ = c.collisions.collapse_remedy.kind != CollapseRemedyKind::none;
+  if (remedies_) {
+    remedy_collisions_ = t.add_column(
+        "remedy_collisions", "1",
+        "collisions in the last interval that collisions.collapse_remedy made elastic in the "
+        "normal direction");
+  }
   sleeps_ = c.collisions.sleep.has_value();
   if (sleeps_) {
     sleeping_ = t.add_column("sleeping_particles", "1",
@@ -157,8 +164,10 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
                                   "saw in the last step (the undisturbed one with "
                                   "coupling.undisturbed_gas_velocity) minus its vertical "
                                   "velocity now");
-    simple_iterations_ = t.add_column("simple_iterations", "1",
-                                      "most SIMPLE iterations of a step in the last interval");
+    pressure_corrections_ =
+        t.add_column("pressure_corrections", "1",
+                     "most pressure corrections solved in a step of the last interval: outer "
+                     "iterations of SIMPLE or SIMPLEC, correctors of PISO");
     continuity_residual_ = t.add_column("gas_continuity_residual", "1",
                                         "largest continuity imbalance of a cell after a step "
                                         "(over U_ref dx) in the last interval");
@@ -197,6 +206,8 @@ void DiagnosticsRecorder::observe(const Simulation& sim, const StepReport& repor
   interval_.wall_collisions += report.sequence.wall_collisions;
   totals_.sleep_collisions += report.sequence.sleep_collisions;
   interval_.sleep_collisions += report.sequence.sleep_collisions;
+  totals_.remedy_collisions += report.sequence.remedy_collisions;
+  interval_.remedy_collisions += report.sequence.remedy_collisions;
   last_backlog_ = report.returned.backlog;
   for (const Departure& d : report.sequence.departures) {
     const double mass = species_mass_kg_[d.species];
@@ -214,20 +225,20 @@ void DiagnosticsRecorder::observe(const Simulation& sim, const StepReport& repor
   }
   if (report.gas) {
     const GasStepReport& gas = *report.gas;
-    interval_.most_simple_iterations =
-        std::max(interval_.most_simple_iterations, gas.simple_iterations);
+    interval_.most_pressure_corrections =
+        std::max(interval_.most_pressure_corrections, gas.pressure_corrections);
     interval_.continuity_residual =
         std::max(interval_.continuity_residual, gas.continuity_residual);
     interval_.momentum_imbalance =
         std::max(interval_.momentum_imbalance, report.exchange.relative_imbalance);
     interval_.floored_cells = std::max(interval_.floored_cells, report.porosity.floored_cells);
-    totals_.most_simple_iterations =
-        std::max(totals_.most_simple_iterations, gas.simple_iterations);
-    totals_.simple_iterations_sum += gas.simple_iterations;
+    totals_.most_outer_iterations = std::max(totals_.most_outer_iterations, gas.outer_iterations);
+    totals_.outer_iterations_sum += gas.outer_iterations;
+    totals_.most_pressure_corrections =
+        std::max(totals_.most_pressure_corrections, gas.pressure_corrections);
+    totals_.pressure_corrections_sum += gas.pressure_corrections;
     totals_.worst_continuity_residual =
         std::max(totals_.worst_continuity_residual, gas.continuity_residual);
-    totals_.most_piso_correctors = std::max(totals_.most_piso_correctors, gas.piso_correctors);
-    totals_.piso_correctors_sum += gas.piso_correctors;
     totals_.worst_piso_momentum_residual =
         std::max(totals_.worst_piso_momentum_residual, gas.momentum_residual);
     totals_.worst_momentum_imbalance =
@@ -299,6 +310,7 @@ void DiagnosticsRecorder::record(const Simulation& sim) {
   t.set(kinetic_energy_, energy);
   t.set(pair_collisions_, static_cast<double>(interval_.pair_collisions));
   t.set(wall_collisions_, static_cast<double>(interval_.wall_collisions));
+  if (remedies_) t.set(remedy_collisions_, static_cast<double>(interval_.remedy_collisions));
   if (sleeps_) {
     t.set(sleeping_, static_cast<double>(std::count(sim.particles().asleep.begin(),
                                                     sim.particles().asleep.end(), 1)));
@@ -340,7 +352,7 @@ void DiagnosticsRecorder::record(const Simulation& sim) {
 
 void DiagnosticsRecorder::record_gas(const Simulation& sim) {
   SeriesTable& t = table_;
-  const GasPhase& gas = sim.gas();
+  const GasSolver& gas = sim.gas();
   const StaggeredGrid& grid = gas.grid();
   const ParticleStore& p = sim.particles();
   const ClusterCells clusters = label_clusters(sim.solids_area_fraction().values(), grid.nx(),
@@ -381,7 +393,7 @@ void DiagnosticsRecorder::record_gas(const Simulation& sim) {
           mean_or_zero(ledger.self_disturbance_sum_m_s, static_cast<double>(ledger.size())));
     t.set(self_disturbance_limited_, static_cast<double>(ledger.self_disturbance_limited));
   }
-  t.set(simple_iterations_, interval_.most_simple_iterations);
+  t.set(pressure_corrections_, interval_.most_pressure_corrections);
   t.set(continuity_residual_, interval_.continuity_residual);
   t.set(momentum_imbalance_, interval_.momentum_imbalance);
   t.set(floored_cells_, static_cast<double>(interval_.floored_cells));

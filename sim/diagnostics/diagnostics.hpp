@@ -27,12 +27,13 @@ struct RunTotals {
   std::int64_t pair_collisions = 0;
   std::int64_t wall_collisions = 0;
   std::int64_t sleep_collisions = 0;
-  int most_simple_iterations = 0;
-  double simple_iterations_sum = 0.0;
+  std::int64_t remedy_collisions = 0;
+  int most_outer_iterations = 0;
+  double outer_iterations_sum = 0.0;
+  int most_pressure_corrections = 0;
+  double pressure_corrections_sum = 0.0;
   double worst_continuity_residual = 0.0;
   double worst_momentum_imbalance = 0.0;
-  int most_piso_correctors = 0;
-  double piso_correctors_sum = 0.0;
   double worst_piso_momentum_residual = 0.0;
 };
 
@@ -65,10 +66,11 @@ class DiagnosticsRecorder {
     std::int64_t pair_collisions = 0;
     std::int64_t wall_collisions = 0;
     std::int64_t sleep_collisions = 0;
+    std::int64_t remedy_collisions = 0;
     double mass_left_kg = 0.0;
     double outlet_mass_per_depth_kg_m = 0.0;  // through the outlets, sum of m / d
     double mass_returned_kg = 0.0;
-    int most_simple_iterations = 0;
+    int most_pressure_corrections = 0;
     double continuity_residual = 0.0;
     double momentum_imbalance = 0.0;
     std::int64_t floored_cells = 0;
@@ -94,7 +96,7 @@ class DiagnosticsRecorder {
   std::size_t count_error_ = 0, cluster_count_ = 0, cluster_fraction_ = 0, cluster_velocity_ = 0;
   std::size_t dispersed_velocity_ = 0, velocity_histogram_ = 0, energy_histogram_ = 0;
   std::size_t velocity_outside_ = 0, energy_outside_ = 0, pressure_drop_ = 0, slip_velocity_ = 0;
-  std::size_t simple_iterations_ = 0, continuity_residual_ = 0, momentum_imbalance_ = 0;
+  std::size_t pressure_corrections_ = 0, continuity_residual_ = 0, momentum_imbalance_ = 0;
   std::size_t floored_cells_ = 0;
   double outlet_length_m_ = 0.0;  // of the sides that remove particles as outlets
   std::array<std::uint8_t, 4> outlet_sides_{};
@@ -105,6 +107,8 @@ class DiagnosticsRecorder {
   std::int64_t last_backlog_ = 0;
   Residences residence_;
   TimeMeanFields time_means_;
+  bool remedies_ = false;  // a collapse remedy: the column below exists
+  std::size_t remedy_collisions_ = 0;
   bool sleeps_ = false;  // collisions.sleep: the two columns below exist
   std::size_t sleeping_ = 0, sleep_collisions_ = 0;
   bool undisturbed_ = false;  // coupling.undisturbed_gas_velocity: the two columns below exist

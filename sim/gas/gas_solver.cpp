@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "sim/core/parallel_chunks.hpp"
@@ -47,7 +46,7 @@ void check_momentum_solve(const LinearSolveReport& report) {
 
 }  // namespace
 
-GasPhase::GasPhase(const Case& c, int threads)
+GasSolver::GasSolver(const Case& c, int threads)
     : case_(c),
       gas_(c.gas.value()),
       grid_(grid_of(c)),
@@ -69,7 +68,7 @@ GasPhase::GasPhase(const Case& c, int threads)
   impose_boundary_velocities(c.time.dt_s);
 }
 
-double GasPhase::net_inflow() const {
+double GasSolver::net_inflow() const {
   double inflow = 0.0;
   for_each_boundary_face(grid_, case_.boundaries, state_.eps, state_.u, state_.v,
                          [&inflow](const BoundaryFace& f, double velocity, double) {
@@ -78,7 +77,7 @@ double GasPhase::net_inflow() const {
   return inflow;
 }
 
-void GasPhase::apply_boundary_velocities() {
+void GasSolver::apply_boundary_velocities() {
   // Normal velocity on a side: walls 0, inlets their superficial inflow over eps, outlets zero
   // gradient (balanced afterwards).
   for_each_boundary_face(grid_, case_.boundaries, state_.eps, state_.u, state_.v,
@@ -99,7 +98,7 @@ void GasPhase::apply_boundary_velocities() {
                          });
 }
 
-void GasPhase::balance_outflow(double dt) {
+void GasSolver::balance_outflow(double dt) {
   // What flows in, less what the changing porosity stores, leaves through the outlets.
   double stored = 0.0;
   for (std::size_t k = 0; k < state_.eps.size(); ++k)
@@ -131,13 +130,13 @@ void GasPhase::balance_outflow(double dt) {
                          });
 }
 
-void GasPhase::impose_boundary_velocities(double dt) {
+void GasSolver::impose_boundary_velocities(double dt) {
   apply_boundary_velocities();
   balance_outflow(dt);
 }
 
-MomentumSettings GasPhase::momentum_settings() const {
-  const GasSolver& solver = gas_.solver;
+MomentumSettings GasSolver::momentum_settings() const {
+  const GasSolverSettings& solver = gas_.solver;
   const bool piso = solver.algorithm == PressureVelocityAlgorithm::piso;
   return MomentumSettings{
       .boundaries = &case_.boundaries,
@@ -153,7 +152,7 @@ MomentumSettings GasPhase::momentum_settings() const {
   };
 }
 
-void GasPhase::predict_velocities(double dt, bool update_d) {
+void GasSolver::predict_velocities(double dt, bool update_d) {
   const MomentumSettings settings = momentum_settings();
   const double tolerance = gas_.solver.linear_relative_tolerance;
   // Both components are assembled from the same iterate before either is solved.
@@ -178,8 +177,8 @@ void GasPhase::predict_velocities(double dt, bool update_d) {
   check_momentum_solve(v_solve);
 }
 
-PressureCorrectionReport GasPhase::correct_pressure(double dt, double relaxation,
-                                                    bool refactorize) {
+PressureCorrectionReport GasSolver::correct_pressure(double dt, double relaxation,
+                                                     bool refactorize) {
   impose_boundary_velocities(dt);
   const PressureCorrectionReport report =
       pressure_.correct(state_, u_equation_.d(), v_equation_.d(), dt, relaxation, refactorize);
@@ -192,7 +191,7 @@ PressureCorrectionReport GasPhase::correct_pressure(double dt, double relaxation
   return report;
 }
 
-double GasPhase::largest_change(const UFaceField& u_before, const VFaceField& v_before) const {
+double GasSolver::largest_change(const UFaceField& u_before, const VFaceField& v_before) const {
   double change = 0.0;
   for (std::size_t f = 0; f < u_before.size(); ++f)
     change = std::max(change, std::fabs(state_.u.values()[f] - u_before.values()[f]));
@@ -201,100 +200,7 @@ double GasPhase::largest_change(const UFaceField& u_before, const VFaceField& v_
   return change / u_ref_;
 }
 
-void GasPhase::iterate_simple(double dt, GasStepReport& report) {
-  // The velocity-correction coefficients d of the first iteration serve the whole step: a_P is
-  // dominated by the transient term rho dx dy / dt, so d hardly changes between iterations, and
-  // the converged state (p' = 0) does not depend on d. So the pressure correction's matrix is
-  // factorised once per step; later iterations only substitute.
-  const double tolerance = gas_.solver.simple_tolerance;
-  // Converged when continuity holds before the correction and the velocities no longer change
-  // from one iteration to the next (under-relaxation slows them down), both over U_ref.
-  double change = 0.0;
-  for (std::int64_t k = 0; k < gas_.solver.max_simple_iterations; ++k) {
-    u_previous_ = state_.u;
-    v_previous_ = state_.v;
-    const bool first = k == 0;
-    predict_velocities(dt, first);
-    report.mass_residual =
-        correct_pressure(dt, gas_.solver.pressure_relaxation, first).largest_imbalance /
-        (u_ref_ * grid_.dx());
-    report.simple_iterations = static_cast<int>(k + 1);
-    change = largest_change(u_previous_, v_previous_);
-    report.velocity_change = change;
-    if (!std::isfinite(report.mass_residual) || !std::isfinite(change)) break;
-    if (report.mass_residual < tolerance && change < tolerance) return;
-  }
-  std::ostringstream message;
-  message << "gas solver: SIMPLE did not converge at step " << steps_ + 1
-          << " (t = " << static_cast<double>(steps_ + 1) * dt << " s): mass residual "
-          << report.mass_residual << " (largest in cell " << worst_cell_[0] << ", "
-          << worst_cell_[1] << ") and velocity change " << change << " after "
-          << report.simple_iterations << " iterations, above gas.solver.simple_tolerance ("
-          << tolerance
-          << "); lower time.dt_s or the relaxation factors, or raise "
-             "gas.solver.max_simple_iterations";
-  throw SimulationError(message.str());
-}
-
-double GasPhase::piso_momentum_residual() {
-  double fastest = 0.0;
-  for (const double u : state_.u.values())
-    fastest = std::max(fastest, std::fabs(u));
-  for (const double v : state_.v.values())
-    fastest = std::max(fastest, std::fabs(v));
-  return std::max(u_equation_.largest_neighbour_share(state_.u, u_previous_),
-                  v_equation_.largest_neighbour_share(state_.v, v_previous_)) /
-         (fastest > 0.0 ? fastest : u_ref_);
-}
-
-void GasPhase::run_piso(double dt, GasStepReport& report) {
-  // Issa (1986): a momentum predictor with the pressure of the last step, then correctors that
-  // each restore continuity exactly. The first neglects the neighbours' share of the velocity
-  // correction (as SIMPLE does); each later one adds the share of the previous corrector's
-  // change, sum a_nb (u^(m) - u^(m-1))_nb / a_P, and corrects again with the same d and matrix.
-  // The share a further corrector would add is what the correctors have left unsolved of the
-  // momentum equations: the step's splitting residual. At small steps it falls fast with each
-  // corrector; at large ones two correctors can leave the flow on a state that is steady but not
-  // a solution (the channel at diffusion numbers up to 600), so correctors are added while it is
-  // above the tolerance, and a step that ends above it fails.
-  const GasSolver& solver = gas_.solver;
-  predict_velocities(dt, true);
-  report.simple_iterations = 1;
-  u_previous_ = state_.u;
-  v_previous_ = state_.v;
-  for (std::int64_t m = 0; m < solver.max_piso_correctors; ++m) {
-    if (m > 0) {
-      u_equation_.add_neighbour_share(state_.u, u_previous_);
-      v_equation_.add_neighbour_share(state_.v, v_previous_);
-    }
-    report.mass_residual =
-        correct_pressure(dt, 1.0, m == 0).largest_imbalance / (u_ref_ * grid_.dx());
-    report.piso_correctors = static_cast<int>(m + 1);
-    if (m + 1 < solver.piso_correctors) continue;
-    report.momentum_residual = piso_momentum_residual();
-    if (!(report.momentum_residual > solver.piso_tolerance)) break;
-  }
-  report.velocity_change = largest_change(u_previous_, v_previous_);
-  std::ostringstream message;
-  message << "gas solver: PISO at step " << steps_ + 1
-          << " (t = " << static_cast<double>(steps_ + 1) * dt << " s) ";
-  if (!std::isfinite(report.mass_residual) || !std::isfinite(report.velocity_change) ||
-      !std::isfinite(report.momentum_residual)) {
-    message << "produced a value that is not finite; lower time.dt_s or use "
-               "gas.solver.algorithm simple";
-    throw SimulationError(message.str());
-  }
-  if (report.momentum_residual > solver.piso_tolerance) {
-    message << "left a momentum residual of " << report.momentum_residual
-            << " after gas.solver.max_piso_correctors (" << solver.max_piso_correctors
-            << ") correctors, above gas.solver.piso_tolerance (" << solver.piso_tolerance
-            << "); lower time.dt_s, raise gas.solver.max_piso_correctors or use "
-               "gas.solver.algorithm simple";
-    throw SimulationError(message.str());
-  }
-}
-
-double GasPhase::continuity_residual(double dt) const {
+double GasSolver::continuity_residual(double dt) const {
   double worst = 0.0;
   for (Index j = 0; j < grid_.ny(); ++j) {
     for (Index i = 0; i < grid_.nx(); ++i)
@@ -303,7 +209,7 @@ double GasPhase::continuity_residual(double dt) const {
   return worst / (u_ref_ * grid_.dx());
 }
 
-GasStepReport GasPhase::step(double dt) {
+GasStepReport GasSolver::step(double dt) {
   GasStepReport report;
   u_old_ = state_.u;
   v_old_ = state_.v;
@@ -313,7 +219,7 @@ GasStepReport GasPhase::step(double dt) {
   if (gas_.solver.algorithm == PressureVelocityAlgorithm::piso) {
     run_piso(dt, report);
   } else {
-    iterate_simple(dt, report);
+    run_simple(dt, report);
   }
   report.continuity_residual = continuity_residual(dt);
   state_.eps_old = state_.eps;
@@ -322,7 +228,7 @@ GasStepReport GasPhase::step(double dt) {
 }
 
 template <typename Archive, typename Phase>
-void GasPhase::transfer(Archive& archive, Phase& phase) {
+void GasSolver::transfer(Archive& archive, Phase& phase) {
   archive.values(phase.state_.u.values());
   archive.values(phase.state_.v.values());
   archive.values(phase.state_.p.values());
@@ -331,12 +237,12 @@ void GasPhase::transfer(Archive& archive, Phase& phase) {
   archive.value(phase.steps_);
 }
 
-void GasPhase::save(BinaryWriter& out) const {
+void GasSolver::save(BinaryWriter& out) const {
   transfer(out, *this);
   pressure_.save(out);
 }
 
-void GasPhase::restore(BinaryReader& in) {
+void GasSolver::restore(BinaryReader& in) {
   transfer(in, *this);
   pressure_.restore(in);
 }

@@ -4,8 +4,9 @@
 // grid. Constant density; the porosity eps at cell centres weights every term; the viscous term
 // is the diffusion div(eps mu grad u); time is implicit Euler or Crank-Nicolson (pressure always
 // implicit); continuity includes d(eps)/dt. Momentum sources from particles come split into an
-// explicit part and an implicit coefficient on the diagonal. This file keeps the outer loop of
-// the pressure-velocity coupling (SIMPLE, SIMPLEC or PISO); the momentum equations are in
+// explicit part and an implicit coefficient on the diagonal. GasSolver holds the fields and the
+// two kinds of system and runs one pressure-velocity algorithm per step: SIMPLE and SIMPLEC in
+// simple_algorithm.cpp, PISO in piso_algorithm.cpp. The momentum equations are in
 // momentum_equation, the pressure correction in pressure_correction.
 
 #include <array>
@@ -22,8 +23,10 @@
 namespace riser {
 
 struct GasStepReport {
-  int simple_iterations = 0;  // outer iterations (1 for PISO)
-  int piso_correctors = 0;    // pressure correctors of PISO (0 for SIMPLE and SIMPLEC)
+  int outer_iterations = 0;  // of SIMPLE or SIMPLEC; 1 for PISO, which has none
+  // Pressure corrections solved: one per outer iteration of SIMPLE or SIMPLEC, one per corrector
+  // of PISO. What the step cost in pressure solves, whichever the algorithm.
+  int pressure_corrections = 0;
   // Largest cell volume imbalance before the last correction, over U_ref dx (U_ref: the largest
   // boundary or initial speed, 1 m/s if all are zero).
   double mass_residual = 0.0;
@@ -38,11 +41,11 @@ struct GasStepReport {
   double momentum_residual = 0.0;
 };
 
-class GasPhase {
+class GasSolver {
  public:
   // The case must have a gas. The two momentum equations are assembled and solved at once when
   // threads > 1 (they are independent; the result is the same).
-  explicit GasPhase(const Case& c, int threads = 1);
+  explicit GasSolver(const Case& c, int threads = 1);
 
   const StaggeredGrid& grid() const { return grid_; }
   GasState& state() { return state_; }
@@ -75,7 +78,8 @@ class GasPhase {
   // Assembles and solves both momentum equations (the predictor).
   void predict_velocities(double dt, bool update_d);
   PressureCorrectionReport correct_pressure(double dt, double relaxation, bool refactorize);
-  void iterate_simple(double dt, GasStepReport& report);
+  // The pressure-velocity algorithms, each one gas step (simple_algorithm.cpp covers SIMPLEC).
+  void run_simple(double dt, GasStepReport& report);
   void run_piso(double dt, GasStepReport& report);
   // MomentumEquation::largest_neighbour_share of both components after a corrector, over the
   // largest gas speed on a face (U_ref if the gas is at rest).

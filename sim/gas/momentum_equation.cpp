@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <type_traits>
 
 #include "sim/gas/boundary_faces.hpp"
 #include "sim/models/gas/convection_scheme.hpp"
@@ -237,18 +236,7 @@ void MomentumEquation<Axis>::scatter(const std::vector<double>& x,
       velocity[Axis::grid_face(grid_, i, j)] = x[static_cast<std::size_t>(j * system_.nx + i)];
     }
   }
-  // The duplicate of a periodic axis follows its partner.
-  if constexpr (std::is_same_v<Axis, XFaces>) {
-    if (grid_.periodic_x()) {
-      for (std::int32_t j = 0; j < grid_.ny(); ++j)
-        velocity[grid_.u_face(grid_.nx(), j)] = velocity[grid_.u_face(0, j)];
-    }
-  } else {
-    if (grid_.periodic_y()) {
-      for (std::int32_t i = 0; i < grid_.nx(); ++i)
-        velocity[grid_.v_face(i, grid_.ny())] = velocity[grid_.v_face(i, 0)];
-    }
-  }
+  grid_.follow_periodic_duplicates(velocity);
 }
 
 template <typename Axis>

@@ -73,15 +73,15 @@ PressureCorrectionReport PressureCorrection::correct(GasState& state, const UFac
       const UFaceIdx face = g.u_face(i, j);
       state.u[face] += d_u[face] * (pc(g.column_at(i - 1), j) - pc(i, j));
     }
-    if (g.periodic_x()) state.u[g.u_face(nx, j)] = state.u[g.u_face(0, j)];
   }
   for (std::int32_t i = 0; i < nx; ++i) {
     for (std::int32_t j = g.periodic_y() ? 0 : 1; j < ny; ++j) {
       const VFaceIdx face = g.v_face(i, j);
       state.v[face] += d_v[face] * (pc(i, g.row_at(j - 1)) - pc(i, j));
     }
-    if (g.periodic_y()) state.v[g.v_face(i, ny)] = state.v[g.v_face(i, 0)];
   }
+  g.follow_periodic_duplicates(state.u);
+  g.follow_periodic_duplicates(state.v);
   return report;
 }
 

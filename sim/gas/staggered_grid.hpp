@@ -50,6 +50,12 @@ using CellField = Field<CellIdx>;
 using UFaceField = Field<UFaceIdx>;
 using VFaceField = Field<VFaceIdx>;
 
+// k taken onto [0, n) along an axis of period n.
+inline std::int32_t periodic_index(std::int32_t k, std::int32_t n) {
+  const std::int32_t r = k % n;
+  return r < 0 ? r + n : r;
+}
+
 // Periodicity belongs to the grid: the neighbour of a cell across a periodic side is its
 // partner on the other side, and faces addressed past a periodic side wrap to the stored ones.
 class StaggeredGrid {
@@ -108,6 +114,19 @@ class StaggeredGrid {
   VFaceIdx south(std::int32_t i, std::int32_t j) const { return v_face(i, j); }
   VFaceIdx north(std::int32_t i, std::int32_t j) const { return v_face(i, j + 1); }
 
+  // Along a periodic axis the last face of a row (column) is the first one again: stored twice
+  // so that every cell has its own east (north) face, it follows its partner.
+  void follow_periodic_duplicates(UFaceField& u) const {
+    if (!periodic_x_) return;
+    for (std::int32_t j = 0; j < ny_; ++j)
+      u[u_face(nx_, j)] = u[u_face(0, j)];
+  }
+  void follow_periodic_duplicates(VFaceField& v) const {
+    if (!periodic_y_) return;
+    for (std::int32_t i = 0; i < nx_; ++i)
+      v[v_face(i, ny_)] = v[v_face(i, 0)];
+  }
+
   CellField cell_field(double value = 0.0) const {
     return CellField(static_cast<std::size_t>(cell_count()), value);
   }
@@ -119,10 +138,7 @@ class StaggeredGrid {
   }
 
  private:
-  static std::int32_t wrap(std::int32_t k, std::int32_t n) {
-    const std::int32_t r = k % n;
-    return r < 0 ? r + n : r;
-  }
+  static std::int32_t wrap(std::int32_t k, std::int32_t n) { return periodic_index(k, n); }
 
   std::int32_t nx_;
   std::int32_t ny_;

@@ -91,12 +91,13 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
       {"pair_collisions", static_cast<double>(totals.pair_collisions)},
       {"wall_collisions", static_cast<double>(totals.wall_collisions)},
       {"sleep_collisions", static_cast<double>(totals.sleep_collisions)},
-      {"mean_simple_iterations", totals.simple_iterations_sum / steps},
-      {"most_simple_iterations", totals.most_simple_iterations},
+      {"remedy_collisions", static_cast<double>(totals.remedy_collisions)},
+      {"mean_outer_iterations", totals.outer_iterations_sum / steps},
+      {"most_outer_iterations", totals.most_outer_iterations},
+      {"mean_pressure_corrections", totals.pressure_corrections_sum / steps},
+      {"most_pressure_corrections", totals.most_pressure_corrections},
       {"worst_gas_continuity_residual", totals.worst_continuity_residual},
       {"worst_drag_momentum_imbalance", totals.worst_momentum_imbalance},
-      {"mean_piso_correctors", totals.piso_correctors_sum / steps},
-      {"most_piso_correctors", totals.most_piso_correctors},
       {"worst_piso_momentum_residual", totals.worst_piso_momentum_residual},
       {"particles_in_riser", static_cast<double>(sim.particles().size())}};
   const SeriesTable& table = diagnostics.series();

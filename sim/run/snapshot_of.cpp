@@ -8,7 +8,7 @@ output::CellFieldData scalar_field(std::string name, std::string unit, const Cel
 }
 
 // Gas velocity at cell centres: the mean of the two faces on each axis.
-output::CellFieldData velocity_field(const GasPhase& gas) {
+output::CellFieldData velocity_field(const GasSolver& gas) {
   const StaggeredGrid& grid = gas.grid();
   output::CellFieldData field{"gas_velocity", "m/s", 2, {}};
   field.values.reserve(2 * static_cast<std::size_t>(grid.cell_count()));
@@ -64,7 +64,7 @@ output::Snapshot snapshot_of(const Simulation& sim) {
     snapshot.species_names.push_back(s.name);
   if (c.output.particles) snapshot.particles = particle_data(sim.particles());
   if (!sim.has_gas()) return snapshot;
-  const GasPhase& gas = sim.gas();
+  const GasSolver& gas = sim.gas();
   snapshot.grid =
       output::GridInfo{gas.grid().nx(), gas.grid().ny(), c.domain.width_m, c.domain.height_m};
   for (const GasField field : c.output.gas_fields) {

@@ -8,9 +8,7 @@
 #include "sim/core/simulation_error.hpp"
 #include "sim/models/collision/collision_operator.hpp"
 #include "sim/models/collision/collision_time.hpp"
-#include "sim/models/collision/contact_group.hpp"
 #include "sim/models/collision/inelastic_collapse.hpp"
-#include "sim/models/collision/sleep.hpp"
 
 namespace riser {
 namespace {
@@ -24,26 +22,16 @@ double search_cell_size(const ParticleModel& model) {
   return std::max(1.0, model.cell_size_in_diameters) * diameter;
 }
 
-// Collisions of one particle within one instant (kCascadeWindow of the step) after which its
-// contact group is solved at once: a grain wedged between neighbours runs into the hundreds
-// within 1e-12 of a step and then on without end, while a grain settling onto a bed meets a
-// few neighbours at a time, microseconds apart.
-constexpr std::int32_t kCascade = 32;
-constexpr double kCascadeWindow = 1e-6;
-constexpr int kGroupSweeps = 2000;
-constexpr std::size_t kLargestGroup = 4096;
-// Contacts approaching slower than this fraction of the sleep speed are at rest: over a step of
-// 1 ms at the default 0.01 m/s they would close by 1e-14 m, a hundredth of what the overlap
-// checks allow.
-constexpr double kRestingApproach = 1e-9;
-
 }  // namespace
 
 CollisionSequence::CollisionSequence(const ParticleModel& model, int threads)
     : model_(model),
       threads_(threads),
       grid_(model.box(), search_cell_size(model)),
-      resting_approach_(model.sleep ? kRestingApproach * model.sleep->speed_m_s : 0.0) {}
+      geometry_(model, grid_) {
+  if (model.sleep) resting_.emplace(geometry_);
+  resting_approach_ = resting_ ? resting_->resting_approach() : 0.0;
+}
 
 void CollisionSequence::sort_by_cell(ParticleStore& store) {
   std::vector<std::pair<std::uint32_t, std::size_t>> keyed(store.size());
@@ -66,17 +54,13 @@ void CollisionSequence::begin_step(const ParticleStore& store) {
   }
 }
 
-Vec2 CollisionSequence::minimum_image(Vec2 r) const {
-  return model_.box().minimum_image(r);
-}
-
 bool CollisionSequence::is_free(const ParticleStore& store, Vec2 position, double radius) const {
   std::array<std::uint32_t, 9> cells{};
   const std::size_t count = grid_.neighbour_cells(grid_.cell_at(position), cells);
   for (std::size_t c = 0; c < count; ++c) {
     for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
       const double contact = radius + store.radius[j];
-      if (norm_squared(minimum_image(position - store.position[j])) < contact * contact) {
+      if (norm_squared(geometry_.minimum_image(position - store.position[j])) < contact * contact) {
         return false;
       }
     }
@@ -92,21 +76,12 @@ std::size_t CollisionSequence::insert(ParticleStore& store, const NewParticle& p
   return i;
 }
 
-void CollisionSequence::sync(ParticleStore& s, std::size_t i, double now) const {
-  s.position[i] += (now - s.local_time[i]) * s.velocity[i];
-  s.local_time[i] = now;
-}
-
-Vec2 CollisionSequence::position_at(const ParticleStore& s, std::size_t j, double now) const {
-  return s.position[j] + (now - s.local_time[j]) * s.velocity[j];
-}
-
 void CollisionSequence::predict(ParticleStore& s, std::size_t i, double now) {
   queue_.set(i, earliest_event(s, i, now));
 }
 
 Event CollisionSequence::earliest_event(ParticleStore& s, std::size_t i, double now) const {
-  sync(s, i, now);
+  ContactGeometry::sync(s, i, now);
   const Vec2 p = s.position[i];
   const Vec2 v = s.velocity[i];
   const double speed = norm(v);
@@ -117,7 +92,7 @@ Event CollisionSequence::earliest_event(ParticleStore& s, std::size_t i, double 
   for (std::size_t c = 0; c < count; ++c) {
     for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
       if (j == i) continue;
-      const Vec2 r = minimum_image(p - position_at(s, j, now));
+      const Vec2 r = geometry_.minimum_image(p - ContactGeometry::position_at(s, j, now));
       const Vec2 approach_velocity = v - s.velocity[j];
       if (dot(r, approach_velocity) >= 0.0) continue;  // receding: no contact ahead
       const std::optional<double> delay =
@@ -145,7 +120,7 @@ void CollisionSequence::predict_all_by_pairs(ParticleStore& s) {
   // either side: each pair of the search is met once, from the particle whose cell's forward
   // half holds the other's (or the one earlier in a shared cell), and offered to both.
   const auto meet = [&](std::size_t i, double speed_i, std::uint32_t j) {
-    const Vec2 r = minimum_image(s.position[i] - s.position[j]);
+    const Vec2 r = geometry_.minimum_image(s.position[i] - s.position[j]);
     const Vec2 approach_velocity = s.velocity[i] - s.velocity[j];
     if (dot(r, approach_velocity) >= 0.0) return;  // receding: no contact ahead
     const std::optional<double> delay =
@@ -181,7 +156,7 @@ void CollisionSequence::predict_all_by_pairs(ParticleStore& s) {
 
 Event CollisionSequence::earliest_own_event(const ParticleStore& s, std::size_t i,
                                             double now) const {
-  const Vec2 p = position_at(s, i, now);
+  const Vec2 p = ContactGeometry::position_at(s, i, now);
   const Vec2 v = s.velocity[i];
   Event best;
   const auto consider = [&best, now](std::optional<double> delay, const Event& candidate) {
@@ -226,25 +201,24 @@ void CollisionSequence::count_collision(const ParticleStore& s, std::size_t i, d
 
 void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_t j, double now,
                                      double run_time) {
-  sync(s, i, now);
-  sync(s, j, now);
-  const Vec2 r = minimum_image(s.position[i] - s.position[j]);
+  ContactGeometry::sync(s, i, now);
+  ContactGeometry::sync(s, j, now);
+  const Vec2 r = geometry_.minimum_image(s.position[i] - s.position[j]);
   const Vec2 normal = r / norm(r);
-  if (s.asleep[i] != 0 || s.asleep[j] != 0) {
+  if (resting_ && (s.asleep[i] != 0 || s.asleep[j] != 0)) {
     // Two sleepers never approach: one of them is awake.
     const std::size_t sleeper = s.asleep[i] != 0 ? i : j;
     const std::size_t awake = sleeper == i ? j : i;
-    if (-dot(s.velocity[awake], sleeper == j ? normal : -normal) <= model_.sleep->wake_speed_m_s) {
+    if (resting_->sleeper_holds(s, awake, sleeper, sleeper == j ? normal : -normal)) {
       collide_with_sleeper(s, awake, sleeper, now, run_time);
       return;
     }
-    wake(s, sleeper);
   }
   ContactCoefficients k = model_.contacts.pair(s.species[i], s.species[j]);
   const double t = run_time + now;
   const double approach = -dot(s.velocity[i] - s.velocity[j], normal);
-  k.restitution = effective_restitution(model_.remedy, k.restitution, t - s.last_collision_time[i],
-                                        t - s.last_collision_time[j], approach);
+  k.restitution = remedied_restitution(k.restitution, t - s.last_collision_time[i],
+                                       t - s.last_collision_time[j], approach);
   const CollisionBody a{s.velocity[i], s.spin[i], s.radius[i], s.inverse_mass[i]};
   const CollisionBody b{s.velocity[j], s.spin[j], s.radius[j], s.inverse_mass[j]};
   const CollisionOutcome out =
@@ -260,11 +234,8 @@ void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_
   ++report_.pair_collisions;
   count_collision(s, i, now, run_time);
   count_collision(s, j, now, run_time);
-  const bool i_stopped = stop_if_slow(s, i, nullptr, now);
-  const bool j_stopped = stop_if_slow(s, j, nullptr, now);
-  if (i_stopped || j_stopped) ++report_.sleep_collisions;
-  if (model_.sleep && (in_cascade(i, now) || in_cascade(j, now))) {
-    resolve_contact_group(s, i, now, run_time);
+  if (resting_ &&
+      predict_group(s, resting_->after_collision(s, i, j, nullptr, false, now, run_time), now)) {
     return;
   }
   predict(s, i, now);
@@ -273,21 +244,29 @@ void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_
 
 void CollisionSequence::collide_wall(ParticleStore& s, std::size_t i, Side side, double now,
                                      double run_time) {
-  sync(s, i, now);
+  ContactGeometry::sync(s, i, now);
   const Vec2 normal = inward_normal(side);
   ContactCoefficients k = model_.contacts.wall(s.species[i]);
   const double since = run_time + now - s.last_collision_time[i];
   const Vec2 wall_velocity = model_.sides[static_cast<std::size_t>(side)].wall_velocity;
   const double approach = -dot(s.velocity[i] - wall_velocity, normal);
-  k.restitution = effective_restitution(model_.remedy, k.restitution, since, since, approach);
+  k.restitution = remedied_restitution(k.restitution, since, since, approach);
   // A moving wall (a lid) holds no sleeper.
   collide_with_fixed(s, i, {normal, {wall_velocity, 0.0, 0.0, 0.0}, k, wall_velocity == Vec2{}},
                      now, run_time);
 }
 
+double CollisionSequence::remedied_restitution(double restitution, double since_a, double since_b,
+                                               double approach_speed) {
+  const double remedied =
+      effective_restitution(model_.remedy, restitution, since_a, since_b, approach_speed);
+  if (remedied != restitution) ++report_.remedy_collisions;
+  return remedied;
+}
+
 void CollisionSequence::collide_with_sleeper(ParticleStore& s, std::size_t i, std::size_t j,
                                              double now, double run_time) {
-  const Vec2 r = minimum_image(s.position[i] - s.position[j]);
+  const Vec2 r = geometry_.minimum_image(s.position[i] - s.position[j]);
   // The case's restitution, without the collapse remedy: between fixed partners the times
   // between a particle's collisions grow as it slows, so they cannot collapse, and the TC
   // model's elastic collisions would trap it in the gap between two of them.
@@ -314,228 +293,21 @@ void CollisionSequence::collide_with_fixed(ParticleStore& s, std::size_t i,
   ++s.event_count[i];
   ++(partner.sleeper ? report_.pair_collisions : report_.wall_collisions);
   count_collision(s, i, now, run_time);
-  const bool stopped = stop_if_slow(s, i, partner.holds ? &partner.normal : nullptr, now);
-  if (partner.sleeper || stopped) ++report_.sleep_collisions;
-  // A particle that fell asleep is fixed: it ends its cascade itself.
-  if (model_.sleep && s.asleep[i] == 0 && in_cascade(i, now)) {
-    resolve_contact_group(s, i, now, run_time);
+  if (resting_ && predict_group(s,
+                                resting_->after_collision(s, i, RestingContacts::kFixedPartner,
+                                                          partner.holds ? &partner.normal : nullptr,
+                                                          partner.sleeper, now, run_time),
+                                now)) {
     return;
   }
   predict(s, i, now);
 }
 
-bool CollisionSequence::stop_if_slow(ParticleStore& s, std::size_t i, const Vec2* support,
-                                     double now) {
-  if (!model_.sleep) return false;
-  if (!slow_enough(s.velocity[i], model_.sleep->speed_m_s)) return false;
-  // Slower than the sleep speed after a collision, it stops, and sleeps if its partner was a
-  // fixed one below it. Wedged between partners, a particle would otherwise go on colliding with
-  // them in turn at the same instant, ever slower but without end (measured: 10 000 collisions
-  // of one grain at one instant, its speed down to 1e-72 m/s); stopped, it falls onto a support
-  // at its next gravity kick.
-  sync(s, i, now);
-  s.velocity[i] = {};
-  s.spin[i] = 0.0;
-  if (support && within_support_cone(*support, model_.up)) s.asleep[i] = 1;
-  return true;
-}
-
-template <typename Visit>
-void CollisionSequence::for_each_neighbour(std::size_t i, Visit&& visit) const {
-  std::array<std::uint32_t, 9> cells{};
-  const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
-  for (std::size_t c = 0; c < count; ++c) {
-    for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
-      if (j != i) visit(j);
-    }
-  }
-}
-
-Vec2 CollisionSequence::offset_at(const ParticleStore& s, std::size_t a, std::size_t b,
-                                  double now) const {
-  return minimum_image(position_at(s, a, now) - position_at(s, b, now));
-}
-
-bool CollisionSequence::touching(const ParticleStore& s, std::size_t a, std::size_t b,
-                                 double now) const {
-  return norm(offset_at(s, a, b, now)) <= (s.radius[a] + s.radius[b]) * (1.0 + kTouchingGap);
-}
-
-template <typename Visit>
-void CollisionSequence::for_each_wall_touching(const ParticleStore& s, std::size_t i,
-                                               Visit&& visit) const {
-  const Vec2 p = s.position[i];
-  const std::array<double, 4> distance = {p.x, model_.width_m - p.x, p.y, model_.height_m - p.y};
-  for (const Side side : kAllSides) {
-    const auto k = static_cast<std::size_t>(side);
-    if (model_.sides[k].action != SideAction::reflect) continue;
-    if (distance[k] - s.radius[i] <= s.radius[i] * kTouchingGap) visit(side, model_.sides[k]);
-  }
-}
-
-void CollisionSequence::wake(ParticleStore& s, std::size_t i) {
-  std::vector<std::size_t>& pending = wake_stack_;
-  pending.assign(1, i);
-  s.asleep[i] = 0;
-  while (!pending.empty()) {
-    const std::size_t k = pending.back();
-    pending.pop_back();
-    // Sleepers are at rest, so their positions hold at any time of the step.
-    for_each_neighbour(k, [&](std::size_t j) {
-      if (s.asleep[j] == 0 || !within_support_cone(offset_at(s, j, k, 0.0), model_.up)) return;
-      if (!touching(s, j, k, 0.0)) return;
-      s.asleep[j] = 0;
-      pending.push_back(j);
-    });
-  }
-}
-
-bool CollisionSequence::supported(const ParticleStore& s, std::size_t i) const {
-  // The normals of its contacts with fixed partners (walls at rest, sleepers), from them to it;
-  // held by one below it within the support cone, or pinched by two facing each other with
-  // friction, as a grain wedged between two neighbours is. Called between steps, when every
-  // position is at the step's start.
-  std::array<Vec2, 8> normals{};
-  std::size_t contacts = 0;
-  bool rough = false;
-  bool held = false;
-  const auto hold = [&](Vec2 normal, double friction) {
-    if (within_support_cone(normal, model_.up)) held = true;
-    for (std::size_t k = 0; k < contacts; ++k) {
-      if ((rough || friction > 0.0) && dot(normals[k], normal) < 0.0) held = true;
-    }
-    if (contacts < normals.size()) normals[contacts++] = normal;
-    rough = rough || friction > 0.0;
-  };
-  for_each_wall_touching(s, i, [&](Side side, const SideBehaviour& wall) {
-    if (wall.wall_velocity == Vec2{})
-      hold(inward_normal(side), model_.contacts.wall(s.species[i]).friction);
-  });
-  for_each_neighbour(i, [&](std::size_t j) {
-    if (held || s.asleep[j] == 0 || !touching(s, i, j, 0.0)) return;
-    const Vec2 r = offset_at(s, i, j, 0.0);
-    hold(r / norm(r), model_.contacts.pair(s.species[i], s.species[j]).friction);
-  });
-  return held;
-}
-
-bool CollisionSequence::in_cascade(std::size_t i, double now) {
-  if (!(now - instant_[i] <= kCascadeWindow * dt_)) {
-    instant_[i] = now;
-    at_instant_[i] = 0;
-  }
-  return ++at_instant_[i] > kCascade;
-}
-
-void CollisionSequence::resolve_contact_group(ParticleStore& s, std::size_t i, double now,
-                                              double run_time) {
-  // The awake particles touching i, and those touching them, in turn; sleepers and walls are
-  // fixed partners at its edge. in_group_ and body_slot_ are reset before returning.
-  std::vector<std::size_t>& group = group_;
-  group.assign(1, i);
-  in_group_[i] = 1;
-  sync(s, i, now);
-  for (std::size_t k = 0; k < group.size() && group.size() < kLargestGroup; ++k) {
-    for_each_neighbour(group[k], [&](std::size_t b) {
-      if (in_group_[b] != 0 || s.asleep[b] != 0 || s.removed[b] != 0) return;
-      if (!touching(s, group[k], b, now)) return;
-      sync(s, b, now);
-      in_group_[b] = 1;
-      group.push_back(b);
-    });
-  }
-  // Bodies: the group's members, then the sleepers they touch.
-  std::vector<GroupContact> contacts;
-  std::vector<GroupBody> bodies;
-  std::vector<std::size_t>& particle_of = body_particle_;
-  particle_of.clear();
-  std::vector<std::int64_t>& slot = body_slot_;
-  const auto add_body = [&](std::size_t a, const GroupBody& body) {
-    slot[a] = static_cast<std::int64_t>(bodies.size());
-    bodies.push_back(body);
-    particle_of.push_back(a);
-  };
-  for (const std::size_t a : group)
-    add_body(a, {s.velocity[a], s.spin[a], s.radius[a], s.inverse_mass[a]});
-  for (const std::size_t a : group) {
-    const auto index = static_cast<std::uint32_t>(slot[a]);
-    for_each_neighbour(a, [&](std::size_t b) {
-      if (s.removed[b] != 0) return;
-      // Awake particles beyond a group cut at kLargestGroup are left to the sequence.
-      if (in_group_[b] == 0 && s.asleep[b] == 0) return;
-      // Each pair of members once, from the lower index.
-      if (in_group_[b] != 0 && b < a) return;
-      if (!touching(s, a, b, now)) return;
-      if (slot[b] < 0) add_body(b, {{}, 0.0, s.radius[b], 0.0});
-      const Vec2 r = offset_at(s, a, b, now);
-      contacts.push_back({index,
-                          slot[b],
-                          r / norm(r),
-                          {},
-                          model_.contacts.pair(s.species[a], s.species[b]).friction});
-    });
-    for_each_wall_touching(s, a, [&](Side side, const SideBehaviour& wall) {
-      contacts.push_back({index, -1, inward_normal(side), wall.wall_velocity,
-                          model_.contacts.wall(s.species[a]).friction});
-    });
-  }
-  const GroupSolveReport solve =
-      solve_contact_group(bodies, contacts, kGroupSweeps, resting_approach_);
-  // A group jammed against fixed partners (a grain pressed into the gap between two) can leave
-  // the sweeps converging too slowly to end the cascade (measured: 16 grains still approaching
-  // at 1e-5 m/s after 20 000 sweeps); the only motion it allows is none, and it stops.
-  const bool jammed = solve.largest_approach_m_s > resting_approach_;
-  ++report_.contact_groups;
-  report_.sleep_collisions += static_cast<std::int64_t>(contacts.size());
-  const double t = run_time + now;
-  for (const std::size_t a : group) {
-    const GroupBody& body = bodies[static_cast<std::size_t>(slot[a])];
-    s.velocity[a] = jammed ? Vec2{} : body.velocity;
-    s.spin[a] = jammed ? 0.0 : body.spin;
-    s.last_collision_time[a] = t;
-    ++s.event_count[a];
-    at_instant_[a] = 0;
-    in_group_[a] = 0;
-  }
-  for (const std::size_t a : particle_of)
-    slot[a] = -1;
+bool CollisionSequence::predict_group(ParticleStore& s, std::span<const std::size_t> group,
+                                      double now) {
   for (const std::size_t a : group)
     predict(s, a, now);
-}
-
-void CollisionSequence::sleep_stopped(ParticleStore& s) {
-  // The particles a collision stopped this step, then in layers: a stopped grain on a stopped
-  // grain sleeps once the one below does.
-  std::vector<std::size_t>& stopped = wake_stack_;
-  stopped.clear();
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.asleep[i] == 0 && s.removed[i] == 0 && s.velocity[i] == Vec2{} && s.spin[i] == 0.0)
-      stopped.push_back(i);
-  }
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (const std::size_t i : stopped) {
-      if (s.asleep[i] != 0 || !supported(s, i)) continue;
-      s.asleep[i] = 1;
-      changed = true;
-    }
-  }
-}
-
-void CollisionSequence::wake_unsupported(ParticleStore& s) {
-  // Until nothing changes: a sleeper pinched between two others loses its hold only when one of
-  // them wakes, which may come later in the order.
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.asleep[i] != 0 && !supported(s, i)) {
-        wake(s, i);
-        changed = true;
-      }
-    }
-  }
+  return !group.empty();
 }
 
 void CollisionSequence::leave(ParticleStore& s, std::size_t i, Side side, double time_s) {
@@ -553,7 +325,7 @@ void CollisionSequence::leave(ParticleStore& s, std::size_t i, Side side, double
 }
 
 void CollisionSequence::cross_cell(ParticleStore& s, std::size_t i, double now) {
-  sync(s, i, now);
+  ContactGeometry::sync(s, i, now);
   const CellExit exit = grid_.exit(grid_.cell_of(i), s.position[i], s.velocity[i]);
   s.position[i] += exit.wrap;
   grid_.move(i, exit.cell);
@@ -573,14 +345,7 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
   report_.departures = std::move(departures);
   const std::size_t n = s.size();
   collisions_in_step_.assign(n, 0);
-  dt_ = dt;
-  if (model_.sleep) {
-    instant_.assign(n, -1.0);
-    at_instant_.assign(n, 0);
-    in_group_.assign(n, 0);
-    body_slot_.assign(n, -1);
-    wake_unsupported(s);
-  }
+  if (resting_) resting_->begin_step(s, dt);
   if (velocities_changed || !predictions_kept_ || queue_.size() != n) {
     // Every particle afresh: the events are written first and ordered once, in O(n).
     queue_.reset(n, dt);
@@ -625,7 +390,7 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
         collide_wall(s, i, static_cast<Side>(event.detail), event.time, run_time);
         break;
       case EventKind::exit:
-        sync(s, i, event.time);
+        ContactGeometry::sync(s, i, event.time);
         leave(s, i, static_cast<Side>(event.detail), run_time + event.time);
         break;
       case EventKind::cell_crossing:
@@ -639,19 +404,23 @@ SequenceReport CollisionSequence::run(ParticleStore& s, double run_time, double 
   bool removed = false;
   for (std::size_t i = 0; i < n; ++i) {
     if (s.removed[i] == 0) {
-      sync(s, i, dt);
+      ContactGeometry::sync(s, i, dt);
     } else {
       removed = true;
     }
     s.local_time[i] = 0.0;
   }
-  if (model_.sleep) sleep_stopped(s);
+  if (resting_) {
+    resting_->end_step(s);
+    report_.sleep_collisions = resting_->counts().sleep_collisions;
+    report_.contact_groups = resting_->counts().contact_groups;
+  }
   // Removal renumbers the particles, and with them every event's partner. The kept events'
   // clock is moved on only if the next step uses them.
   predictions_kept_ = !removed;
   dt_of_kept_ = dt;
   s.compact();
-  if (model_.sleep) report_.sleeping = std::count(s.asleep.begin(), s.asleep.end(), 1);
+  if (resting_) report_.sleeping = std::count(s.asleep.begin(), s.asleep.end(), 1);
   return report_;
 }
 

@@ -13,6 +13,8 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "sim/core/binary_archive.hpp"
@@ -21,6 +23,8 @@
 #include "sim/particles/neighbour_grid.hpp"
 #include "sim/particles/particle_model.hpp"
 #include "sim/particles/particle_store.hpp"
+#include "sim/step/contact_geometry.hpp"
+#include "sim/step/resting_contacts.hpp"
 
 namespace riser {
 
@@ -40,11 +44,13 @@ struct SequenceReport {
   std::int64_t cell_crossings = 0;
   std::int64_t stale_events = 0;
   std::int64_t most_collisions_of_one_particle = 0;
-  // The collisions that collisions.sleep changed: those with a sleeper (a partner of infinite
-  // mass at rest) and those after which a particle was stopped.
+  // RestingContactCounts of collisions.sleep.
   std::int64_t sleep_collisions = 0;
-  std::int64_t contact_groups = 0;  // groups whose impulses were solved at once
-  std::int64_t sleeping = 0;        // particles asleep at the end of the step
+  std::int64_t contact_groups = 0;
+  // Collisions the collapse remedy (collisions.collapse_remedy) made elastic in the normal
+  // direction, of particles and walls.
+  std::int64_t remedy_collisions = 0;
+  std::int64_t sleeping = 0;  // particles asleep at the end of the step
   // Particles that left through a removing side: [species][origin], and each in the order it
   // left.
   std::vector<std::array<std::int64_t, kParticleOrigins>> left;
@@ -56,6 +62,9 @@ class CollisionSequence {
   // `threads` share the predictions of each particle's own events at the start of a step (the
   // rest of the sequence is serial); the result is the same for any count.
   explicit CollisionSequence(const ParticleModel& model, int threads = 1);
+  // The geometry and the resting contacts refer to the sequence's own search grid.
+  CollisionSequence(const CollisionSequence&) = delete;
+  CollisionSequence& operator=(const CollisionSequence&) = delete;
 
   // Orders the particles by search cell, so that neighbours sit near each other in memory.
   void sort_by_cell(ParticleStore& store);
@@ -80,9 +89,6 @@ class CollisionSequence {
   void restore(BinaryReader& in);
 
  private:
-  void sync(ParticleStore& s, std::size_t i, double now) const;
-  Vec2 position_at(const ParticleStore& s, std::size_t j, double now) const;
-  Vec2 minimum_image(Vec2 r) const;
   // Predicts particle i's earliest event from `now` and queues it.
   void predict(ParticleStore& s, std::size_t i, double now);
   Event earliest_event(ParticleStore& s, std::size_t i, double now) const;
@@ -94,6 +100,9 @@ class CollisionSequence {
   void predict_all_by_pairs(ParticleStore& s);
   void collide_pair(ParticleStore& s, std::size_t i, std::size_t j, double now, double run_time);
   void collide_wall(ParticleStore& s, std::size_t i, Side side, double now, double run_time);
+  // The restitution of a collision after the collapse remedy, counted when the remedy changed it.
+  double remedied_restitution(double restitution, double since_a, double since_b,
+                              double approach_speed);
   // Particle i (awake) against sleeper j, a partner of infinite mass at rest.
   void collide_with_sleeper(ParticleStore& s, std::size_t i, std::size_t j, double now,
                             double run_time);
@@ -109,55 +118,23 @@ class CollisionSequence {
   // group if it is in a cascade, and its next event.
   void collide_with_fixed(ParticleStore& s, std::size_t i, const FixedPartner& partner, double now,
                           double run_time);
-  // With collisions.sleep, stops particle i if it is slower than the sleep speed after a
-  // collision, and puts it to sleep if `support` (the normal from a fixed partner to it, null
-  // for a partner that moves) holds it from below. Returns whether it stopped.
-  bool stop_if_slow(ParticleStore& s, std::size_t i, const Vec2* support, double now);
-  // Wakes sleeper i and, in turn, every sleeper it supports.
-  void wake(ParticleStore& s, std::size_t i);
-  // Whether sleeper i still rests on a fixed wall or on another sleeper.
-  bool supported(const ParticleStore& s, std::size_t i) const;
-  // visit(j) for every particle j of the 3 x 3 block of cells around particle i, but i.
-  template <typename Visit>
-  void for_each_neighbour(std::size_t i, Visit&& visit) const;
-  // visit(side, behaviour) for every reflecting side particle i touches (kTouchingGap).
-  template <typename Visit>
-  void for_each_wall_touching(const ParticleStore& s, std::size_t i, Visit&& visit) const;
-  // r_a - r_b at `now`, and whether a and b touch then (kTouchingGap).
-  Vec2 offset_at(const ParticleStore& s, std::size_t a, std::size_t b, double now) const;
-  bool touching(const ParticleStore& s, std::size_t a, std::size_t b, double now) const;
-  // Wakes the sleepers whose supports are gone.
-  void wake_unsupported(ParticleStore& s);
-  // At the end of a step, puts to sleep the particles stopped (stop_if_slow, a jammed contact
-  // group) on a support: resting on one another, they may never meet a sleeper in a collision.
-  void sleep_stopped(ParticleStore& s);
   void leave(ParticleStore& s, std::size_t i, Side side, double time_s);
   void cross_cell(ParticleStore& s, std::size_t i, double now);
   void count_collision(const ParticleStore& s, std::size_t i, double now, double run_time);
-  // With collisions.sleep: after a collision of particle i at `now`, whether it has now been in
-  // more than kCascade collisions at this one instant (a cascade among lasting contacts).
-  bool in_cascade(std::size_t i, double now);
-  // Solves the impulses of the group of particles in contact with particle i at once
-  // (contact_group.hpp) and predicts their events again.
-  void resolve_contact_group(ParticleStore& s, std::size_t i, double now, double run_time);
+  // Predicts again the particles of a contact group the resting contacts solved; whether
+  // there were any.
+  bool predict_group(ParticleStore& s, std::span<const std::size_t> group, double now);
 
   const ParticleModel& model_;
   int threads_ = 1;
   NeighbourGrid grid_;
+  ContactGeometry geometry_;
+  std::optional<RestingContacts> resting_;  // with collisions.sleep
   EventQueue queue_;
   std::vector<std::int64_t> collisions_in_step_;
   SequenceReport report_;
-  double resting_approach_;              // m/s: pair_collision_time's resting_approach
-  std::vector<Event> first_events_;      // work array of predict_all_by_pairs
-  std::vector<std::size_t> wake_stack_;  // work array of wake and sleep_stopped
-  double dt_ = 0.0;                      // of the step running
-  // Per particle: the start of the instant of its last collisions, and how many it had in it.
-  std::vector<double> instant_;
-  std::vector<std::int32_t> at_instant_;
-  std::vector<std::size_t> group_;  // work arrays of resolve_contact_group
-  std::vector<std::uint8_t> in_group_;
-  std::vector<std::int64_t> body_slot_;  // -1 outside resolve_contact_group
-  std::vector<std::size_t> body_particle_;
+  double resting_approach_ = 0.0;    // m/s: pair_collision_time's resting_approach
+  std::vector<Event> first_events_;  // work array of predict_all_by_pairs
   bool predictions_kept_ = false;
   double dt_of_kept_ = 0.0;  // the step the kept events were predicted in, still to be elapsed
 };

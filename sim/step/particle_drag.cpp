@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "sim/core/parallel_chunks.hpp"
-#include "sim/models/collision/sleep.hpp"
 #include "sim/models/coupling/self_disturbance.hpp"
+#include "sim/step/resting_contacts.hpp"
 
 namespace riser {
 namespace {
@@ -19,26 +19,20 @@ double sphere_volume(double diameter) {
 
 // The pressure gradient on the faces: (p_E - p_W) / dx on u faces, (p_N - p_S) / dy on v faces,
 // with the grid's neighbours (zero on faces of a non-periodic side, which no particle reads).
-struct PressureGradient {
-  UFaceField x;
-  VFaceField y;
-};
-
-PressureGradient pressure_gradient(const StaggeredGrid& grid, const CellField& p) {
-  PressureGradient g{grid.u_field(), grid.v_field()};
+void pressure_gradient(const StaggeredGrid& grid, const CellField& p, UFaceField& x,
+                       VFaceField& y) {
   for (std::int32_t j = 0; j < grid.ny(); ++j) {
     for (std::int32_t i = 0; i <= grid.nx(); ++i) {
-      g.x[grid.u_face(i, j)] =
+      x[grid.u_face(i, j)] =
           (p[grid.neighbour_cell(i, j)] - p[grid.neighbour_cell(i - 1, j)]) / grid.dx();
     }
   }
   for (std::int32_t j = 0; j <= grid.ny(); ++j) {
     for (std::int32_t i = 0; i < grid.nx(); ++i) {
-      g.y[grid.v_face(i, j)] =
+      y[grid.v_face(i, j)] =
           (p[grid.neighbour_cell(i, j)] - p[grid.neighbour_cell(i, j - 1)]) / grid.dy();
     }
   }
-  return g;
 }
 
 // The pressure-gradient force on particles per unit particle volume, on each solved face (N/m^3):
@@ -47,10 +41,6 @@ PressureGradient pressure_gradient(const StaggeredGrid& grid, const CellField& p
 // weighted volumes. The gas takes eps_f of the same gradient on the same control volume (eq 18),
 // so gas and particles together carry all of it, and a fluidised bed's weight appears in full as
 // the pressure drop between the rows of pressure nodes.
-struct Buoyancy {
-  UFaceField x;
-  VFaceField y;
-};
 
 template <typename Face>
 void add_volume(Field<Face>& volume, const FaceWeights<Face>& w, double particle_volume) {
@@ -61,45 +51,52 @@ void add_volume(Field<Face>& volume, const FaceWeights<Face>& w, double particle
 // (1 - eps_f) dx dy D_f (-G_f) / sum w V on every face with particles; eps_f(face) gives the
 // face porosity as the gas solver takes it (the mean of the two cells).
 template <typename Face, typename FacePorosity>
-Field<Face> buoyancy_on_faces(const Field<Face>& volume, const Field<Face>& depth,
-                              const Field<Face>& gradient, double cell_area, FacePorosity eps_f) {
-  Field<Face> result(volume.size(), 0.0);
+void buoyancy_on_faces(const Field<Face>& volume, const Field<Face>& depth,
+                       const Field<Face>& gradient, double cell_area, FacePorosity eps_f,
+                       Field<Face>& result) {
   for (std::size_t f = 0; f < result.size(); ++f) {
     const double d = depth.values()[f];
+    result.values()[f] = 0.0;
     if (d == 0.0) continue;
     const double solids = 1.0 - eps_f(static_cast<std::int32_t>(f));
     result.values()[f] = -solids * cell_area * d * gradient.values()[f] / volume.values()[f];
   }
-  return result;
 }
 
-Buoyancy buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const FaceDepths& depths,
-                  const CellField& porosity, const CellField& p) {
-  UFaceField u_volume = grid.u_field();
-  VFaceField v_volume = grid.v_field();
+// Into work.u_buoyancy and work.v_buoyancy.
+void buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const FaceDepths& depths,
+              const CellField& porosity, const CellField& p, DragWork& work) {
+  for (UFaceField* field : {&work.u_volume, &work.u_gradient, &work.u_buoyancy})
+    field->values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
+  for (VFaceField* field : {&work.v_volume, &work.v_gradient, &work.v_buoyancy})
+    field->values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
   for (std::size_t k = 0; k < ledger.size(); ++k) {
     const double volume = sphere_volume(ledger.diameter[k]);
-    add_volume(u_volume, ledger.u_weights[k], volume);
-    add_volume(v_volume, ledger.v_weights[k], volume);
+    add_volume(work.u_volume, ledger.u_weights[k], volume);
+    add_volume(work.v_volume, ledger.v_weights[k], volume);
   }
-  const PressureGradient g = pressure_gradient(grid, p);
+  pressure_gradient(grid, p, work.u_gradient, work.v_gradient);
   const std::int32_t nx = grid.nx();
-  const std::int32_t ny = grid.ny();
   const auto eps = [&](std::int32_t i, std::int32_t j) {
-    return porosity[grid.cell((i + nx) % nx, (j + ny) % ny)];
+    return porosity[grid.neighbour_cell(i, j)];
   };
   const double area = grid.dx() * grid.dy();
-  return {buoyancy_on_faces(u_volume, depths.u, g.x, area,
-                            [&](std::int32_t f) {
-                              const std::int32_t i = f % (nx + 1);
-                              const std::int32_t j = f / (nx + 1);
-                              return 0.5 * (eps(i - 1, j) + eps(i, j));
-                            }),
-          buoyancy_on_faces(v_volume, depths.v, g.y, area, [&](std::int32_t f) {
-            const std::int32_t i = f % nx;
-            const std::int32_t j = f / nx;
-            return 0.5 * (eps(i, j - 1) + eps(i, j));
-          })};
+  buoyancy_on_faces(
+      work.u_volume, depths.u, work.u_gradient, area,
+      [&](std::int32_t f) {
+        const std::int32_t i = f % (nx + 1);
+        const std::int32_t j = f / (nx + 1);
+        return 0.5 * (eps(i - 1, j) + eps(i, j));
+      },
+      work.u_buoyancy);
+  buoyancy_on_faces(
+      work.v_volume, depths.v, work.v_gradient, area,
+      [&](std::int32_t f) {
+        const std::int32_t i = f % nx;
+        const std::int32_t j = f / nx;
+        return 0.5 * (eps(i, j - 1) + eps(i, j));
+      },
+      work.v_buoyancy);
 }
 
 // The particle's drag over the step per unit gas velocity at it (N/(m/s)): m gain / dt, as
@@ -253,7 +250,7 @@ void drag_porosity_factors(const CellField& porosity, double porosity_exponent, 
     out.values()[c] = drag_porosity_factor(porosity.values()[c], porosity_exponent);
 }
 
-void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
+void apply_drag_and_gravity(ParticleStore& store, const GasSolver& gas, const CellField& porosity,
                             const CellField& porosity_factor, const FaceInterpolation& faces,
                             const DragSettings& settings, double dt, int threads,
                             DragLedger& ledger, FaceDepths& depths, DragWork& work) {
@@ -279,16 +276,14 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
     }
   });
   compute_slab_depths(ledger, grid, depths);
-  Buoyancy per_volume;
-  if (settings.pressure_gradient_force)
-    per_volume = buoyancy(ledger, grid, depths, porosity, state.p);
+  if (settings.pressure_gradient_force) buoyancy(ledger, grid, depths, porosity, state.p, work);
   const double g = norm(settings.gravity_m_s2);
   const Vec2 down = g > 0.0 ? settings.gravity_m_s2 / g : Vec2{};
   const auto acceleration_of = [&](std::size_t i) {
     Vec2 acceleration = settings.gravity_m_s2;
     if (settings.pressure_gradient_force) {
-      const Vec2 force_per_volume{spread_mean(per_volume.x, ledger.u_weights[i]),
-                                  spread_mean(per_volume.y, ledger.v_weights[i])};
+      const Vec2 force_per_volume{spread_mean(work.u_buoyancy, ledger.u_weights[i]),
+                                  spread_mean(work.v_buoyancy, ledger.v_weights[i])};
       acceleration += (sphere_volume(ledger.diameter[i]) / ledger.mass[i]) * force_per_volume;
     }
     return acceleration;
@@ -315,11 +310,11 @@ void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const Cel
       const Vec2 change = work.gain[i] * gas_velocity + drag_offset + dt * acceleration;
       // A sleeper's supports hold it while the force on it leans into them; the gas still takes
       // the drag of the particle at rest.
-      if (store.asleep[i] != 0 && !within_support_cone(change, down)) store.asleep[i] = 0;
-      if (store.asleep[i] == 0) {
-        store.velocity[i] += change;
-      } else {
+      if (RestingContacts::holds(store, i, change, -down)) {
         ledger.hold(i);
+      } else {
+        store.asleep[i] = 0;
+        store.velocity[i] += change;
       }
       ledger.set_drag(i, work.gain[i], drag_offset, gas_velocity, ledger.side_velocity[i]);
     }

@@ -43,6 +43,10 @@ struct DragWork {
   std::vector<double> lag_s;
   UFaceField u_coupling;
   VFaceField v_coupling;
+  // The pressure-gradient force (DragSettings::pressure_gradient_force): the particle volume
+  // on each face, the gradient there, and the force per unit particle volume.
+  UFaceField u_volume, u_gradient, u_buoyancy;
+  VFaceField v_volume, v_gradient, v_buoyancy;
 };
 
 // Cell of the grid that holds a point (clamped into the grid).
@@ -56,7 +60,7 @@ void drag_porosity_factors(const CellField& porosity, double porosity_exponent, 
 // its eps^(1-n) by drag_porosity_factors. Fills the ledger (every particle's place and drag)
 // and this step's slab depths (compute_slab_depths), for stage 3. The per-particle passes share
 // `threads` threads, with the same result for any count.
-void apply_drag_and_gravity(ParticleStore& store, const GasPhase& gas, const CellField& porosity,
+void apply_drag_and_gravity(ParticleStore& store, const GasSolver& gas, const CellField& porosity,
                             const CellField& porosity_factor, const FaceInterpolation& faces,
                             const DragSettings& settings, double dt, int threads,
                             DragLedger& ledger, FaceDepths& depths, DragWork& work);

@@ -1,7 +1,7 @@
 #pragma once
 
-// Helpers for tests that run particle scenes: a case from a preset with overrides, the overlap
-// checker, and energy and momentum sums.
+// Helpers for tests that run particle scenes: a case from its text or from a preset with
+// overrides, the overlap checker, and energy and momentum sums.
 
 #include <gtest/gtest.h>
 
@@ -15,16 +15,21 @@
 
 namespace riser::test {
 
+// The case `text` describes; fails the test when it does not validate.
+inline Case parsed_case(const std::string& text) {
+  const CaseParseResult result = parse_case(text);
+  std::string errors;
+  for (const CaseError& error : result.errors)
+    errors += "\n  " + error.to_string();
+  EXPECT_TRUE(result.ok()) << errors;
+  return result.value.value_or(Case{});
+}
+
 // The preset `name` with a JSON merge patch applied; fails the test when it does not validate.
 inline Case preset_case(std::string_view name, std::string_view patch = "{}") {
   const Preset* preset = find_preset(name);
   EXPECT_NE(preset, nullptr) << name;
-  const CaseParseResult result = parse_case(merge_patch(preset->json, patch));
-  std::string errors;
-  for (const CaseError& error : result.errors)
-    errors += "\n  " + error.to_string();
-  EXPECT_TRUE(result.ok()) << name << errors;
-  return result.value.value_or(Case{});
+  return parsed_case(merge_patch(preset->json, patch));
 }
 
 // Overlaps deeper than `relative_depth` of the contact distance, between particles or with a

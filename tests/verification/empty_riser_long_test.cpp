@@ -14,17 +14,17 @@ namespace {
 
 TEST(EmptyRiserLong, RunsOneSecondWithOutflowEqualToInflow) {
   const Case c = test::preset_case("empty_riser");
-  GasPhase gas(c);
+  GasSolver gas(c);
   const double inflow = 6.5 * c.domain.width_m;
   const auto steps = static_cast<int>(std::llround(c.time.end_s / c.time.dt_s));
   int most_iterations = 0;
   for (int k = 0; k < steps; ++k) {
     const GasStepReport report = gas.step(c.time.dt_s);
-    most_iterations = std::max(most_iterations, report.simple_iterations);
+    most_iterations = std::max(most_iterations, report.outer_iterations);
     ASSERT_LT(std::fabs(gas.net_inflow()), 1e-12 * inflow) << "step " << k;
     ASSERT_LT(report.continuity_residual, 1e-9) << "step " << k;
   }
-  RecordProperty("most_simple_iterations", std::to_string(most_iterations));
+  RecordProperty("most_outer_iterations", std::to_string(most_iterations));
   for (const double v : gas.state().v.values())
     ASSERT_TRUE(std::isfinite(v));
 }

@@ -11,17 +11,13 @@ double rotational_inverse_mass(const GroupBody& body) {
   return 2.5 * body.inverse_mass;
 }
 
-struct Accumulated {
-  double normal = 0.0;
-  double tangential = 0.0;
-};
-
 }  // namespace
 
 GroupSolveReport solve_contact_group(std::vector<GroupBody>& bodies,
-                                     const std::vector<GroupContact>& contacts, int max_sweeps,
+                                     const std::vector<GroupContact>& contacts,
+                                     std::vector<GroupImpulse>& impulse, int max_sweeps,
                                      double tolerance_m_s) {
-  std::vector<Accumulated> impulse(contacts.size());
+  impulse.assign(contacts.size(), GroupImpulse{});
   GroupBody wall;
   GroupSolveReport report;
   const auto relative = [&](const GroupContact& c, const GroupBody& a, const GroupBody& b) {

@@ -32,15 +32,23 @@ struct GroupContact {
   double friction = 0.0;
 };
 
+// The impulse a contact has accumulated over the sweeps, along its normal and its tangent.
+struct GroupImpulse {
+  double normal = 0.0;
+  double tangential = 0.0;
+};
+
 struct GroupSolveReport {
   int sweeps = 0;
   double largest_approach_m_s = 0.0;  // of any contact after the last sweep
 };
 
 // Changes the bodies' velocities and spins by the contact impulses; sweeps until no contact
-// approaches faster than `tolerance_m_s`, at most `max_sweeps` times.
+// approaches faster than `tolerance_m_s`, at most `max_sweeps` times. `impulse` is work space,
+// one per contact on return.
 GroupSolveReport solve_contact_group(std::vector<GroupBody>& bodies,
-                                     const std::vector<GroupContact>& contacts, int max_sweeps,
+                                     const std::vector<GroupContact>& contacts,
+                                     std::vector<GroupImpulse>& impulse, int max_sweeps,
                                      double tolerance_m_s);
 
 }  // namespace riser

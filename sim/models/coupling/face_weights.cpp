@@ -8,11 +8,6 @@
 namespace riser {
 namespace {
 
-std::int32_t wrap_index(std::int32_t k, std::int32_t period) {
-  const std::int32_t r = k % period;
-  return r < 0 ? r + period : r;
-}
-
 // A side's prescribed normal velocity sits on the boundary face `index` at `coordinate`; an
 // outlet's is computed by the solver, so the weights clamp there.
 LatticeEnd normal_end(const Boundary& side, double coordinate, std::int32_t index) {
@@ -105,7 +100,7 @@ AxisWeights axis_weights(const AxisLattice& lattice, double coordinate) {
   const auto k = static_cast<std::int32_t>(below);
   AxisWeights w;
   if (lattice.periodic) {
-    w.index = {wrap_index(k, lattice.period), wrap_index(k + 1, lattice.period)};
+    w.index = {periodic_index(k, lattice.period), periodic_index(k + 1, lattice.period)};
     w.weight = w.spread = {1.0 - t, t};
     return w;
   }

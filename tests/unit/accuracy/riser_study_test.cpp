@@ -65,8 +65,8 @@ TEST(RiserStudy, TheSettingChoosesTheGasSolver) {
   const RiserSample simple = run_riser_sample({2e-4, 22, 44, "simple"}, 1, 0.01, 0.005);
   const RiserSample piso = run_riser_sample({2e-4, 22, 44, "piso"}, 1, 0.01, 0.005);
   const RiserSample van_leer = run_riser_sample({2e-4, 22, 44, "piso", "van_leer"}, 1, 0.01, 0.005);
-  EXPECT_GT(simple.cost.simple_iterations_per_step, 1.5);
-  EXPECT_EQ(piso.cost.simple_iterations_per_step, 1.0);
+  EXPECT_GT(simple.cost.outer_iterations_per_step, 1.5);
+  EXPECT_EQ(piso.cost.outer_iterations_per_step, 1.0);
   EXPECT_NE(piso.statistics.slip_m_s, van_leer.statistics.slip_m_s);
 }
 

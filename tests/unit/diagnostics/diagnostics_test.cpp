@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -128,6 +129,35 @@ TEST(Diagnostics, TheSelfDisturbanceIsRecordedOnlyWithTheUndisturbedVelocity) {
     EXPECT_EQ(column(t, "self_disturbance_limited").back(), 0.0);
     EXPECT_GT(column(t, "particles_in_riser").back(), 700.0);
   }
+}
+
+// The reference riser's first 20 ms: its TC model's elastic collisions and PISO's correctors,
+// as the series and the totals record them and as the steps reported them.
+TEST(Diagnostics, TheRemedysCollisionsAndThePressureCorrectionsAreWhatTheStepsReported) {
+  Simulation sim(test::preset_case(
+      "inelastic", R"({"time": {"end_s": 0.02}, "diagnostics": {"interval_s": 0.005}})"));
+  DiagnosticsRecorder recorder(sim);
+  std::int64_t remedied = 0;
+  int most_corrections = 0;
+  while (!sim.finished()) {
+    const StepReport report = sim.step();
+    remedied += report.sequence.remedy_collisions;
+    most_corrections = std::max(most_corrections, report.gas->pressure_corrections);
+    recorder.observe(sim, report);
+  }
+  const SeriesTable& t = recorder.series();
+  const std::vector<double>& series = column(t, "remedy_collisions");
+  EXPECT_EQ(std::accumulate(series.begin(), series.end(), 0.0), static_cast<double>(remedied));
+  EXPECT_EQ(recorder.totals().remedy_collisions, remedied);
+  EXPECT_LE(remedied, recorder.totals().pair_collisions + recorder.totals().wall_collisions);
+  const std::vector<double>& corrections = column(t, "pressure_corrections");
+  EXPECT_EQ(*std::max_element(corrections.begin(), corrections.end()), most_corrections);
+  EXPECT_EQ(most_corrections, 2) << "the preset's PISO: two correctors, none added";
+  EXPECT_EQ(recorder.totals().most_outer_iterations, 1) << "PISO has no outer iterations";
+  // Without a remedy there is nothing to count, and no column.
+  Simulation plain(test::preset_case("granular_gas_cooling", R"({"collisions": {
+      "collapse_remedy": {"kind": "none"}}, "time": {"end_s": 0.01}})"));
+  EXPECT_FALSE(has_column(DiagnosticsRecorder(plain).series(), "remedy_collisions"));
 }
 
 TEST(Diagnostics, AnElasticSmoothGasKeepsItsKineticEnergy) {

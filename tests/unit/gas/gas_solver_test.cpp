@@ -31,7 +31,7 @@ double poiseuille_error(int ny, const std::string& algorithm) {
                                    R"({"gas": {"grid": {"ny": )" + std::to_string(ny) +
                                        R"(}, "solver": {"algorithm": ")" + algorithm + R"("}}})");
   const double dt = algorithm == "piso" ? 0.05 : c.time.dt_s;
-  GasPhase solver(c);
+  GasSolver solver(c);
   for (int k = 0; k < static_cast<int>(std::lround(600.0 / dt)); ++k)
     solver.step(dt);
   const double h = c.domain.height_m;
@@ -87,7 +87,7 @@ TEST_P(GasAlgorithm, LidDrivenCavityAtRe100MatchesGhia) {
       "solver": {"max_simple_iterations": 500, )" + algorithm() +
                                                             R"(}}, "time": {"dt_s": )" +
                                                             spec::format_number(dt) + "}}");
-  GasPhase gas(c);
+  GasSolver gas(c);
   for (int k = 0; k < static_cast<int>(std::lround(30.0 / dt)); ++k)
     gas.step(dt);
   // Ghia, Ghia and Shin (1982), Re = 100 (sim/accuracy/references.hpp); the lid moves at 1 m/s.
@@ -110,7 +110,7 @@ double channel_start_up(double dt, const std::string& scheme,
                                 R"(", "algorithm": ")" + algorithm + R"(", "piso_correctors": )" +
                                 std::to_string(piso_correctors) + R"(, "simple_tolerance": 1e-10,
                                        "max_simple_iterations": 500}}})");
-  GasPhase gas(c);
+  GasSolver gas(c);
   const int steps = static_cast<int>(std::lround(0.2 / dt));
   for (int k = 0; k < steps; ++k)
     gas.step(dt);
@@ -183,11 +183,11 @@ GuardedChannel channel_at_large_steps(const std::string& solver_members) {
   const Case c = test::preset_case(
       "poiseuille_channel",
       R"({"gas": {"grid": {"ny": 32}, "solver": {"algorithm": "piso")" + solver_members + "}}}");
-  GasPhase gas(c);
+  GasSolver gas(c);
   constexpr int kSteps = 600;
   GuardedChannel result;
   for (int k = 0; k < kSteps; ++k)
-    result.mean_correctors += gas.step(1.0).piso_correctors / static_cast<double>(kSteps);
+    result.mean_correctors += gas.step(1.0).pressure_corrections / static_cast<double>(kSteps);
   const double h = c.domain.height_m;
   const double nu = c.gas->viscosity_pa_s / c.gas->density_kg_m3;
   const double g = c.gravity_m_s2.x;
@@ -229,7 +229,7 @@ TEST(GasSolver, PisoAddsCorrectorsWhereTwoLeaveTheMomentumEquationUnsolved) {
 TEST(GasSolver, PisoStepThatCannotMeetItsToleranceFailsNamingTheSettings) {
   const Case c = test::preset_case("poiseuille_channel", R"({"gas": {"grid": {"ny": 32},
       "solver": {"algorithm": "piso", "max_piso_correctors": 2}}})");
-  GasPhase gas(c);
+  GasSolver gas(c);
   try {
     for (int k = 0; k < 600; ++k)
       gas.step(1.0);
@@ -251,11 +251,11 @@ TEST(GasSolver, PisoSplittingResidualFallsWithEachCorrectorAtSmallSteps) {
         "poiseuille_channel",
         R"({"gas": {"solver": {"algorithm": "piso", "time_scheme": "crank_nicolson", "piso_correctors": )" +
             std::to_string(correctors) + "}}}");
-    GasPhase gas(c);
+    GasSolver gas(c);
     double largest = 0.0;
     for (int k = 0; k < 200; ++k) {
       const GasStepReport report = gas.step(1e-3);
-      EXPECT_EQ(report.piso_correctors, correctors);
+      EXPECT_EQ(report.pressure_corrections, correctors);
       largest = std::max(largest, report.momentum_residual);
     }
     return largest;
@@ -274,8 +274,8 @@ TEST_P(GasAlgorithm, UniformPorosityLeavesTheChannelFlowUnchanged) {
   // Every term of eqs 17-18 carries eps, so a uniform eps cancels.
   const Case c =
       test::preset_case("poiseuille_channel", R"({"gas": {"solver": {)" + algorithm() + "}}}");
-  GasPhase clear(c);
-  GasPhase porous(c);
+  GasSolver clear(c);
+  GasSolver porous(c);
   for (double& eps : porous.state().eps.values())
     eps = 0.5;
   porous.state().eps_old = porous.state().eps;
@@ -293,13 +293,13 @@ TEST_P(GasAlgorithm, EmptyRiserKeepsOutflowEqualToInflow) {
   // The paper's riser without particles (Table 1 gas, 6.5 m/s, 22 x 44): 200 steps of 5e-5 s
   // here; tests labelled long run the full second.
   const Case c = test::preset_case("empty_riser", R"({"gas": {"solver": {)" + algorithm() + "}}}");
-  GasPhase gas(c);
+  GasSolver gas(c);
   const double inflow = 6.5 * c.domain.width_m;
   for (int k = 0; k < 200; ++k) {
     const GasStepReport report = gas.step(c.time.dt_s);
     ASSERT_LT(std::fabs(gas.net_inflow()), 1e-12 * inflow) << "step " << k;
     ASSERT_LT(report.continuity_residual, 1e-9) << "step " << k;
-    ASSERT_LE(report.simple_iterations, c.gas->solver.max_simple_iterations);
+    ASSERT_LE(report.outer_iterations, c.gas->solver.max_simple_iterations);
   }
   // Plug flow develops wall layers: the centreline speeds up, nothing reverses at the inlet.
   const StaggeredGrid& grid = gas.grid();
@@ -317,7 +317,7 @@ TEST_P(GasAlgorithm, ChangingPorosityBalancesMassInEveryCell) {
                                                             R"(}},
       "boundaries": {"top": {"kind": "wall", "tangential_velocity_m_s": 0}},
       "time": {"dt_s": 0.01}})");
-  GasPhase gas(c);
+  GasSolver gas(c);
   const StaggeredGrid& grid = gas.grid();
   const auto set_porosity = [&](int k) {
     for (std::int32_t j = 0; j < grid.ny(); ++j) {
@@ -344,7 +344,7 @@ TEST_P(GasAlgorithm, ChangingPorosityBalancesMassInEveryCell) {
 TEST(GasSolver, SimpleThatCannotConvergeIsAnErrorNamingTheStep) {
   const Case c = test::preset_case("empty_riser", R"({"gas": {"solver": {
       "max_simple_iterations": 1, "simple_tolerance": 1e-12}}})");
-  GasPhase gas(c);
+  GasSolver gas(c);
   try {
     gas.step(c.time.dt_s);
     FAIL() << "no error";

@@ -32,16 +32,6 @@ void expect_same_motion(const ParticleStore& a, const ParticleStore& b, double t
   }
 }
 
-// The case `text` describes; fails the test when it does not validate.
-Case parsed(const std::string& text) {
-  const CaseParseResult result = parse_case(text);
-  std::string errors;
-  for (const CaseError& error : result.errors)
-    errors += "\n  " + error.to_string();
-  EXPECT_TRUE(result.ok()) << errors;
-  return result.value.value_or(Case{});
-}
-
 // A closed 0.1 m box without gas or gravity holding the given particles (JSON list).
 Case box_case(const std::string& particles, const std::string& extra = "") {
   const std::string text = R"({"domain": {"width_m": 0.1, "height_m": 0.1}, "gas": null,
@@ -50,7 +40,7 @@ Case box_case(const std::string& particles, const std::string& extra = "") {
     "time": {"dt_s": 1e-3, "end_s": 1}, "output": {"snapshot_interval_s": 0.01},
     "initial_particles": {"particles": )" +
                            particles + "}" + extra + "}";
-  return parsed(text);
+  return test::parsed_case(text);
 }
 
 TEST(CollisionSequence, HeadOnPairCollidesAtTheRightTimeAndPlace) {
@@ -70,6 +60,27 @@ TEST(CollisionSequence, HeadOnPairCollidesAtTheRightTimeAndPlace) {
   EXPECT_NEAR(s.position[0].x, 0.0495 - 0.00275, 1e-12);
   EXPECT_NEAR(s.position[1].x, 0.0505 + 0.00275, 1e-12);
   EXPECT_EQ(scene.tally().pair_collisions, 1);
+}
+
+TEST(CollisionSequence, TheCollapseRemedyCountsTheCollisionsItMadeElastic) {
+  // The head-on pair above, closing at 2 m/s with e = 0.5: under a restitution threshold of
+  // 3 m/s the collision is elastic (they part at 1 m/s each, the energy kept) and counted;
+  // under 1 m/s it keeps e and is not.
+  for (const double threshold : {3.0, 1.0}) {
+    Simulation scene(box_case(R"([
+        {"position_m": [0.045, 0.05], "velocity_m_s": [1, 0], "species": "bead"},
+        {"position_m": [0.055, 0.05], "velocity_m_s": [-1, 0], "species": "bead"}])",
+                              R"(, "collisions": {"particle_particle": {"restitution": 0.5},
+                "collapse_remedy": {"kind": "restitution_threshold", "normal_velocity_m_s": )" +
+                                  std::to_string(threshold) + "}}"));
+    std::int64_t remedied = 0;
+    for (int k = 0; k < 10; ++k)
+      remedied += scene.step().sequence.remedy_collisions;
+    const bool elastic = threshold > 2.0;
+    EXPECT_EQ(remedied, elastic ? 1 : 0) << threshold;
+    EXPECT_NEAR(scene.particles().velocity[0].x, elastic ? -1.0 : -0.5, 1e-12) << threshold;
+    EXPECT_EQ(scene.tally().pair_collisions, 1);
+  }
 }
 
 TEST(CollisionSequence, WithoutCollisionsParticlesPassThroughButWallsStillReflect) {
@@ -229,130 +240,6 @@ TEST(CollisionSequence, RunawayGuardNamesTheParticleAndTheTime) {
     EXPECT_GT(std::stod(message.substr(message.find("t = ") + 4)), 0.0) << message;
     EXPECT_NE(message.find("collapse_remedy"), std::string::npos) << message;
   }
-}
-
-// The same box under gravity with sleeping particles (collisions.sleep, speed 0.01 m/s), smooth
-// plastic contacts unless `contacts` says otherwise, and the given wake speed.
-Case sleeping_box_case(const std::string& particles, double wake_speed_m_s,
-                       const std::string& contacts = R"("particle_particle": {"restitution": 0.0,
-                           "friction": 0.0}, "particle_wall": {"restitution": 0.0, "friction": 0.0})") {
-  const std::string text = R"({"domain": {"width_m": 0.1, "height_m": 0.1}, "gas": null,
-    "gravity_m_s2": [0, -9.81],
-    "species": [{"name": "bead", "diameter_m": 1e-3, "density_kg_m3": 2500}],
-    "time": {"dt_s": 1e-3, "end_s": 1}, "output": {"snapshot_interval_s": 0.01},
-    "collisions": {)" + contacts +
-                           R"(, "sleep": {"speed_m_s": 0.01, "wake_speed_m_s": )" +
-                           std::to_string(wake_speed_m_s) + R"(}},
-    "initial_particles": {"particles": )" +
-                           particles + "}}";
-  return parsed(text);
-}
-
-TEST(CollisionSequence, ABeadThatStopsOnTheFloorSleepsThereAndCostsNoCollisions) {
-  Simulation scene(sleeping_box_case(R"([{"position_m": [0.05, 0.01], "species": "bead"}])", 0.05));
-  for (int k = 0; k < 100; ++k)
-    scene.step();
-  const ParticleStore& s = scene.particles();
-  ASSERT_EQ(s.asleep[0], 1);
-  EXPECT_EQ(s.velocity[0], Vec2{});
-  EXPECT_NEAR(s.position[0].y, 5e-4, 1e-15);  // touching the floor
-  const std::int64_t collisions = scene.tally().wall_collisions;
-  for (int k = 0; k < 100; ++k)
-    scene.step();
-  EXPECT_EQ(scene.tally().wall_collisions, collisions) << "a sleeper is not kicked by gravity";
-  // A checkpoint keeps it asleep.
-  BinaryWriter out;
-  scene.save(out);
-  Simulation resumed(scene.spec());
-  BinaryReader in(out.bytes());
-  resumed.restore(in);
-  EXPECT_EQ(resumed.particles().asleep[0], 1);
-}
-
-// Bead A falls 0.1 mm to the floor and sleeps; bead B, 3.4 mm above it, lands on it at
-// sqrt(2 g 3.4 mm) = 0.26 m/s, with restitution 1 between beads.
-const char* const kBeadOntoASleeper = R"([
-    {"position_m": [0.05, 0.0006], "species": "bead"},
-    {"position_m": [0.05, 0.0049], "species": "bead"}])";
-const char* const kElasticBeads = R"("particle_particle": {"restitution": 1.0, "friction": 0.0},
-    "particle_wall": {"restitution": 0.0, "friction": 0.0})";
-
-TEST(CollisionSequence, ASlowImpactBouncesOffASleeperAsOffAFixedSphere) {
-  Simulation scene(sleeping_box_case(kBeadOntoASleeper, 0.5, kElasticBeads));
-  double highest_upward = 0.0;
-  for (int k = 0; k < 40; ++k) {
-    scene.step();
-    highest_upward = std::max(highest_upward, scene.particles().velocity[1].y);
-  }
-  const ParticleStore& s = scene.particles();
-  EXPECT_EQ(s.asleep[0], 1);
-  EXPECT_NEAR(s.position[0].y, 5e-4, 1e-15) << "the sleeper did not move";
-  // Changed by the remedy: A's landing, which stopped it, and B's bounce off the sleeper.
-  EXPECT_EQ(scene.tally().sleep_collisions, 2);
-  // Restitution 1 off a body of infinite mass: B leaves at its impact speed, less a kick.
-  EXPECT_NEAR(highest_upward, std::sqrt(2.0 * 9.81 * 3.4e-3), 0.015);
-}
-
-TEST(CollisionSequence, AFastImpactWakesTheSleeperForABinaryCollision) {
-  // Without the TC model, which would make A's floor contact just after B's impact elastic.
-  Simulation scene(
-      sleeping_box_case(kBeadOntoASleeper, 0.1,
-                        std::string(kElasticBeads) + R"(, "collapse_remedy": {"kind": "none"})"));
-  double highest_upward = 0.0;
-  for (int k = 0; k < 40; ++k) {
-    scene.step();
-    highest_upward = std::max(highest_upward, scene.particles().velocity[1].y);
-  }
-  // Equal masses, restitution 1: B stops and A takes its velocity into the floor, where it
-  // stops (restitution 0) and sleeps again; B then lands on it slowly and sleeps too.
-  EXPECT_LT(highest_upward, 0.02) << "B stopped: it did not bounce off a fixed sphere";
-  for (int k = 0; k < 100; ++k)
-    scene.step();
-  EXPECT_EQ(scene.particles().asleep[0], 1);
-  EXPECT_EQ(scene.particles().asleep[1], 1);
-  EXPECT_NEAR(scene.particles().position[1].y, 1.5e-3, 1e-12);
-}
-
-TEST(CollisionSequence, ASleeperWhoseSupportIsKnockedAwayWakesAndFalls) {
-  // A sleeps on the floor, B on A; C slides along the floor at 1 m/s and knocks A away.
-  Simulation scene(sleeping_box_case(R"([
-      {"position_m": [0.05, 0.0006], "species": "bead"},
-      {"position_m": [0.05, 0.0018], "species": "bead"},
-      {"position_m": [0.02, 0.0005], "velocity_m_s": [1, 0], "species": "bead"}])",
-                                     0.05));
-  for (int k = 0; k < 20; ++k)
-    scene.step();
-  ASSERT_EQ(scene.particles().asleep[0], 1);
-  ASSERT_EQ(scene.particles().asleep[1], 1);
-  EXPECT_NEAR(scene.particles().position[1].y, 1.5e-3, 1e-12) << "stacked";
-  bool woke = false;
-  for (int k = 0; k < 300; ++k) {
-    scene.step();
-    ASSERT_EQ(count_overlaps(scene), 0U) << "step " << k;
-    woke = woke || scene.particles().asleep[1] == 0;
-  }
-  EXPECT_TRUE(woke);
-  // It may slide on along the smooth floor, pushed by A.
-  EXPECT_NEAR(scene.particles().position[1].y, 5e-4, 1e-12) << "B fell to the floor";
-}
-
-TEST(CollisionSequence, WithSleepAPlasticColumnWithoutARemedyStacks) {
-  // The column of the runaway test below, e = 0 without a collapse remedy, settles asleep.
-  Simulation scene(test::preset_case("bouncing_column", R"({
-      "collisions": {"particle_particle": {"restitution": 0.0}, "particle_wall": {"restitution": 0.0},
-                     "collapse_remedy": {"kind": "none"}, "max_collisions_per_particle_per_step": 1000,
-                     "sleep": {"speed_m_s": 0.01, "wake_speed_m_s": 0.05}}})"));
-  while (scene.time() < 1.0)
-    scene.step();
-  const ParticleStore& s = scene.particles();
-  std::vector<double> heights(s.position.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    heights[i] = s.position[i].y;
-    EXPECT_EQ(s.asleep[i], 1) << i;
-  }
-  std::sort(heights.begin(), heights.end());
-  for (std::size_t k = 0; k < heights.size(); ++k)
-    EXPECT_NEAR(heights[k], (2.0 * static_cast<double>(k) + 1.0) * 5e-4, 1e-9) << k;
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ struct Stage {
   }
 
   Case c;
-  GasPhase gas;
+  GasSolver gas;
   FaceInterpolation faces;
   DragSettings settings;
   CellField porosity;
