@@ -183,9 +183,18 @@ struct DragArrays {
 // which vectorise (dt over each relaxation time, dt m^-1 F_d / (u - v), then the updates for a
 // short step). Kept out of line, so that the one copy the chunks share is the vectorised one.
 // Compiled twice, for AVX2 (four lanes) and for the baseline's SSE2 (two), the processor
-// choosing at load time: neither fuses a multiply and an add, so both give the same bits.
-[[gnu::noinline, gnu::target_clones("avx2", "default")]] void short_step_drag_updates(
-    const DragArrays& a, const GasProperties& gas, double dt, std::size_t begin, std::size_t end) {
+// choosing at load time: neither fuses a multiply and an add, so both give the same bits. The
+// ThreadSanitizer build keeps the baseline's alone: the loader runs the resolver that picks a
+// copy before that sanitizer's runtime is up, and the program would crash at its start.
+#if defined(__SANITIZE_THREAD__)
+#define RISER_DRAG_PASS_COPIES
+#else
+#define RISER_DRAG_PASS_COPIES __attribute__((target_clones("avx2", "default")))
+#endif
+[[gnu::noinline]] RISER_DRAG_PASS_COPIES void short_step_drag_updates(const DragArrays& a,
+                                                                      const GasProperties& gas,
+                                                                      double dt, std::size_t begin,
+                                                                      std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {
     // By component: the vectoriser loads no Vec2 whole.
     const double slip =
