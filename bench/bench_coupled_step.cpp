@@ -107,6 +107,20 @@ void measure(benchmark::State& state, riser::Simulation& sim, int steps) {
   state.counters["ms_per_step"] = 1e3 * stage_s / total_steps;
 }
 
+// `sim` run to 0.1 s and then measured over 200 steps; a case this build refuses is reported as
+// `refused`.
+void measure_from_a_tenth_of_a_second(benchmark::State& state,
+                                      const std::unique_ptr<riser::Simulation>& sim,
+                                      const std::string& refused) {
+  if (!sim) {
+    state.SkipWithError(refused.c_str());
+    return;
+  }
+  while (sim->time() < 0.1 - 1e-12)
+    sim->step();
+  measure(state, *sim, 200);
+}
+
 void BM_ReferenceRiserStep(benchmark::State& state) {
   static const char* const kAlgorithms[] = {"simple", "simplec", "piso"};
   const std::string algorithm = kAlgorithms[state.range(0)];
@@ -114,13 +128,8 @@ void BM_ReferenceRiserStep(benchmark::State& state) {
                             ? std::string("{}")
                             : R"({"gas": {"solver": {"algorithm": ")" + algorithm + R"("}}})",
                         static_cast<int>(state.range(1)));
-  if (!sim) {
-    state.SkipWithError(("this build has no gas.solver.algorithm " + algorithm).c_str());
-    return;
-  }
-  while (sim->time() < 0.1 - 1e-12)
-    sim->step();
-  measure(state, *sim, 200);
+  measure_from_a_tenth_of_a_second(state, sim,
+                                   "this build has no gas.solver.algorithm " + algorithm);
 }
 BENCHMARK(BM_ReferenceRiserStep)
     ->ArgsProduct({{0, 1, 2}, {1}})
@@ -131,14 +140,9 @@ BENCHMARK(BM_ReferenceRiserStep)
 // The reference case (SIMPLE) with coupling.undisturbed_gas_velocity, beside
 // BM_ReferenceRiserStep/0: what the estimate of each particle's own disturbance costs.
 void BM_ReferenceRiserStepUndisturbed(benchmark::State& state) {
-  auto sim = simulation(R"({"coupling": {"undisturbed_gas_velocity": true}})");
-  if (!sim) {
-    state.SkipWithError("this build has no coupling.undisturbed_gas_velocity");
-    return;
-  }
-  while (sim->time() < 0.1 - 1e-12)
-    sim->step();
-  measure(state, *sim, 200);
+  measure_from_a_tenth_of_a_second(
+      state, simulation(R"({"coupling": {"undisturbed_gas_velocity": true}})"),
+      "this build has no coupling.undisturbed_gas_velocity");
 }
 BENCHMARK(BM_ReferenceRiserStepUndisturbed)->Iterations(1)->Unit(benchmark::kSecond);
 
@@ -146,16 +150,11 @@ BENCHMARK(BM_ReferenceRiserStepUndisturbed)->Iterations(1)->Unit(benchmark::kSec
 // with collisions.sleep, settled for 0.1 s: what a resting bed costs per particle, and that its
 // steps allocate nothing once the resting contacts' work arrays have grown.
 void BM_SleepingPackedBed(benchmark::State& state) {
-  auto sim = simulation(R"({"collisions": {"sleep": {}},
+  measure_from_a_tenth_of_a_second(state,
+                                   simulation(R"({"collisions": {"sleep": {}},
       "boundaries": {"bottom": {"inflow_velocity_m_s": 0.12}}})",
-                        1, "packed_bed_rising_gas");
-  if (!sim) {
-    state.SkipWithError("this build has no collisions.sleep");
-    return;
-  }
-  while (sim->time() < 0.1 - 1e-12)
-    sim->step();
-  measure(state, *sim, 200);
+                                              1, "packed_bed_rising_gas"),
+                                   "this build has no collisions.sleep");
 }
 BENCHMARK(BM_SleepingPackedBed)->Iterations(1)->Unit(benchmark::kSecond);
 

@@ -91,22 +91,24 @@ class StaggeredGrid {
   // The cell at (i, j), which may lie one or more cells outside the grid: across a periodic side
   // its partner, across any other side the nearest cell (a zero normal gradient).
   CellIdx neighbour_cell(std::int32_t i, std::int32_t j) const {
-    if (i < 0 || i >= nx_) i = periodic_x_ ? wrap(i, nx_) : std::clamp(i, 0, nx_ - 1);
-    if (j < 0 || j >= ny_) j = periodic_y_ ? wrap(j, ny_) : std::clamp(j, 0, ny_ - 1);
+    if (i < 0 || i >= nx_) i = periodic_x_ ? periodic_index(i, nx_) : std::clamp(i, 0, nx_ - 1);
+    if (j < 0 || j >= ny_) j = periodic_y_ ? periodic_index(j, ny_) : std::clamp(j, 0, ny_ - 1);
     return cell(i, j);
   }
   // Faces addressed along a periodic axis by any index: u faces wrap in x onto [0, nx) and in y
   // onto [0, ny); v faces wrap in x onto [0, nx) and in y onto [0, ny). Non-periodic indices
   // pass through.
   UFaceIdx u_face_at(std::int32_t i, std::int32_t j) const {
-    return u_face(periodic_x_ ? wrap(i, nx_) : i, periodic_y_ ? wrap(j, ny_) : j);
+    return u_face(periodic_x_ ? periodic_index(i, nx_) : i,
+                  periodic_y_ ? periodic_index(j, ny_) : j);
   }
   VFaceIdx v_face_at(std::int32_t i, std::int32_t j) const {
-    return v_face(periodic_x_ ? wrap(i, nx_) : i, periodic_y_ ? wrap(j, ny_) : j);
+    return v_face(periodic_x_ ? periodic_index(i, nx_) : i,
+                  periodic_y_ ? periodic_index(j, ny_) : j);
   }
   // A cell column (row) index wrapped when the axis is periodic.
-  std::int32_t column_at(std::int32_t i) const { return periodic_x_ ? wrap(i, nx_) : i; }
-  std::int32_t row_at(std::int32_t j) const { return periodic_y_ ? wrap(j, ny_) : j; }
+  std::int32_t column_at(std::int32_t i) const { return periodic_x_ ? periodic_index(i, nx_) : i; }
+  std::int32_t row_at(std::int32_t j) const { return periodic_y_ ? periodic_index(j, ny_) : j; }
 
   // The faces of a cell: west and east u faces, south and north v faces.
   UFaceIdx west(std::int32_t i, std::int32_t j) const { return u_face(i, j); }
@@ -138,8 +140,6 @@ class StaggeredGrid {
   }
 
  private:
-  static std::int32_t wrap(std::int32_t k, std::int32_t n) { return periodic_index(k, n); }
-
   std::int32_t nx_;
   std::int32_t ny_;
   double dx_;

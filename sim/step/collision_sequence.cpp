@@ -87,25 +87,20 @@ Event CollisionSequence::earliest_event(ParticleStore& s, std::size_t i, double 
   const double speed = norm(v);
   Event best = earliest_own_event(s, i, now);
   if (!model_.collisions) return best;
-  std::array<std::uint32_t, 9> cells{};
-  const std::size_t count = grid_.neighbour_cells(grid_.cell_of(i), cells);
-  for (std::size_t c = 0; c < count; ++c) {
-    for (std::uint32_t j = grid_.first(cells[c]); j != NeighbourGrid::kNone; j = grid_.next(j)) {
-      if (j == i) continue;
-      const Vec2 r = geometry_.minimum_image(p - ContactGeometry::position_at(s, j, now));
-      const Vec2 approach_velocity = v - s.velocity[j];
-      if (dot(r, approach_velocity) >= 0.0) continue;  // receding: no contact ahead
-      const std::optional<double> delay =
-          pair_collision_time(r, approach_velocity, s.radius[i] + s.radius[j],
-                              speed + norm(s.velocity[j]), resting_approach_);
-      if (delay && now + *delay < best.time) {
-        best = Event{.time = now + *delay,
-                     .kind = EventKind::pair,
-                     .partner = j,
-                     .partner_count = s.event_count[j]};
-      }
+  geometry_.for_each_neighbour(i, [&](std::size_t j) {
+    const Vec2 r = geometry_.minimum_image(p - ContactGeometry::position_at(s, j, now));
+    const Vec2 approach_velocity = v - s.velocity[j];
+    if (dot(r, approach_velocity) >= 0.0) return;  // receding: no contact ahead
+    const std::optional<double> delay =
+        pair_collision_time(r, approach_velocity, s.radius[i] + s.radius[j],
+                            speed + norm(s.velocity[j]), resting_approach_);
+    if (delay && now + *delay < best.time) {
+      best = Event{.time = now + *delay,
+                   .kind = EventKind::pair,
+                   .partner = static_cast<std::uint32_t>(j),
+                   .partner_count = s.event_count[j]};
     }
-  }
+  });
   return best;
 }
 
@@ -234,8 +229,7 @@ void CollisionSequence::collide_pair(ParticleStore& s, std::size_t i, std::size_
   ++report_.pair_collisions;
   count_collision(s, i, now, run_time);
   count_collision(s, j, now, run_time);
-  if (resting_ &&
-      predict_group(s, resting_->after_collision(s, i, j, nullptr, false, now, run_time), now)) {
+  if (resting_ && predict_group(s, resting_->after_pair_collision(s, i, j, now, run_time), now)) {
     return;
   }
   predict(s, i, now);
@@ -293,11 +287,11 @@ void CollisionSequence::collide_with_fixed(ParticleStore& s, std::size_t i,
   ++s.event_count[i];
   ++(partner.sleeper ? report_.pair_collisions : report_.wall_collisions);
   count_collision(s, i, now, run_time);
-  if (resting_ && predict_group(s,
-                                resting_->after_collision(s, i, RestingContacts::kFixedPartner,
-                                                          partner.holds ? &partner.normal : nullptr,
-                                                          partner.sleeper, now, run_time),
-                                now)) {
+  if (resting_ &&
+      predict_group(s,
+                    resting_->after_fixed_collision(s, i, partner.holds ? &partner.normal : nullptr,
+                                                    partner.sleeper, now, run_time),
+                    now)) {
     return;
   }
   predict(s, i, now);

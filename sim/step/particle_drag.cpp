@@ -56,8 +56,10 @@ void buoyancy_on_faces(const Field<Face>& volume, const Field<Face>& depth,
                        Field<Face>& result) {
   for (std::size_t f = 0; f < result.size(); ++f) {
     const double d = depth.values()[f];
-    result.values()[f] = 0.0;
-    if (d == 0.0) continue;
+    if (d == 0.0) {
+      result.values()[f] = 0.0;
+      continue;
+    }
     const double solids = 1.0 - eps_f(static_cast<std::int32_t>(f));
     result.values()[f] = -solids * cell_area * d * gradient.values()[f] / volume.values()[f];
   }
@@ -66,10 +68,13 @@ void buoyancy_on_faces(const Field<Face>& volume, const Field<Face>& depth,
 // Into work.u_buoyancy and work.v_buoyancy.
 void buoyancy(const DragLedger& ledger, const StaggeredGrid& grid, const FaceDepths& depths,
               const CellField& porosity, const CellField& p, DragWork& work) {
-  for (UFaceField* field : {&work.u_volume, &work.u_gradient, &work.u_buoyancy})
-    field->values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
-  for (VFaceField* field : {&work.v_volume, &work.v_gradient, &work.v_buoyancy})
-    field->values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
+  // The volumes are sums; the gradient and the force are written on every face.
+  work.u_volume.values().assign(static_cast<std::size_t>(grid.u_face_count()), 0.0);
+  work.v_volume.values().assign(static_cast<std::size_t>(grid.v_face_count()), 0.0);
+  for (UFaceField* field : {&work.u_gradient, &work.u_buoyancy})
+    field->values().resize(static_cast<std::size_t>(grid.u_face_count()));
+  for (VFaceField* field : {&work.v_gradient, &work.v_buoyancy})
+    field->values().resize(static_cast<std::size_t>(grid.v_face_count()));
   for (std::size_t k = 0; k < ledger.size(); ++k) {
     const double volume = sphere_volume(ledger.diameter[k]);
     add_volume(work.u_volume, ledger.u_weights[k], volume);
@@ -289,7 +294,7 @@ void apply_drag_and_gravity(ParticleStore& store, const GasSolver& gas, const Ce
   compute_slab_depths(ledger, grid, depths);
   if (settings.pressure_gradient_force) buoyancy(ledger, grid, depths, porosity, state.p, work);
   const double g = norm(settings.gravity_m_s2);
-  const Vec2 down = g > 0.0 ? settings.gravity_m_s2 / g : Vec2{};
+  const Vec2 up = g > 0.0 ? -settings.gravity_m_s2 / g : Vec2{};
   const auto acceleration_of = [&](std::size_t i) {
     Vec2 acceleration = settings.gravity_m_s2;
     if (settings.pressure_gradient_force) {
@@ -321,7 +326,7 @@ void apply_drag_and_gravity(ParticleStore& store, const GasSolver& gas, const Ce
       const Vec2 change = work.gain[i] * gas_velocity + drag_offset + dt * acceleration;
       // A sleeper's supports hold it while the force on it leans into them; the gas still takes
       // the drag of the particle at rest.
-      if (RestingContacts::holds(store, i, change, -down)) {
+      if (RestingContacts::holds(store, i, change, up)) {
         ledger.hold(i);
       } else {
         store.asleep[i] = 0;

@@ -56,21 +56,25 @@ bool RestingContacts::sleeper_holds(ParticleStore& s, std::size_t awake, std::si
   return false;
 }
 
-std::span<const std::size_t> RestingContacts::after_collision(ParticleStore& s, std::size_t i,
-                                                              std::size_t j, const Vec2* support,
-                                                              bool with_sleeper, double now,
-                                                              double run_time) {
-  if (j == kFixedPartner) {
-    const bool stopped = stop_if_slow(s, i, support, now);
-    if (with_sleeper || stopped) ++counts_.sleep_collisions;
-    // A particle that fell asleep is fixed: it ends its cascade itself.
-    if (s.asleep[i] != 0 || !in_cascade(i, now)) return {};
-  } else {
-    const bool i_stopped = stop_if_slow(s, i, nullptr, now);
-    const bool j_stopped = stop_if_slow(s, j, nullptr, now);
-    if (i_stopped || j_stopped) ++counts_.sleep_collisions;
-    if (!in_cascade(i, now) && !in_cascade(j, now)) return {};
-  }
+std::span<const std::size_t> RestingContacts::after_pair_collision(ParticleStore& s, std::size_t i,
+                                                                   std::size_t j, double now,
+                                                                   double run_time) {
+  const bool i_stopped = stop_if_slow(s, i, nullptr, now);
+  const bool j_stopped = stop_if_slow(s, j, nullptr, now);
+  if (i_stopped || j_stopped) ++counts_.sleep_collisions;
+  if (!in_cascade(i, now) && !in_cascade(j, now)) return {};
+  resolve_contact_group(s, i, now, run_time);
+  return group_;
+}
+
+std::span<const std::size_t> RestingContacts::after_fixed_collision(ParticleStore& s, std::size_t i,
+                                                                    const Vec2* support,
+                                                                    bool with_sleeper, double now,
+                                                                    double run_time) {
+  const bool stopped = stop_if_slow(s, i, support, now);
+  if (with_sleeper || stopped) ++counts_.sleep_collisions;
+  // A particle that fell asleep is fixed: it ends its cascade itself.
+  if (s.asleep[i] != 0 || !in_cascade(i, now)) return {};
   resolve_contact_group(s, i, now, run_time);
   return group_;
 }

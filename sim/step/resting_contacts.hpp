@@ -54,16 +54,17 @@ class RestingContacts {
   // wakes with every sleeper it supports, and the collision is an ordinary one.
   bool sleeper_holds(ParticleStore& s, std::size_t awake, std::size_t sleeper, Vec2 normal);
 
-  // Hook, after a collision of particle i at `now` with particle j (none for a fixed partner:
-  // pass kFixedPartner), `support` the normal from a fixed partner that can hold i (a wall at
-  // rest or a sleeper), null otherwise. Stops the slow ones (and sleeps i on its support), and
-  // solves the contact group of a cascade. Returns the particles whose motion it changed beyond
-  // i and j: a solved group, which the caller predicts again instead of i and j; empty when no
-  // group was solved.
-  static constexpr std::size_t kFixedPartner = static_cast<std::size_t>(-1);
-  std::span<const std::size_t> after_collision(ParticleStore& s, std::size_t i, std::size_t j,
-                                               const Vec2* support, bool with_sleeper, double now,
-                                               double run_time);
+  // Hooks, after a collision at `now` of particles i and j, or of particle i with a fixed
+  // partner (a wall or a sleeper, `with_sleeper`): stop the slow particles and solve the contact
+  // group of a cascade. `support` is the normal from a fixed partner that can hold i (a wall at
+  // rest or a sleeper), null otherwise; a particle it holds sleeps on it at once. They return a
+  // solved group, which the caller predicts again instead of the colliding particles, or
+  // nothing.
+  std::span<const std::size_t> after_pair_collision(ParticleStore& s, std::size_t i, std::size_t j,
+                                                    double now, double run_time);
+  std::span<const std::size_t> after_fixed_collision(ParticleStore& s, std::size_t i,
+                                                     const Vec2* support, bool with_sleeper,
+                                                     double now, double run_time);
 
   // Hook, at the end of a step, every particle synced to its end: puts to sleep the particles
   // stopped on a support. Resting on one another, they may never meet a sleeper in a collision.

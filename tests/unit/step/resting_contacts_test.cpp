@@ -113,16 +113,13 @@ TEST(RestingContacts, ASlowBeadStopsAfterACollisionAndSleepsOnlyOnASupport) {
   beads.contacts.begin_step(s, 1e-3);
   const Vec2 floor_normal = kUp;
   s.velocity[0] = {0.004, 0.0};  // after its floor collision: slower than 0.01 m/s
-  EXPECT_TRUE(
-      beads.contacts
-          .after_collision(s, 0, RestingContacts::kFixedPartner, &floor_normal, false, 0.0, 0.0)
-          .empty());
+  EXPECT_TRUE(beads.contacts.after_fixed_collision(s, 0, &floor_normal, false, 0.0, 0.0).empty());
   EXPECT_EQ(s.velocity[0], Vec2{});
   EXPECT_EQ(s.asleep[0], 1);
   // Stopped without a fixed partner to hold it (a pair collision), it sleeps at the end of the
   // step, when its contacts are found: B touches the floor.
   s.velocity[1] = {0.0, 0.004};
-  beads.contacts.after_collision(s, 1, RestingContacts::kFixedPartner, nullptr, false, 0.0, 0.0);
+  beads.contacts.after_fixed_collision(s, 1, nullptr, false, 0.0, 0.0);
   EXPECT_EQ(s.velocity[1], Vec2{});
   EXPECT_EQ(s.asleep[1], 0);
   beads.contacts.end_step(s);
@@ -142,8 +139,8 @@ TEST(RestingContacts, ACascadeAtOneInstantIsSolvedAsOneGroupThatNoLongerApproach
   for (int k = 0; k < 100 && group.empty(); ++k) {
     s.velocity[0] = {0.0, -0.5};
     s.velocity[1] = {0.0, -0.5};
-    const auto solved = beads.contacts.after_collision(s, 0, RestingContacts::kFixedPartner,
-                                                       &floor_normal, false, 1e-12 * k, 0.0);
+    const auto solved =
+        beads.contacts.after_fixed_collision(s, 0, &floor_normal, false, 1e-12 * k, 0.0);
     group.assign(solved.begin(), solved.end());
   }
   std::sort(group.begin(), group.end());
