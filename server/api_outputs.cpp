@@ -1,7 +1,7 @@
 // The outputs of a run as the API serves them: the diagnostic series (JSON or CSV, read from
 // series.csv by sim/run/series_csv), results.h5 with its browser summary results.json, and the
 // snapshots. A snapshot's name is checked against the names a run writes before it becomes a
-// path.
+// path, and every file is served only when it is a regular file inside the run directory.
 
 #include <algorithm>
 #include <cmath>
@@ -23,11 +23,25 @@ using Json = ApiJson;
 
 }  // namespace
 
+std::optional<fs::path> regular_file_inside(const fs::path& root, const fs::path& file) {
+  std::error_code error;
+  const fs::path canonical_root = fs::canonical(root, error);
+  if (error) return std::nullopt;
+  const fs::path canonical = fs::canonical(file, error);
+  if (error || !fs::is_regular_file(canonical, error)) return std::nullopt;
+  const auto [root_end, unused] = std::mismatch(canonical_root.begin(), canonical_root.end(),
+                                                canonical.begin(), canonical.end());
+  if (root_end != canonical_root.end()) return std::nullopt;
+  return canonical;
+}
+
 Response Api::series(const Request& request, const PathParams& params) const {
   Response failure;
   const std::optional<RunRecord> run = find(params.at("id"), failure);
   if (!run) return failure;
-  const std::optional<std::string> text = read_text_file(run->directory / "series.csv");
+  const std::optional<fs::path> file =
+      regular_file_inside(run->directory, run->directory / "series.csv");
+  const std::optional<std::string> text = file ? read_text_file(*file) : std::nullopt;
   if (!text) {
     return problem(404, "series-not-found", "No series yet",
                    "run " + run->id + " has not started; its series appear when it does");
@@ -109,13 +123,13 @@ Response Api::ended_run_file(const PathParams& params, const std::string& name,
   Response failure;
   const std::optional<RunRecord> run = find(params.at("id"), failure);
   if (!run) return failure;
-  const fs::path file = run->directory / name;
-  if (!is_terminal(run->state) || !fs::exists(file)) {
+  const std::optional<fs::path> file = regular_file_inside(run->directory, run->directory / name);
+  if (!is_terminal(run->state) || !file) {
     return problem(404, "results-not-ready", "No results yet",
                    "run " + run->id + " is " + std::string(state_name(run->state)) + "; " + name +
                        " is written when it ends");
   }
-  return file_response(file, std::move(content_type));
+  return file_response(*file, std::move(content_type));
 }
 
 Response Api::results(const PathParams& params) const {
@@ -153,13 +167,16 @@ Response Api::snapshot(const PathParams& params) const {
   const std::optional<RunRecord> run = find(params.at("id"), failure);
   if (!run) return failure;
   const std::string& name = params.at("name");
-  const fs::path file = run->directory / "snapshots" / name;
-  if (!is_snapshot_name(name) || !fs::exists(file)) {
+  const std::optional<fs::path> file =
+      is_snapshot_name(name)
+          ? regular_file_inside(run->directory, run->directory / "snapshots" / name)
+          : std::nullopt;
+  if (!file) {
     return problem(404, "snapshot-not-found", "No such snapshot",
                    "run " + run->id + " has no snapshot \"" + name +
                        "\" (names are snap_NNNNNN.h5; see the snapshots list)");
   }
-  return file_response(file, "application/x-hdf5");
+  return file_response(*file, "application/x-hdf5");
 }
 
 }  // namespace riser::server

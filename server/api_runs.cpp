@@ -343,7 +343,14 @@ Response Api::control(const PathParams& params, const std::string& action) {
 
 Response Api::remove(const PathParams& params) {
   const std::string& id = params.at("id");
-  switch (runs_.remove(id)) {
+  Control outcome = Control::ok;
+  try {
+    outcome = runs_.remove(id);
+  } catch (const RegistryError& error) {
+    return problem(503, "registry-unavailable", "Cannot record the delete", error.what())
+        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+  }
+  switch (outcome) {
     case Control::ok:
       return no_content();
     case Control::not_found:

@@ -27,7 +27,7 @@ std::string_view content_type_of(const fs::path& file) {
 }
 
 // A request path is safe when no segment is empty (but the last), ".", ".." or holds a
-// backslash or NUL; the resolved file must then also lie inside `root`.
+// backslash or NUL; the file must then also be a regular file inside `root`.
 std::optional<fs::path> inside(const fs::path& root, std::string_view relative) {
   fs::path path = root;
   const std::vector<std::string> parts = split_list(relative, '/');
@@ -39,15 +39,7 @@ std::optional<fs::path> inside(const fs::path& root, std::string_view relative) 
       return std::nullopt;
     path /= part;
   }
-  std::error_code error;
-  const fs::path canonical_root = fs::canonical(root, error);
-  if (error) return std::nullopt;
-  const fs::path canonical = fs::weakly_canonical(path, error);
-  if (error) return std::nullopt;
-  const auto [root_end, unused] = std::mismatch(canonical_root.begin(), canonical_root.end(),
-                                                canonical.begin(), canonical.end());
-  if (root_end != canonical_root.end()) return std::nullopt;
-  return canonical;
+  return regular_file_inside(root, path);
 }
 
 }  // namespace
@@ -61,7 +53,7 @@ Response Api::static_file(const Request& request) const {
   std::string relative = request.path.substr(1);
   if (relative.empty() || relative.ends_with('/')) relative += "index.html";
   const std::optional<fs::path> file = inside(config_.web_dir, relative);
-  if (!file || !fs::is_regular_file(*file)) return not_found();
+  if (!file) return not_found();
   return file_response(*file, std::string(content_type_of(*file)));
 }
 

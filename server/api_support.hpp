@@ -31,6 +31,12 @@ inline Response file_response(const std::filesystem::path& file, std::string con
   return response;
 }
 
+// `file` as a canonical path when it is a regular file that, with every symbolic link followed,
+// lies inside `root`; none otherwise (missing, a directory, a device, or a link out of `root`).
+// Every route that serves a file from disk asks this first.
+std::optional<std::filesystem::path> regular_file_inside(const std::filesystem::path& root,
+                                                         const std::filesystem::path& file);
+
 // An ISO 8601 UTC time ("2026-12-18T17:30:00Z") of a Unix time.
 std::string iso_time(double unix_s);
 

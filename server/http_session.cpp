@@ -35,6 +35,17 @@ std::optional<std::string> stream_run(const std::string& path) {
   return id;
 }
 
+// RFC 6455 section 4.1: the key is a nonce of 16 bytes in base64, so 24 characters, the last
+// two "=" and the 22nd one that leaves the 4 unused bits zero.
+bool is_websocket_key(std::string_view key) {
+  constexpr std::string_view alphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  if (key.size() != 24 || !key.ends_with("==")) return false;
+  for (std::size_t k = 0; k < 22; ++k)
+    if (alphabet.find(key[k]) == std::string_view::npos) return false;
+  return alphabet.find(key[21]) % 16 == 0;
+}
+
 // What RFC 9112 section 6.3 says of a request's Transfer-Encoding: nothing to say when there is
 // none or it is exactly "chunked"; a 501 when chunked is last after other codings this server
 // does not decode; a 400 otherwise (chunked not last, or an unknown coding alone), since the
@@ -171,10 +182,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
           false);
       return;
     }
-    if (key == message.end() || key->value().empty() || key->value().size() > 64) {
+    if (key == message.end() || !is_websocket_key(key->value())) {
       send(problem(400, "bad-websocket-handshake", "Bad WebSocket handshake",
                    "a WebSocket handshake needs a Sec-WebSocket-Key (RFC 6455 section 4.1)",
-                   {{FieldProblem::Where::header, "sec-websocket-key", "missing or empty"}}),
+                   {{FieldProblem::Where::header, "sec-websocket-key",
+                     "expected 16 bytes in base64: 22 characters of A-Z, a-z, 0-9, + and /, "
+                     "then \"==\""}}),
            false);
       return;
     }

@@ -5,12 +5,12 @@
 #include <memory>
 
 namespace riser::server {
-namespace {
 
-struct StatementDeleter {
-  void operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
-};
-using Statement = std::unique_ptr<sqlite3_stmt, StatementDeleter>;
+void Registry::StatementDeleter::operator()(sqlite3_stmt* statement) const {
+  sqlite3_finalize(statement);
+}
+
+namespace {
 
 std::string column_text(sqlite3_stmt* statement, int column) {
   const unsigned char* text = sqlite3_column_text(statement, column);
@@ -76,24 +76,61 @@ bool Registry::has_column(const std::string& table, const std::string& column) c
   return false;
 }
 
-void Registry::put(const RegistryRecord& r) {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_,
-                         "INSERT OR REPLACE INTO runs (id, state, case_json, directory, reason, "
-                         "idempotency_key, request_digest, created_s, progress_json, study_id) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
-                         -1, &raw, nullptr) != SQLITE_OK) {
-    fail("cannot prepare an insert");
-  }
-  const Statement statement(raw);
+namespace {
+
+constexpr const char* kInsertRun =
+    "INSERT OR REPLACE INTO runs (id, state, case_json, directory, reason, idempotency_key, "
+    "request_digest, created_s, progress_json, study_id) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
+
+// Binds a run's columns to a statement of kInsertRun and steps it; false when it failed.
+bool insert_run(sqlite3_stmt* statement, const RegistryRecord& r) {
+  sqlite3_reset(statement);
   const std::string* values[] = {&r.id,     &r.state,           &r.case_json,     &r.directory,
                                  &r.reason, &r.idempotency_key, &r.request_digest};
   for (int k = 0; k < 7; ++k)
-    bind(raw, k + 1, *values[k]);
-  sqlite3_bind_double(raw, 8, r.created_s);
-  bind(raw, 9, r.progress_json);
-  bind(raw, 10, r.study_id);
-  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot store run " + r.id);
+    bind(statement, k + 1, *values[k]);
+  sqlite3_bind_double(statement, 8, r.created_s);
+  bind(statement, 9, r.progress_json);
+  bind(statement, 10, r.study_id);
+  return sqlite3_step(statement) == SQLITE_DONE;
+}
+
+}  // namespace
+
+Registry::Statement Registry::prepare(const char* sql) const {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, sql, -1, &raw, nullptr) != SQLITE_OK) fail("cannot prepare a query");
+  return Statement(raw);
+}
+
+void Registry::put(const RegistryRecord& r) {
+  const Statement statement = prepare(kInsertRun);
+  if (!insert_run(statement.get(), r)) fail("cannot store run " + r.id);
+}
+
+void Registry::put_study_with_runs(const StudyRegistryRecord& study,
+                                   const std::vector<RegistryRecord>& runs) {
+  execute("BEGIN IMMEDIATE");
+  try {
+    const Statement insert_study = prepare(
+        "INSERT OR REPLACE INTO studies (id, study_json, created_s, idempotency_key, "
+        "request_digest, run_ids_json) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    bind(insert_study.get(), 1, study.id);
+    bind(insert_study.get(), 2, study.study_json);
+    sqlite3_bind_double(insert_study.get(), 3, study.created_s);
+    bind(insert_study.get(), 4, study.idempotency_key);
+    bind(insert_study.get(), 5, study.request_digest);
+    bind(insert_study.get(), 6, study.run_ids_json);
+    if (sqlite3_step(insert_study.get()) != SQLITE_DONE) fail("cannot store study " + study.id);
+    const Statement insert = prepare(kInsertRun);
+    for (const RegistryRecord& run : runs)
+      if (!insert_run(insert.get(), run)) fail("cannot store run " + run.id + " of " + study.id);
+    execute("COMMIT");
+  } catch (const RegistryError&) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 void Registry::set_state(const std::string& id, const std::string& state, const std::string& reason,
@@ -142,25 +179,6 @@ std::vector<RegistryRecord> Registry::all() const {
   }
   if (status != SQLITE_DONE) fail("cannot read the runs");
   return records;
-}
-
-void Registry::put_study(const StudyRegistryRecord& r) {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_,
-                         "INSERT OR REPLACE INTO studies (id, study_json, created_s, "
-                         "idempotency_key, request_digest, run_ids_json) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
-                         -1, &raw, nullptr) != SQLITE_OK) {
-    fail("cannot prepare an insert");
-  }
-  const Statement statement(raw);
-  bind(raw, 1, r.id);
-  bind(raw, 2, r.study_json);
-  sqlite3_bind_double(raw, 3, r.created_s);
-  bind(raw, 4, r.idempotency_key);
-  bind(raw, 5, r.request_digest);
-  bind(raw, 6, r.run_ids_json);
-  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot store study " + r.id);
 }
 
 void Registry::remove_study(const std::string& id) {

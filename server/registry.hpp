@@ -1,16 +1,20 @@
 #pragma once
 
 // The daemon's registry of runs in SQLite (WAL journal, full sync on commit): a submission the
-// daemon has acknowledged is on disk and survives a crash (docs/design.md section 3.5). One table,
-// runs(id, state, case_json, directory, reason, idempotency_key, request_digest, created_s,
-// progress_json). The sqlite3 API stays in registry.cpp.
+// daemon has acknowledged is on disk and survives a crash (docs/design.md section 3.5). Two
+// tables: runs(id, state, case_json, directory, reason, idempotency_key, request_digest,
+// created_s, progress_json, study_id) and studies(id, study_json, created_s, idempotency_key,
+// request_digest, run_ids_json); a study is written with its runs in one transaction. The
+// sqlite3 API stays in registry.cpp.
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 struct sqlite3;
+struct sqlite3_stmt;
 
 namespace riser::server {
 
@@ -59,8 +63,10 @@ class Registry {
   void remove(const std::string& id);
   // Every run, in id order.
   std::vector<RegistryRecord> all() const;
-  // Inserts or replaces a study; on disk when it returns.
-  void put_study(const StudyRegistryRecord& record);
+  // Inserts or replaces a study and its runs in one transaction: on disk, all of them, when it
+  // returns; none of them when it throws (or the process dies before).
+  void put_study_with_runs(const StudyRegistryRecord& study,
+                           const std::vector<RegistryRecord>& runs);
   void remove_study(const std::string& id);
   // Every study, in id order.
   std::vector<StudyRegistryRecord> all_studies() const;
@@ -68,6 +74,12 @@ class Registry {
   std::string journal_mode() const;
 
  private:
+  struct StatementDeleter {
+    void operator()(sqlite3_stmt* statement) const;
+  };
+  using Statement = std::unique_ptr<sqlite3_stmt, StatementDeleter>;
+
+  Statement prepare(const char* sql) const;
   void execute(const std::string& sql) const;
   bool has_column(const std::string& table, const std::string& column) const;
   [[noreturn]] void fail(const std::string& what) const;

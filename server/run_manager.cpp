@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "server/unix_time.hpp"
 #include "sim/case/case_json.hpp"
@@ -183,8 +184,8 @@ std::size_t RunManager::queued(bool of_studies) const {
   }));
 }
 
-std::string RunManager::add_run(const Case& c, const SubmitRequest& request,
-                                const std::string& study_id) {
+std::pair<std::unique_ptr<RunManager::Run>, RegistryRecord> RunManager::make_run(
+    const Case& c, const SubmitRequest& request, const std::string& study_id) {
   char id[24];
   std::snprintf(id, sizeof id, "run-%06llu", static_cast<unsigned long long>(next_id_++));
   auto run = std::make_unique<Run>();
@@ -200,13 +201,24 @@ std::string RunManager::add_run(const Case& c, const SubmitRequest& request,
   run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
   run->idempotency_key = request.idempotency_key;
   run->request_digest = request.request_digest;
-  registry_.put({id, "queued", run->status.case_json, run->status.directory.string(), "",
-                 request.idempotency_key, request.request_digest, run->status.created_s,
-                 progress_for_registry(run->progress), study_id});
-  if (!request.idempotency_key.empty()) by_key_[request.idempotency_key] = id;
+  RegistryRecord record{id,
+                        "queued",
+                        run->status.case_json,
+                        run->status.directory.string(),
+                        "",
+                        request.idempotency_key,
+                        request.request_digest,
+                        run->status.created_s,
+                        progress_for_registry(run->progress),
+                        study_id};
+  return {std::move(run), std::move(record)};
+}
+
+void RunManager::add_run(std::unique_ptr<Run> run) {
+  const std::string id = run->status.id;
+  if (!run->idempotency_key.empty()) by_key_[run->idempotency_key] = id;
   runs_.emplace(id, std::move(run));
   queue_.push_back(id);
-  return id;
 }
 
 SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
@@ -220,22 +232,52 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
     }
   }
   if (queued(false) >= config_.queue_limit) return {Submit::queue_full, ""};
-  const std::string id = add_run(c, request, "");
+  auto [run, record] = make_run(c, request, "");
+  registry_.put(record);
+  const std::string id = run->status.id;
+  add_run(std::move(run));
   lock.unlock();
   wake_.notify_one();
   return {Submit::accepted, id};
 }
 
-std::optional<std::vector<std::string>> RunManager::submit_study_runs(
-    const std::vector<Case>& cases, const std::string& study_id) {
-  std::unique_lock lock(mutex_);
-  if (queued(true) + cases.size() > config_.study_queue_limit) return std::nullopt;
-  std::vector<std::string> ids;
-  for (const Case& c : cases)
-    ids.push_back(add_run(c, {}, study_id));
-  lock.unlock();
+RunManager::StudyRuns::StudyRuns(StudyRuns&& other) noexcept
+    : manager_(std::exchange(other.manager_, nullptr)),
+      runs_(std::move(other.runs_)),
+      records_(std::move(other.records_)),
+      ids_(std::move(other.ids_)) {}
+
+RunManager::StudyRuns::~StudyRuns() {
+  if (manager_ == nullptr) return;
+  const std::lock_guard lock(manager_->mutex_);
+  manager_->reserved_study_runs_ -= runs_.size();
+}
+
+std::optional<RunManager::StudyRuns> RunManager::reserve_study_runs(const std::vector<Case>& cases,
+                                                                    const std::string& study_id) {
+  const std::lock_guard lock(mutex_);
+  if (queued(true) + reserved_study_runs_ + cases.size() > config_.study_queue_limit)
+    return std::nullopt;
+  StudyRuns reserved(*this);
+  for (const Case& c : cases) {
+    auto [run, record] = make_run(c, {}, study_id);
+    reserved.ids_.push_back(record.id);
+    reserved.records_.push_back(std::move(record));
+    reserved.runs_.push_back(std::move(run));
+  }
+  reserved_study_runs_ += cases.size();
+  return reserved;
+}
+
+void RunManager::admit_study_runs(StudyRuns runs) {
+  {
+    const std::lock_guard lock(mutex_);
+    reserved_study_runs_ -= runs.runs_.size();
+    runs.manager_ = nullptr;
+    for (std::unique_ptr<Run>& run : runs.runs_)
+      add_run(std::move(run));
+  }
   wake_.notify_all();
-  return ids;
 }
 
 Control RunManager::apply(Run& run, RunEvent event) {
@@ -293,20 +335,26 @@ Control RunManager::remove(const std::string& id) {
     const std::lock_guard lock(mutex_);
     const auto found = runs_.find(id);
     if (found == runs_.end()) {
+      // A run removed a moment ago whose directory is still going is not an orphan.
       const fs::path orphan = config_.data_dir / "runs" / id;
-      if (!is_run_id(id) || !fs::exists(orphan)) return Control::not_found;
+      if (!is_run_id(id) || removing_.contains(id) || !fs::exists(orphan))
+        return Control::not_found;
       remove_orphan(orphan);
       ++reconciliation_.orphans_removed_by_delete;
       return Control::ok;
     }
-    if (apply(*found->second, RunEvent::remove) == Control::conflict) return Control::conflict;
-    registry_.remove(id);
+    if (!next(found->second->status.state, RunEvent::remove)) return Control::conflict;
+    registry_.remove(id);  // throws RegistryError, and then nothing has changed
+    apply(*found->second, RunEvent::remove);
     if (!found->second->idempotency_key.empty()) by_key_.erase(found->second->idempotency_key);
     removed = std::move(found->second);
     runs_.erase(found);
+    removing_.insert(id);
   }
   std::error_code ignored;
   fs::remove_all(removed->status.directory, ignored);
+  const std::lock_guard lock(mutex_);
+  removing_.erase(id);
   return Control::ok;
 }
 

@@ -21,6 +21,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <utility>
@@ -98,6 +99,8 @@ struct SubmitResult {
 };
 
 class RunManager {
+  struct Run;
+
  public:
   struct Config {
     std::filesystem::path data_dir;  // registry.sqlite and runs/<id>/
@@ -122,17 +125,41 @@ class RunManager {
   RunManager& operator=(const RunManager&) = delete;
 
   SubmitResult submit(const Case& c, const SubmitRequest& request = {});
-  // Queues every case as a run of study `study_id`, all or none: none when they would take the
-  // study runs waiting beyond study_queue_limit. The ids are in the order of `cases`.
-  std::optional<std::vector<std::string>> submit_study_runs(const std::vector<Case>& cases,
-                                                            const std::string& study_id);
+
+  // The runs of a study between being made and being queued. reserve_study_runs makes them
+  // (their ids and registry rows) without storing or showing them; the study manager stores the
+  // rows with the study's in one transaction, then admit_study_runs queues them all. Dropped
+  // without admit, they are forgotten, and nothing of them was ever seen.
+  class StudyRuns {
+   public:
+    StudyRuns(StudyRuns&& other) noexcept;
+    StudyRuns& operator=(StudyRuns&&) = delete;
+    ~StudyRuns();
+    const std::vector<std::string>& ids() const { return ids_; }  // in the order of the cases
+    const std::vector<RegistryRecord>& records() const { return records_; }
+
+   private:
+    friend class RunManager;
+    explicit StudyRuns(RunManager& manager) : manager_(&manager) {}
+    RunManager* manager_;  // null once admitted or moved from
+    std::vector<std::unique_ptr<Run>> runs_;
+    std::vector<RegistryRecord> records_;
+    std::vector<std::string> ids_;
+  };
+  // Makes every case a run of study `study_id`; none when they would take the study runs waiting
+  // (and reserved) beyond study_queue_limit.
+  std::optional<StudyRuns> reserve_study_runs(const std::vector<Case>& cases,
+                                              const std::string& study_id);
+  // Queues runs whose rows the registry holds.
+  void admit_study_runs(StudyRuns runs);
   std::size_t study_queue_limit() const { return config_.study_queue_limit; }
   const std::filesystem::path& data_dir() const { return config_.data_dir; }
   Control pause(const std::string& id);
   Control resume(const std::string& id);
   Control cancel(const std::string& id);
   // Removes a run that has ended, with its directory; for an id with no run, a directory of that
-  // name left under runs/ (an interrupted delete) is removed instead.
+  // name left under runs/ (an interrupted delete) is removed instead. Throws RegistryError when
+  // the registry cannot record it, and then the run stays as it was.
   Control remove(const std::string& id);
   std::optional<RunRecord> status(const std::string& id) const;
   std::vector<RunRecord> list() const;
@@ -165,8 +192,12 @@ class RunManager {
 
   // The run with this id, or null; the caller holds mutex_.
   Run* find(const std::string& id) const;
-  // Makes, records and queues a run (the caller holds mutex_).
-  std::string add_run(const Case& c, const SubmitRequest& request, const std::string& study_id);
+  // A new run with the next id, and its registry row (the caller holds mutex_).
+  std::pair<std::unique_ptr<Run>, RegistryRecord> make_run(const Case& c,
+                                                           const SubmitRequest& request,
+                                                           const std::string& study_id);
+  // Shows and queues a run whose row the registry holds (the caller holds mutex_).
+  void add_run(std::unique_ptr<Run> run);
   // The runs waiting that belong to a study, or to none (the caller holds mutex_).
   std::size_t queued(bool of_studies) const;
   RunRecord status_of(const Run& run) const;
@@ -192,6 +223,8 @@ class RunManager {
   std::atomic<bool> stopping_ = false;
   int recovered_ = 0, unrecoverable_ = 0;
   Reconciliation reconciliation_;
+  std::set<std::string> removing_;       // runs removed whose directories are being removed
+  std::size_t reserved_study_runs_ = 0;  // made by reserve_study_runs, not yet admitted
   std::vector<std::jthread> workers_;
 };
 

@@ -28,6 +28,8 @@ constexpr std::size_t kMaxViewerMessageBytes = 4096;
 // queues one reply; a viewer that sends faster than it reads its replies is closed (1008)
 // instead of growing the queue.
 constexpr std::size_t kMaxQueuedControl = 64;
+// The largest close code RFC 6455 section 7.4.2 gives a meaning (4000-4999: private use).
+constexpr std::uint16_t kLargestCloseCode = 4999;
 
 std::uint64_t sequence_of(const std::string& bytes) {
   std::uint64_t sequence = 0;
@@ -61,6 +63,14 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     timeout.keep_alive_pings = true;
     ws_.set_option(timeout);
     ws_.read_message_max(kMaxViewerMessageBytes);
+    // Beast echoes any close code above 999 it does not know to be reserved; RFC 6455 section
+    // 7.4 defines none above 4999, so such a close fails the connection instead of being echoed.
+    ws_.control_callback([this](websocket::frame_type kind, beast::string_view) {
+      if (kind == websocket::frame_type::close && ws_.reason().code > kLargestCloseCode) {
+        beast::error_code shut;
+        beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, shut);
+      }
+    });
     ws_.set_option(websocket::stream_base::decorator(
         [](websocket::response_type& response) { response.set(http::field::server, "riserd"); }));
     ws_.async_accept(upgrade_,

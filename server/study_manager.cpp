@@ -56,11 +56,23 @@ void StudyManager::recover() {
                 record.idempotency_key,
                 record.request_digest,
                 ids_from_json(record.run_ids_json)};
-    // A crash between queueing the runs and recording their ids: they are the study's runs, in
-    // id order, which is the order they were queued in.
-    if (entry.run_ids.empty())
-      for (const RunRecord& run : all_runs)
-        if (run.study_id == record.id) entry.run_ids.push_back(run.id);
+    // riserd before 2026-12 stored a study's row first and its runs one commit each, so a crash
+    // could leave part of a study. Its client was never answered: the study is dropped, and the
+    // runs it did store are cancelled.
+    if (entry.run_ids.size() != entry.study.runs().size()) {
+      std::size_t stored = 0;
+      for (const RunRecord& run : all_runs) {
+        if (run.study_id != record.id) continue;
+        ++stored;
+        if (!is_terminal(run.state)) runs_.cancel(run.id);
+      }
+      std::fprintf(stderr,
+                   "riserd: study %s was stored in part (%zu of its %zu runs) by a riserd that "
+                   "crashed while storing it; it is dropped and those runs are cancelled\n",
+                   record.id.c_str(), stored, entry.study.runs().size());
+      registry_.remove_study(record.id);
+      continue;
+    }
     if (!entry.idempotency_key.empty()) by_key_[entry.idempotency_key] = record.id;
     studies_.emplace(record.id, std::move(entry));
   }
@@ -84,18 +96,16 @@ SubmitResult StudyManager::submit(const Study& study, const std::string& study_j
   std::vector<Case> cases;
   for (const StudyRun& run : study.runs())
     cases.push_back(run.spec);
-  // The row first, so that a crash while the runs are queued leaves them a study to belong to.
-  registry_.put_study(
-      {entry.id, study_json, entry.created_s, entry.idempotency_key, entry.request_digest, "[]"});
-  std::optional<std::vector<std::string>> ids = runs_.submit_study_runs(cases, entry.id);
-  if (!ids) {
-    registry_.remove_study(entry.id);
-    return {Submit::queue_full, ""};
-  }
+  std::optional<RunManager::StudyRuns> reserved = runs_.reserve_study_runs(cases, entry.id);
+  if (!reserved) return {Submit::queue_full, ""};
+  entry.run_ids = reserved->ids();
+  // One transaction on this manager's own connection, outside the run manager's lock: the
+  // study is on disk with every run, or not at all, and nothing waits for the fsync meanwhile.
+  registry_.put_study_with_runs({entry.id, study_json, entry.created_s, entry.idempotency_key,
+                                 entry.request_digest, ids_json(entry.run_ids)},
+                                reserved->records());
+  runs_.admit_study_runs(std::move(*reserved));
   ++next_id_;
-  entry.run_ids = std::move(*ids);
-  registry_.put_study({entry.id, study_json, entry.created_s, entry.idempotency_key,
-                       entry.request_digest, ids_json(entry.run_ids)});
   if (!entry.idempotency_key.empty()) by_key_[entry.idempotency_key] = entry.id;
   studies_.emplace(entry.id, std::move(entry));
   return {Submit::accepted, id};

@@ -3,8 +3,9 @@
 // The daemon's studies (sim/study): a study submitted over the API is validated as a whole, then
 // every member x seed becomes an ordinary run of the run manager, queued all at once, which
 // streams, pauses and opens in the viewer like any other. The study itself is a registry row (its
-// JSON as submitted and its runs' ids) and a directory, data_dir/studies/<id>/, for its results.h5.
-// Its state, counts, progress and numbers are read from its runs whenever they are asked for.
+// JSON as submitted and its runs' ids), stored with its runs' rows in one transaction, and a
+// directory, data_dir/studies/<id>/, for its results.h5. Its state, counts, progress and numbers
+// are read from its runs whenever they are asked for.
 
 #include <cstdint>
 #include <map>
@@ -44,9 +45,10 @@ struct StudyReport {
 class StudyManager {
  public:
   // Reads the studies from the registry in the run manager's data directory; throws
-  // RegistryError.
+  // RegistryError. A study stored in part by an older riserd is dropped, its runs cancelled.
   StudyManager(RunManager& runs, StudyLimits limits);
 
+  // Throws RegistryError when the study cannot be stored, and then nothing of it exists.
   SubmitResult submit(const Study& study, const std::string& study_json,
                       const SubmitRequest& request = {});
   std::vector<StudyView> list() const;

@@ -26,7 +26,9 @@ std::vector<fs::path> snapshot_files(const fs::path& directory) {
   std::vector<fs::path> files;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(directory / "snapshots", error)) {
-    if (is_snapshot_name(entry.path().filename().string())) files.push_back(entry.path());
+    if (is_snapshot_name(entry.path().filename().string()) &&
+        fs::is_regular_file(entry.symlink_status()))
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;

@@ -1,5 +1,6 @@
 #include "sim/study/study.hpp"
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -15,6 +16,16 @@ using spec::format_number;
 using spec::in_quotes;
 
 constexpr std::size_t kMaxNameLength = 200;
+
+// Whether the document has the member `target` names. An array index too large for any array
+// (nlohmann throws on those) names no member.
+bool has_member(const Json& document, const Json::json_pointer& target) {
+  try {
+    return document.contains(target);
+  } catch (const Json::exception&) {
+    return false;
+  }
+}
 
 class StudyReader {
  public:
@@ -287,8 +298,17 @@ class StudyReader {
       }
     }
     if (const auto first = document.find("first_seed"); first != document.end()) {
-      if (!first->is_number_integer() || first->get<std::int64_t>() < 0) {
-        error("/first_seed", "expected an integer >= 0");
+      // The last run's seed, first_seed + seeds - 1, is a case seed and must fit one.
+      const std::int64_t most = std::numeric_limits<std::int64_t>::max() - (study_.seeds - 1);
+      const bool fits =
+          first->is_number_integer() &&
+          (first->is_number_unsigned()
+               ? first->get<std::uint64_t>() <= static_cast<std::uint64_t>(most)
+               : first->get<std::int64_t>() >= 0 && first->get<std::int64_t>() <= most);
+      if (!fits) {
+        error("/first_seed", "expected an integer in [0, " + std::to_string(most) +
+                                 "], so that the last of the " + std::to_string(study_.seeds) +
+                                 " seeds is at most 2^63 - 1");
       } else {
         study_.first_seed = first->get<std::int64_t>();
       }
@@ -331,7 +351,7 @@ class StudyReader {
         error("/axes/" + std::to_string(a) + "/pointer", "not a JSON pointer (RFC 6901)");
         continue;
       }
-      if (!document.contains(target)) {
+      if (!has_member(document, target)) {
         error("/axes/" + std::to_string(a) + "/pointer",
               "the resolved base case has no member " + pointer);
         continue;

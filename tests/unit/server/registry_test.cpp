@@ -1,7 +1,8 @@
 // The registry (server/registry.cpp): runs and studies stored in SQLite with a WAL journal read
-// back after the database is closed and opened again (every column), state updates, removal, a
-// registry of the layout before studies opened with its runs kept, and clear errors for a run
-// that is not there or a file that cannot be opened.
+// back after the database is closed and opened again (every column), a study stored with its runs
+// in one transaction or not at all, state updates, removal, a registry of the layout before
+// studies opened with its runs kept, and clear errors for a run that is not there or a file that
+// cannot be opened.
 
 #include "server/registry.hpp"
 
@@ -22,14 +23,38 @@ TEST(Registry, StudiesSurviveReopeningAndRunsKnowTheirStudy) {
                               "",           1.8e9,    "{}", "study-000001"};
   {
     Registry registry(file);
-    registry.put_study(study);
-    registry.put_study({"study-000002", "{}", 1.8e9, "", "", "[]"});
+    registry.put_study_with_runs(study, {member});
+    registry.put_study_with_runs({"study-000002", "{}", 1.8e9, "", "", "[]"}, {});
     registry.remove_study("study-000002");
-    registry.put(member);
   }
   const Registry reopened(file);
   EXPECT_EQ(reopened.all_studies(), std::vector<StudyRegistryRecord>{study});
   EXPECT_EQ(reopened.all(), std::vector<RegistryRecord>{member});
+}
+
+TEST(Registry, AStudyIsStoredWithAllItsRunsOrNotAtAll) {
+  const fs::path file = fs::temp_directory_path() / "riser_registry_study_transaction.sqlite";
+  fs::remove(file);
+  std::vector<RegistryRecord> runs;
+  for (const char* id : {"run-000001", "run-000002", "run-000003"})
+    runs.push_back({id, "queued", "{}", id, "", "", "", 1.8e9, "{}", "study-000001"});
+  const StudyRegistryRecord study{"study-000001", "{}", 1.8e9, "", "", "[]"};
+  Registry registry(file);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TRIGGER full BEFORE INSERT ON runs WHEN NEW.id = 'run-000003' "
+                         "BEGIN SELECT RAISE(ABORT, 'database or disk is full'); END",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  EXPECT_THROW(registry.put_study_with_runs(study, runs), RegistryError);
+  EXPECT_TRUE(registry.all_studies().empty());
+  EXPECT_TRUE(registry.all().empty()) << "the two runs before the failure are rolled back";
+  ASSERT_EQ(sqlite3_exec(db, "DROP TRIGGER full", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  registry.put_study_with_runs(study, runs);
+  EXPECT_EQ(registry.all_studies().size(), 1u);
+  EXPECT_EQ(registry.all(), runs);
 }
 
 TEST(Registry, ARegistryFromBeforeStudiesKeepsItsRuns) {

@@ -1,11 +1,12 @@
 // The study manager (server/study_manager.cpp): a study's runs are queued all at once as runs of
 // the study, in the order of Study::runs(); a study and its runs survive a restart of the daemon
-// on the same data directory, its runs going on; a study whose runs were queued before their ids
-// were recorded (a crash in between) finds them by their study id.
+// on the same data directory, its runs going on; a study that cannot be stored leaves nothing; a
+// study stored in part (by riserd before studies were one transaction) is dropped.
 
 #include "server/study_manager.hpp"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include "server/in_process_executor.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -67,25 +68,62 @@ TEST(StudyManager, RunsAreQueuedInTheOrderOfTheStudyAndSurviveARestart) {
   EXPECT_EQ(runs.queue_depth(), 4u) << "the runs go on after the restart";
 }
 
-TEST(StudyManager, RunsQueuedBeforeTheirIdsWereRecordedAreFoundByTheirStudy) {
-  const std::filesystem::path data = fresh_directory("crash") / "data";
-  std::vector<std::string> ids;
+TEST(StudyManager, AStudyThatCannotBeStoredLeavesNoRunAndNoId) {
+  const std::filesystem::path data = fresh_directory("unstorable") / "data";
+  RunManager runs(no_workers(data));
+  StudyManager studies(runs, {});
+  {
+    // A trigger refuses the fourth run's row as a full disk would refuse its page.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((data / "registry.sqlite").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "CREATE TRIGGER full BEFORE INSERT ON runs WHEN NEW.id = 'run-000004' "
+                           "BEGIN SELECT RAISE(ABORT, 'database or disk is full'); END",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    EXPECT_THROW(studies.submit(two_members(), std::string(kStudy), {"key-1", "digest-1"}),
+                 RegistryError);
+    ASSERT_EQ(sqlite3_exec(db, "DROP TRIGGER full", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  EXPECT_TRUE(runs.list().empty()) << "no run of the refused study may exist, or compute";
+  EXPECT_EQ(runs.queue_depth(), 0u);
+  EXPECT_TRUE(studies.list().empty());
+  const SubmitResult retried =
+      studies.submit(two_members(), std::string(kStudy), {"key-1", "digest-1"});
+  EXPECT_EQ(retried.outcome, Submit::accepted) << "the key was never used: a retry is new";
+  EXPECT_EQ(retried.id, "study-000001") << "the refused study took no id";
+  EXPECT_EQ(studies.get(retried.id)->runs.size(), 4u);
+  EXPECT_EQ(runs.queue_depth(), 4u);
+}
+
+TEST(StudyManager, AStudyStoredInPartByAnOlderRiserdIsDroppedAndItsRunsCancelled) {
+  const std::filesystem::path data = fresh_directory("partial") / "data";
   {
     RunManager runs(no_workers(data));
     std::vector<Case> cases;
     for (const StudyRun& run : two_members().runs())
       cases.push_back(run.spec);
-    ids = *runs.submit_study_runs(cases, "study-000001");
+    std::optional<RunManager::StudyRuns> reserved = runs.reserve_study_runs(cases, "study-000001");
+    ASSERT_TRUE(reserved);
+    // What the older riserd left after a crash: the row with no ids, and two of four runs.
+    std::vector<RegistryRecord> first_two(reserved->records().begin(),
+                                          reserved->records().begin() + 2);
     Registry registry(data / "registry.sqlite");
-    registry.put_study({"study-000001", std::string(kStudy), 1.8e9, "", "", "[]"});
+    registry.put_study_with_runs({"study-000001", std::string(kStudy), 1.8e9, "key", "d", "[]"},
+                                 first_two);
   }
   RunManager runs(no_workers(data));
-  const StudyManager studies(runs, {});
-  const std::optional<StudyView> recovered = studies.get("study-000001");
-  ASSERT_TRUE(recovered);
-  ASSERT_EQ(recovered->runs.size(), 4u);
-  for (std::size_t k = 0; k < 4; ++k)
-    EXPECT_EQ(recovered->runs[k].run_id, ids[k]);
+  StudyManager studies(runs, {});
+  EXPECT_FALSE(studies.get("study-000001")) << "a partial study is never replayed as whole";
+  const std::vector<RunRecord> left = runs.list();
+  ASSERT_EQ(left.size(), 2u);
+  for (const RunRecord& run : left)
+    EXPECT_EQ(run.state, RunState::cancelled) << run.id;
+  EXPECT_EQ(runs.queue_depth(), 0u);
+  const SubmitResult again = studies.submit(two_members(), std::string(kStudy), {"key", "d"});
+  EXPECT_EQ(again.outcome, Submit::accepted) << "its key is free again";
+  EXPECT_EQ(again.id, "study-000002");
 }
 
 }  // namespace

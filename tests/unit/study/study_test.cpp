@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "sim/case/case_json.hpp"
@@ -128,6 +129,35 @@ TEST(Study, TheStudyItselfIsCheckedMemberByMember) {
   EXPECT_TRUE(has_error(window, "/window/to_s", "ends at 1.2 s")) << errors_of(window);
   for (const char* text : {"", "[]", "{", "null", "{\"name\": 1}"})
     EXPECT_FALSE(parse_study(text).ok()) << text;
+}
+
+TEST(Study, AnArrayIndexBeyondAnyArrayNamesNoMemberAndIsNoException) {
+  // Once a 500 from riserd and a SIGABRT from riser study: nlohmann throws on such an index.
+  for (const char* pointer : {"/species/99999999999999999999", "/species/18446744073709551616",
+                              "/species/2", "/species/-", "/species/01"}) {
+    const std::string text = std::string(R"({"name": "x", "base": {"preset": "inelastic"},
+        "axes": [{"pointer": ")") +
+                             pointer + R"(", "values": [1]}]})";
+    StudyParseResult r;
+    ASSERT_NO_THROW(r = parse_study(text)) << pointer;
+    EXPECT_TRUE(has_error(r, "/axes/0/pointer", "no member")) << pointer << errors_of(r);
+  }
+}
+
+TEST(Study, TheLastSeedFitsACaseSeed) {
+  // Once accepted, making a run with seed -2^63 that a direct submission refuses.
+  const auto study = [](const std::string& seeds) {
+    return parse_study(R"({"name": "x", "base": {"preset": "inelastic"}, )" + seeds + "}");
+  };
+  const StudyParseResult over = study(R"("first_seed": 9223372036854775807, "seeds": 3)");
+  EXPECT_TRUE(has_error(over, "/first_seed", "[0, 9223372036854775805]")) << errors_of(over);
+  const StudyParseResult unsigned_over = study(R"("first_seed": 18446744073709551615)");
+  EXPECT_TRUE(has_error(unsigned_over, "/first_seed", "at most 2^63 - 1"))
+      << errors_of(unsigned_over);
+  EXPECT_FALSE(study(R"("first_seed": -1)").ok());
+  const StudyParseResult edge = study(R"("first_seed": 9223372036854775805, "seeds": 3)");
+  ASSERT_TRUE(edge.ok()) << errors_of(edge);
+  EXPECT_EQ(edge.value->runs().back().seed, std::numeric_limits<std::int64_t>::max());
 }
 
 TEST(Study, TheLimitsHold) {
