@@ -45,7 +45,8 @@ set(RISER_CASE_SOURCES
   sim/particles/overlap_check.cpp
 )
 
-# The daemon without its transport: the API's handlers and router, the request-target decoder,
+# The daemon without its transport: the API's handlers and router, the request-target decoder and
+# the cross-site checks,
 # the run manager and its registry, the study manager, the frame slots and the viewers'
 # subscription messages.
 set(RISER_API_SOURCES
@@ -59,6 +60,7 @@ set(RISER_API_SOURCES
   server/frame_slot.cpp
   server/problem.cpp
   server/registry.cpp
+  server/request_origin.cpp
   server/request_target.cpp
   server/router.cpp
   server/run_manager.cpp

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "server/problem.hpp"
+#include "server/request_origin.hpp"
 
 namespace riser::server {
 namespace {
@@ -78,7 +79,16 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
   router_.fallback([this](const Request& r, const PathParams&) { return static_file(r); });
 }
 
+std::optional<Response> Api::refuse_cross_site(const Request& request, bool websocket_handshake) {
+  std::optional<Response> refused =
+      cross_site_problem(request, websocket_handshake, config_.allowed_hosts);
+  if (refused && static_cast<std::size_t>(refused->status) < metrics_.responses_by_status.size())
+    ++metrics_.responses_by_status[static_cast<std::size_t>(refused->status)];
+  return refused;
+}
+
 Response Api::handle(const Request& request) {
+  if (std::optional<Response> refused = refuse_cross_site(request, false)) return *refused;
   Response response;
   if (config_.token && is_mutating(request.method) &&
       !constant_time_equal(request.header("authorization").value_or(""),

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "server/http_message.hpp"
 #include "server/metrics.hpp"
@@ -27,6 +28,7 @@ struct ApiConfig {
   std::filesystem::path web_dir;     // static files served at /; empty: none
   int retry_after_s = 30;            // the Retry-After of a full queue
   int workers = 1;
+  std::vector<std::string> allowed_hosts;  // DNS names a Host header may give (--allow-host)
 };
 
 class Api {
@@ -35,6 +37,9 @@ class Api {
 
   // Answers one request; counts the response in the metrics.
   Response handle(const Request& request);
+  // The refusal of a request a page of another site could have sent (request_origin.hpp), for
+  // handle() and for the WebSocket handshake, which does not pass through it; counted.
+  std::optional<Response> refuse_cross_site(const Request& request, bool websocket_handshake);
   // Stops accepting submissions (503) while the daemon shuts down; readiness turns 503.
   void drain() { draining_ = true; }
   const Router& router() const { return router_; }

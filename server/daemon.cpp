@@ -137,6 +137,7 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   api.token = p.config.token;
   api.web_dir = p.config.web_dir;
   api.workers = p.config.workers;
+  api.allowed_hosts = p.config.allowed_hosts;
   p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
   // Built in place: the registry of idle connections holds a mutex and does not move.
   p.context.reset(new SessionContext{

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "server/slurm_executor.hpp"
 #include "sim/case/case_error.hpp"
@@ -28,6 +29,7 @@ struct DaemonConfig {
   SlurmSettings slurm;             // with executor "slurm"
   int io_threads = 2;
   std::optional<std::string> token;
+  std::vector<std::string> allowed_hosts;  // names besides IP addresses and localhost
   std::filesystem::path web_dir;
   CaseLimits limits;
   std::size_t queue_limit = 16;

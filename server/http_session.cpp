@@ -150,16 +150,18 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       send(problem(400, "bad-request-target", "Bad request target", why), false);
       return;
     }
-    if (beast::websocket::is_upgrade(message)) {
-      upgrade(std::move(message), *target);
-      return;
-    }
     Request request;
     request.method = std::string(message.method_string());
     request.path = target->path;
     request.query = target->query;
     for (const auto& field : message)
       request.headers[lower_case(field.name_string())] = std::string(field.value());
+    if (beast::websocket::is_upgrade(message)) {
+      if (std::optional<Response> refused = context_.api.refuse_cross_site(request, true))
+        return send(*refused, false);
+      upgrade(std::move(message), *target);
+      return;
+    }
     request.body = std::move(message.body());
     net::post(context_.handler_threads, [self = shared_from_this(), request = std::move(request),
                                          keep_alive = message.keep_alive()] {

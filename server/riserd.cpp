@@ -36,6 +36,9 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --slurm-poll S         how often each job is looked at, in seconds (default 0.5): one squeue
                          call per job followed; raise it on a busy cluster
   --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
+  --allow-host NAME      a DNS name the Host header may give besides IP addresses and
+                         localhost (repeatable); requests for other names are refused (403),
+                         as are changes and streams asked for by another site's page
   --web DIR              static files served at / (default: the viewer the build assembled,
                          ../viewer from riserd's directory, when it is there)
   --queue-limit N        runs that may wait for a worker (default 16); beyond, 503
@@ -103,6 +106,9 @@ int main(int argc, char** argv) {
     } else if (option == "--workers") {
       good = parse_number(value, config.workers);
       workers_given = true;
+    } else if (option == "--allow-host") {
+      good = !value.empty() && value.find_first_of(":/[] ") == std::string_view::npos;
+      config.allowed_hosts.emplace_back(value);
     } else if (option == "--token") {
       config.token = std::string(value);
     } else if (option == "--web") {

@@ -70,7 +70,7 @@ TEST(Hostile, BytesThatAreNotUtf8InAPathAreA400AndNeverAnAbort) {
   DaemonProcess daemon(fresh_directory("utf8"));
   // Once: terminate() in the WebSocket upgrade, 500 with the exception text in ordinary GETs.
   const std::string upgrade =
-      "GET /api/v1/runs/%FF/stream HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\n"
+      "GET /api/v1/runs/%FF/stream HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\n"
       "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
       "Sec-WebSocket-Version: 13\r\n\r\n";
   EXPECT_EQ(status_of(raw_http(daemon.port(), upgrade)), 400);
@@ -133,20 +133,20 @@ TEST(Hostile, OnlyApplicationJsonIsTakenAsJson) {
 
 TEST(Hostile, TransferEncodingOtherThanChunkedIsRefusedAndNothingIsSmuggled) {
   DaemonProcess daemon(fresh_directory("smuggle"));
-  const std::string smuggled = "DELETE /api/v1/runs/run-1 HTTP/1.1\r\nHost: x\r\n\r\n";
+  const std::string smuggled = "DELETE /api/v1/runs/run-1 HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
   for (const std::string coding : {"identity", "gzip", "foo", "chunked, identity"}) {
-    const std::string reply =
-        raw_http(daemon.port(),
-                 "POST /api/v1/runs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                 "Transfer-Encoding: " +
-                     coding + "\r\nContent-Length: " + std::to_string(smuggled.size()) +
-                     "\r\n\r\n" + smuggled);
+    const std::string reply = raw_http(
+        daemon.port(),
+        "POST /api/v1/runs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+        "Transfer-Encoding: " +
+            coding + "\r\nContent-Length: " + std::to_string(smuggled.size()) + "\r\n\r\n" +
+            smuggled);
     EXPECT_EQ(status_of(reply), 400) << coding << ": " << reply;
     // One response, then the close: the body was never read as a request.
     EXPECT_EQ(reply.find("HTTP/1.1", 1), std::string::npos) << coding << ": " << reply;
   }
   const std::string gzip = raw_http(daemon.port(),
-                                    "POST /api/v1/runs HTTP/1.1\r\nHost: x\r\n"
+                                    "POST /api/v1/runs HTTP/1.1\r\nHost: 127.0.0.1\r\n"
                                     "Transfer-Encoding: gzip, chunked\r\n\r\n0\r\n\r\n");
   EXPECT_EQ(status_of(gzip), 501) << gzip;
   EXPECT_NE(gzip.find("application/problem+json"), std::string::npos);
@@ -156,7 +156,7 @@ TEST(Hostile, TransferEncodingOtherThanChunkedIsRefusedAndNothingIsSmuggled) {
 TEST(Hostile, WebSocketHandshakeErrorsAreProblemDocuments) {
   DaemonProcess daemon(fresh_directory("handshake"));
   const std::string head =
-      "GET /api/v1/runs/run-1/stream HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\n"
+      "GET /api/v1/runs/run-1/stream HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\n"
       "Connection: Upgrade\r\n";
   const std::string empty_key =
       raw_http(daemon.port(), head + "Sec-WebSocket-Key: \r\nSec-WebSocket-Version: 13\r\n\r\n");
@@ -285,7 +285,8 @@ TEST(Hostile, AtTheConnectionLimitAnIdleConnectionMakesRoomAndOnlyBusyOnesRefuse
   ASSERT_EQ(viewers.size(), 20u);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   for (int k = 0; k < 10; ++k) {
-    const std::string reply = raw_http(daemon.port(), "GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+    const std::string reply =
+        raw_http(daemon.port(), "GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
     EXPECT_EQ(status_of(reply), 503) << reply;
     EXPECT_NE(reply.find("too-many-connections"), std::string::npos) << reply;
   }

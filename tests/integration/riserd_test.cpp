@@ -215,7 +215,7 @@ TEST(Riserd, BadRequestsAreAnsweredWithProblemDetails) {
   EXPECT_EQ(end_time["errors"][0]["pointer"], "/overrides/time/end_s");
   const std::string oversized_header = raw_http(
       daemon.port(),
-      "GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(20000, 'h') + "\r\n\r\n");
+      "GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " + std::string(20000, 'h') + "\r\n\r\n");
   EXPECT_EQ(oversized_header.substr(0, 12), "HTTP/1.1 431");
   EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);  // the daemon is unharmed
 }

@@ -39,7 +39,8 @@ double metric(unsigned short port, const std::string& name) {
 TEST(Stream, HelloFramesAndTheEnd) {
   const fs::path data = fresh_directory("frames");
   DaemonProcess daemon(data, {"--workers", "1"});
-  const std::string id = submit(daemon.port(), 0.02);
+  // 1000 steps: at least a third of a second in a release build, so 30 Hz gives 5 frames or more.
+  const std::string id = submit(daemon.port(), 0.05);
   StreamClient client(daemon.port(), "/api/v1/runs/" + id + "/stream");
   const auto hello_message = client.read();
   ASSERT_TRUE(hello_message && !hello_message->binary);
@@ -113,10 +114,10 @@ TEST(Stream, HelloFramesAndTheEnd) {
     EXPECT_EQ(f.matrices.size(), matrix_values);
   }
   const Frame& last = frames.back();
-  EXPECT_EQ(last.step, 400);
+  EXPECT_EQ(last.step, 1000);
   const output::Snapshot final_snapshot =
-      output::read_snapshot(data / "runs" / id / "snapshots" / "snap_000002.h5");
-  ASSERT_EQ(final_snapshot.step, 400);
+      output::read_snapshot(data / "runs" / id / "snapshots" / "snap_000005.h5");
+  ASSERT_EQ(final_snapshot.step, 1000);
   ASSERT_EQ(final_snapshot.particles.x.size(), last.particle_count());
   for (std::size_t i = 0; i < last.particle_count(); ++i)
     ASSERT_EQ(last.position[2 * i + 1], static_cast<float>(final_snapshot.particles.y[i]));
@@ -131,26 +132,35 @@ TEST(Stream, HelloFramesAndTheEnd) {
   }
   EXPECT_EQ(kinds, (std::vector<bool>{false, true, false}));
   ASSERT_TRUE(replayed);
-  EXPECT_EQ(replayed->step, 400);
+  EXPECT_EQ(replayed->step, 1000);
   EXPECT_GE(metric(daemon.port(), "riser_frames_sent_total"), static_cast<double>(frames.size()));
 }
 
 TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
   DaemonProcess daemon(fresh_directory("slow"), {"--workers", "1", "--viewer-timeout", "1"});
-  // Long enough (a few seconds here) for the frames to fill the stalled viewer's buffers: at
-  // 60 Hz the 512 KiB send buffer holds a few frames of the riser, a fraction of a second.
-  const std::string id = submit(daemon.port(), 0.05);
+  // A run far longer than the test: it waits for the condition it asserts, frames dropped for
+  // the stalled viewer, however slow the machine, instead of hoping a short run lasts that long.
+  const std::string id = submit(daemon.port(), 1.0);
   StreamClient stalled(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
   stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
-  EXPECT_EQ(wait_for_state(daemon.port(), id, "succeeded"), "succeeded");
-  EXPECT_GT(metric(daemon.port(), "riser_frames_dropped_total"), 0.0);
-  // It answers no ping, so the daemon closes it after the 1 s idle timeout (the run itself may
-  // end sooner).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-  while (metric(daemon.port(), "riser_viewers") != 0.0 &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  EXPECT_EQ(metric(daemon.port(), "riser_viewers"), 0.0);
+  const auto steps = [&] {
+    return Json::parse(http(daemon.port(), "GET", "/api/v1/runs/" + id).body)["progress"]["steps"]
+        .get<std::int64_t>();
+  };
+  const auto until = [](auto condition, int seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+    while (!condition() && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return condition();
+  };
+  EXPECT_TRUE(until([&] { return metric(daemon.port(), "riser_frames_dropped_total") > 0.0; }, 120))
+      << "no frame was dropped for a viewer that reads nothing";
+  const std::int64_t steps_then = steps();
+  EXPECT_TRUE(until([&] { return steps() > steps_then + 20; }, 60))
+      << "the run stopped stepping behind the stalled viewer";
+  EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs/" + id + "/cancel").status, 202);
+  // It answers no ping, so the daemon closes it after the 1 s idle timeout.
+  EXPECT_TRUE(until([&] { return metric(daemon.port(), "riser_viewers") == 0.0; }, 15));
   EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);
 }
 
