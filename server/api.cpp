@@ -87,12 +87,15 @@ std::optional<Response> Api::refuse_cross_site(const Request& request, bool webs
   return refused;
 }
 
+bool Api::bears_token(const Request& request) const {
+  return config_.token && constant_time_equal(request.header("authorization").value_or(""),
+                                              "Bearer " + *config_.token);
+}
+
 Response Api::handle(const Request& request) {
   if (std::optional<Response> refused = refuse_cross_site(request, false)) return *refused;
   Response response;
-  if (config_.token && is_mutating(request.method) &&
-      !constant_time_equal(request.header("authorization").value_or(""),
-                           "Bearer " + *config_.token)) {
+  if (config_.token && is_mutating(request.method) && !bears_token(request)) {
     response = problem(401, "unauthorized", "Unauthorized",
                        "this daemon requires \"Authorization: Bearer <token>\" on " +
                            request.method + " requests")

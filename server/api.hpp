@@ -8,6 +8,7 @@
 // (presets, schema, OpenAPI), api_health.cpp (health, readiness, metrics) and api_static.cpp (the
 // viewer's files).
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct ApiConfig {
   int retry_after_s = 30;            // the Retry-After of a full queue
   int workers = 1;
   std::vector<std::string> allowed_hosts;  // DNS names a Host header may give (--allow-host)
+  // Free space of the data directory below which riserd is not ready and refuses submissions
+  // (507), since their runs could not write their results; 0: no floor.
+  std::uintmax_t min_free_bytes = 64u << 20;
 };
 
 class Api {
@@ -40,12 +44,17 @@ class Api {
   // The refusal of a request a page of another site could have sent (request_origin.hpp), for
   // handle() and for the WebSocket handshake, which does not pass through it; counted.
   std::optional<Response> refuse_cross_site(const Request& request, bool websocket_handshake);
+  // Whether the daemon has a token and the request bears it (Authorization: Bearer).
+  bool bears_token(const Request& request) const;
   // Stops accepting submissions (503) while the daemon shuts down; readiness turns 503.
   void drain() { draining_ = true; }
   const Router& router() const { return router_; }
   const ApiConfig& config() const { return config_; }
   // A 500 for a handler that threw: counted, logged with `what`, and nothing of it in the body.
   Response internal_error(const std::string& what);
+  // Why the data directory cannot take a new run now (a 507, or a 503 while the registry cannot
+  // be written); none when it can.
+  std::optional<Response> storage_problem() const;
 
  private:
   Response submit(const Request& request);

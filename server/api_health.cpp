@@ -6,34 +6,32 @@
 
 #include "server/api.hpp"
 #include "server/api_support.hpp"
+#include "server/problem.hpp"
 
 namespace riser::server {
 namespace {
 
 using Json = ApiJson;
 
-constexpr RunState kStates[] = {RunState::queued,    RunState::running, RunState::paused,
-                                RunState::succeeded, RunState::failed,  RunState::cancelled};
-
-std::map<RunState, int> count_by_state(const std::vector<RunRecord>& runs) {
-  std::map<RunState, int> counts;
-  for (const RunState state : kStates)
-    counts[state] = 0;
-  for (const RunRecord& run : runs)
-    ++counts[run.state];
-  return counts;
-}
-
 }  // namespace
 
 Response Api::health() const {
-  const std::map<RunState, int> counts = count_by_state(runs_.list());
   Json by_state = Json::object();
-  for (const auto& [state, count] : counts)
+  for (const auto& [state, count] : runs_.census().by_state)
     by_state[std::string(state_name(state))] = count;
   const auto [recovered, unrecoverable] = runs_.recovered();
   const Reconciliation reconciled = runs_.reconciliation();
-  Json body{{"status", draining_ ? "draining" : "ok"},
+  const RunManager::Storage storage = runs_.storage();
+  const bool storage_ok = storage.registry_writable && storage.free_bytes >= config_.min_free_bytes;
+  Json body{{"status", draining_    ? "draining"
+                       : storage_ok ? "ok"
+                                    : "degraded"},
+            {"storage",
+             {{"free_bytes", storage.free_bytes},
+              {"min_free_bytes", config_.min_free_bytes},
+              {"registry_writable", storage.registry_writable},
+              {"registry_error",
+               storage.registry_writable ? Json(nullptr) : Json(storage.registry_error)}}},
             {"workers", config_.workers},
             {"queue_depth", runs_.queue_depth()},
             {"queue_limit", runs_.queue_limit()},
@@ -61,22 +59,40 @@ Response Api::ready() const {
   if (draining_) {
     response.status = 503;
     response.body = "draining\n";
+  } else if (const std::optional<Response> storage = storage_problem()) {
+    response.status = 503;
+    response.body = "not ready: " + nlohmann::json::parse(storage->body).value("detail", "") + "\n";
   } else {
     response.body = "ready\n";
   }
   return response;
 }
 
+std::optional<Response> Api::storage_problem() const {
+  const RunManager::Storage storage = runs_.storage();
+  if (!storage.registry_writable) {
+    return problem(503, "registry-unavailable", "Cannot store anything now",
+                   "the registry cannot be written (" + storage.registry_error +
+                       "); free space in the data directory")
+        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+  }
+  if (storage.free_bytes < config_.min_free_bytes) {
+    return problem(507, "insufficient-storage", "Insufficient storage",
+                   "the data directory has " + std::to_string(storage.free_bytes >> 20) +
+                       " MiB free, below the " + std::to_string(config_.min_free_bytes >> 20) +
+                       " MiB a run needs to write its results (riserd --min-free-mb)");
+  }
+  return std::nullopt;
+}
+
 Response Api::metrics() const {
-  const std::vector<RunRecord> runs = runs_.list();
+  const RunManager::Census census = runs_.census();
   std::string text;
   text += "# HELP riser_runs Runs by state.\n# TYPE riser_runs gauge\n";
-  for (const auto& [state, count] : count_by_state(runs))
+  for (const auto& [state, count] : census.by_state)
     text += "riser_runs{state=\"" + std::string(state_name(state)) + "\"} " +
             std::to_string(count) + "\n";
-  double steps_per_s = 0.0;
-  for (const RunRecord& run : runs)
-    if (run.state == RunState::running) steps_per_s += run.progress.steps_per_s;
+  const double steps_per_s = census.steps_per_s;
   text += "# HELP riser_steps_per_second Time steps per wall second, summed over running runs.\n";
   text += "# TYPE riser_steps_per_second gauge\nriser_steps_per_second " +
           std::to_string(steps_per_s) + "\n";

@@ -214,6 +214,7 @@ Response Api::submit(const Request& request) {
   if (std::optional<Response> refused =
           refuse_submission(request, draining_, config_.retry_after_s, body))
     return *refused;
+  if (std::optional<Response> full = storage_problem()) return *full;
   const std::optional<std::string> key = request.header("idempotency-key");
   if (!body.is_object()) {
     return invalid_body("a submission is a JSON object",

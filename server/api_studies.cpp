@@ -108,6 +108,7 @@ Response Api::submit_study(const Request& request) {
   if (std::optional<Response> refused =
           refuse_submission(request, draining_, config_.retry_after_s, body))
     return *refused;
+  if (std::optional<Response> full = storage_problem()) return *full;
   const StudyParseResult parsed = parse_study(request.body, studies_.limits());
   if (!parsed.ok()) {
     std::vector<FieldProblem> errors;

@@ -30,6 +30,18 @@ int threads_per_run(const DaemonConfig& config) {
   return std::max(1, cores / std::max(1, config.workers));
 }
 
+std::size_t descriptors_kept_from_connections(int workers) {
+  return 64 + 16 * static_cast<std::size_t>(std::max(1, workers));
+}
+
+std::size_t connections_the_descriptors_allow(int workers) {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return 4096;
+  const std::size_t kept = descriptors_kept_from_connections(workers);
+  const auto open_files = static_cast<std::size_t>(limit.rlim_cur);
+  return std::max<std::size_t>(16, open_files > kept ? open_files - kept : 0);
+}
+
 std::optional<std::string> config_problem(const DaemonConfig& config) {
   boost::system::error_code error;
   const net::ip::address address = net::ip::make_address(config.address, error);
@@ -52,21 +64,15 @@ std::optional<std::string> config_problem(const DaemonConfig& config) {
   if (config.study_queue_limit < 1) return "--study-queue-limit: expected at least 1";
   if (config.viewers_per_run < 1) return "--viewers-per-run: expected at least 1";
   if (config.viewer_timeout_s < 1) return "--viewer-timeout: expected at least 1 s";
+  const std::size_t most = connections_the_descriptors_allow(config.workers);
+  if (config.max_connections > most)
+    return "--max-connections: " + std::to_string(config.max_connections) +
+           " is more than the descriptors allow; expected 1 to " + std::to_string(most) +
+           " (the limit of open files, ulimit -n, less " +
+           std::to_string(descriptors_kept_from_connections(config.workers)) +
+           " kept for the registry and the runs' files); raise ulimit -n or lower it";
   return std::nullopt;
 }
-
-namespace {
-
-// The descriptor limit less what the daemon needs besides connections, at least 16.
-std::size_t connections_the_descriptors_allow() {
-  constexpr rlim_t kReserved = 64;
-  rlimit limit{};
-  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return 4096;
-  return static_cast<std::size_t>(
-      std::max<rlim_t>(16, limit.rlim_cur > kReserved ? limit.rlim_cur - kReserved : 0));
-}
-
-}  // namespace
 
 struct Daemon::Parts {
   explicit Parts(DaemonConfig c) : config(std::move(c)) {}
@@ -138,13 +144,14 @@ Daemon::Daemon(DaemonConfig config) : parts_(std::make_unique<Parts>(std::move(c
   api.web_dir = p.config.web_dir;
   api.workers = p.config.workers;
   api.allowed_hosts = p.config.allowed_hosts;
+  api.min_free_bytes = p.config.min_free_bytes;
   p.api = std::make_unique<Api>(*p.runs, p.metrics, api);
   // Built in place: the registry of idle connections holds a mutex and does not move.
   p.context.reset(new SessionContext{
       *p.api, p.handler_threads, *p.runs, p.metrics, p.config.body_limit, p.config.header_limit,
       std::chrono::seconds(30), std::chrono::seconds(p.config.viewer_timeout_s),
       p.config.max_connections > 0 ? p.config.max_connections
-                                   : connections_the_descriptors_allow()});
+                                   : connections_the_descriptors_allow(p.config.workers)});
   const net::ip::tcp::endpoint endpoint(net::ip::make_address(p.config.address), p.config.port);
   p.listener = std::make_shared<Listener>(p.io, endpoint, *p.context);
   p.listener->start();

@@ -6,6 +6,7 @@
 // step with a checkpoint (they resume on the next start). Tests start it in-process or as the
 // riserd process.
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -29,7 +30,8 @@ struct DaemonConfig {
   SlurmSettings slurm;             // with executor "slurm"
   int io_threads = 2;
   std::optional<std::string> token;
-  std::vector<std::string> allowed_hosts;  // names besides IP addresses and localhost
+  std::vector<std::string> allowed_hosts;     // names besides IP addresses and localhost
+  std::uintmax_t min_free_bytes = 64u << 20;  // ApiConfig::min_free_bytes
   std::filesystem::path web_dir;
   CaseLimits limits;
   std::size_t queue_limit = 16;
@@ -38,10 +40,17 @@ struct DaemonConfig {
   std::size_t body_limit = 1 << 20;
   std::size_t header_limit = 16 << 10;
   int viewer_timeout_s = 30;
-  // Open connections at most (HTTP and WebSocket); 0: the descriptor limit less 64 (for the
-  // registry, run files and the listener), at least 16.
+  // Open connections at most (HTTP and WebSocket); 0: all the descriptors allow
+  // (connections_the_descriptors_allow). More than that is refused at start: a run's files must
+  // never lose a descriptor to a socket.
   std::size_t max_connections = 0;
 };
+
+// Descriptors never given to connections: 64 for the registry, the listener and the log, and 16
+// for each worker's run (its series, snapshots, checkpoint, or a Slurm job's pipes).
+std::size_t descriptors_kept_from_connections(int workers);
+// The open-file limit (RLIMIT_NOFILE) less descriptors_kept_from_connections, at least 16.
+std::size_t connections_the_descriptors_allow(int workers);
 
 // The threads each run gets: threads_per_run, or when 0 the cores over the workers (at least 1).
 int threads_per_run(const DaemonConfig& config);

@@ -21,11 +21,15 @@ void FrameSlot::publish(Frame frame) {
   last_published_ = Clock::now();
 }
 
-std::optional<std::uint64_t> FrameSlot::attach(double rate_hz) {
+std::optional<std::uint64_t> FrameSlot::attach(double rate_hz, bool token_holder) {
   const std::lock_guard lock(mutex_);
-  if (static_cast<int>(rates_.size()) >= max_viewers_) return std::nullopt;
+  const auto holders = static_cast<int>(token_holders_.size());
+  if (token_holder ? holders >= kTokenHolderSlots
+                   : static_cast<int>(rates_.size()) - holders >= max_viewers_)
+    return std::nullopt;
   const std::uint64_t viewer = next_viewer_++;
   rates_[viewer] = rate_hz;
+  if (token_holder) token_holders_.insert(viewer);
   return viewer;
 }
 
@@ -37,6 +41,7 @@ void FrameSlot::set_rate(std::uint64_t viewer, double rate_hz) {
 void FrameSlot::detach(std::uint64_t viewer) {
   const std::lock_guard lock(mutex_);
   rates_.erase(viewer);
+  token_holders_.erase(viewer);
 }
 
 int FrameSlot::viewers() const {

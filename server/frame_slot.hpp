@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "sim/run/frame.hpp"
@@ -28,8 +29,13 @@ class FrameSlot {
   // Numbers the frame and makes it the latest; replaces the previous one.
   void publish(Frame frame);
 
-  // Viewer side. A viewer asks for frames at `rate_hz`; attach refuses beyond the viewer limit.
-  std::optional<std::uint64_t> attach(double rate_hz);
+  // Viewers that bear the daemon's token have slots of their own, beyond the limit: sixteen
+  // anonymous viewers cannot lock the run's owner out.
+  static constexpr int kTokenHolderSlots = 4;
+
+  // Viewer side. A viewer asks for frames at `rate_hz`; attach refuses beyond the viewer limit,
+  // or for a token holder beyond kTokenHolderSlots of them.
+  std::optional<std::uint64_t> attach(double rate_hz, bool token_holder = false);
   void set_rate(std::uint64_t viewer, double rate_hz);
   void detach(std::uint64_t viewer);
   int viewers() const;
@@ -47,6 +53,7 @@ class FrameSlot {
   mutable std::mutex mutex_;
   int max_viewers_;
   std::map<std::uint64_t, double> rates_;  // viewer -> frames per second
+  std::set<std::uint64_t> token_holders_;  // the viewers of rates_ that bore the token
   std::uint64_t next_viewer_ = 1;
   Clock::time_point last_published_{};
   std::shared_ptr<const Frame> latest_;

@@ -81,11 +81,17 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
  private:
-  void read() {
+  // Until the request is whole, the connection waits on its client, and may be closed to make
+  // room for another.
+  void wait_on_client() {
     idle_id_ = context_.idle.add([weak = weak_from_this()] {
       if (const std::shared_ptr<HttpSession> self = weak.lock())
         net::post(self->stream_.get_executor(), [self] { self->stream_.socket().close(); });
     });
+  }
+
+  void read() {
+    wait_on_client();
     parser_.emplace();
     parser_->body_limit(context_.body_limit);
     parser_->header_limit(static_cast<std::uint32_t>(context_.header_limit));
@@ -104,11 +110,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         return send(*refused, false);
     }
     if (parser_->is_done()) return on_read({}, 0);
+    // A body sent a byte at a time holds the connection as slow headers do (slowloris).
+    wait_on_client();
     http::async_read(stream_, buffer_, *parser_,
                      beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
   }
 
   void on_read(beast::error_code error, std::size_t) {
+    context_.idle.remove(idle_id_);
     try {
       handle_read(error);
     } catch (const std::exception& failure) {
@@ -159,7 +168,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (beast::websocket::is_upgrade(message)) {
       if (std::optional<Response> refused = context_.api.refuse_cross_site(request, true))
         return send(*refused, false);
-      upgrade(std::move(message), *target);
+      upgrade(std::move(message), *target, context_.api.bears_token(request));
       return;
     }
     request.body = std::move(message.body());
@@ -172,7 +181,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     });
   }
 
-  void upgrade(http::request<http::string_body> message, const RequestTarget& target) {
+  void upgrade(http::request<http::string_body> message, const RequestTarget& target,
+               bool token_holder) {
     // Beast answers a handshake it refuses with plain text; these are refused here first, as
     // problem documents.
     const auto key = message.find(http::field::sec_websocket_key);
@@ -214,11 +224,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       send(problem(404, "run-not-found", "No such run", "there is no run " + *id), false);
       return;
     }
-    const std::optional<std::uint64_t> viewer = slot->attach(10.0);
+    const std::optional<std::uint64_t> viewer = slot->attach(10.0, token_holder);
     if (!viewer) {
       ++context_.metrics.viewers_refused;
       send(problem(503, "too-many-viewers", "Too many viewers",
-                   "run " + *id + " has as many viewers as this daemon allows")
+                   "run " + *id + " has as many viewers as this daemon allows" +
+                       (token_holder ? " bearing its token"
+                                     : "; a viewer bearing the daemon's token has slots of its "
+                                       "own"))
                .with_header("Retry-After", "30"),
            false);
       return;
@@ -289,7 +302,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   SessionContext& context_;
   std::optional<http::request_parser<http::string_body>> parser_;
   bool keep_alive_ = true;
-  IdleConnections::Id idle_id_ = 0;  // while waiting for a request's header
+  IdleConnections::Id idle_id_ = 0;  // while waiting for a request's header or body
   ConnectionCount count_;
 };
 

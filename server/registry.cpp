@@ -209,6 +209,11 @@ std::vector<StudyRegistryRecord> Registry::all_studies() const {
   return records;
 }
 
+void Registry::probe_write() {
+  execute("CREATE TABLE IF NOT EXISTS probe (id INTEGER PRIMARY KEY, written INTEGER NOT NULL)");
+  execute("INSERT OR REPLACE INTO probe (id, written) VALUES (1, unixepoch())");
+}
+
 std::string Registry::journal_mode() const {
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(db_, "PRAGMA journal_mode", -1, &raw, nullptr) != SQLITE_OK)

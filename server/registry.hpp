@@ -70,6 +70,9 @@ class Registry {
   void remove_study(const std::string& id);
   // Every study, in id order.
   std::vector<StudyRegistryRecord> all_studies() const;
+  // Writes one row of a table of its own and commits: whether the registry can be written now
+  // (after a full disk, once space is free again); throws RegistryError when it cannot.
+  void probe_write();
   // The journal mode SQLite reports ("wal").
   std::string journal_mode() const;
 

@@ -41,6 +41,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
                          as are changes and streams asked for by another site's page
   --web DIR              static files served at / (default: the viewer the build assembled,
                          ../viewer from riserd's directory, when it is there)
+  --min-free-mb N        free space of --data, in MiB, below which riserd is not ready
+                         (/readyz 503) and refuses submissions (507) (default 64; 0: none)
   --queue-limit N        runs that may wait for a worker (default 16); beyond, 503
   --study-queue-limit N  runs of studies that may wait (default 1000), apart from the above;
                          a study that would go beyond is refused whole with a 503
@@ -48,9 +50,11 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
   --viewer-timeout S     close a viewer that answers no ping for S seconds (default 30)
   --io-threads N         threads serving connections (default 2)
   --body-limit BYTES     largest request body (default 1048576)
-  --max-connections N    open connections at most (default: the descriptor limit less 64);
-                         beyond, the longest idle one is closed to make room, or with none
-                         idle the new one gets a 503
+  --max-connections N    open connections at most (default and most: the open-file limit
+                         less 64 and 16 per worker, kept for the registry and the runs' files);
+                         beyond, the connection waiting longest on its client (idle, or
+                         sending its headers or body) is closed to make room, or with none
+                         waiting the new one gets a 503
   --max-cells N, --max-particles N, --max-end-time S, --max-steps N, --max-snapshots N
                          limits on a submitted case (defaults as `riser run`)
 )";
@@ -126,6 +130,10 @@ int main(int argc, char** argv) {
       double seconds = 0.0;
       good = parse_number(value, seconds) && seconds >= 0.1 && seconds <= 600.0;
       config.slurm.poll = std::chrono::milliseconds(static_cast<long>(seconds * 1000.0));
+    } else if (option == "--min-free-mb") {
+      std::uintmax_t mib = 0;
+      good = parse_number(value, mib) && mib <= (std::uintmax_t{1} << 40);
+      config.min_free_bytes = mib << 20;
     } else if (option == "--queue-limit") {
       good = parse_number(value, config.queue_limit);
     } else if (option == "--study-queue-limit") {

@@ -167,10 +167,55 @@ void RunManager::record_state(Run& run) {
   try {
     registry_.set_state(run.status.id, std::string(state_name(run.status.state)), run.status.reason,
                         progress_for_registry(progress));
+    unrecorded_.erase(run.status.id);
+    registry_failure_.reset();
   } catch (const RegistryError& error) {
-    // The run goes on in memory; after a restart it resumes from the state last stored.
+    // The run goes on in memory, and its state is written again once the registry takes writes.
     std::fprintf(stderr, "riserd: %s\n", error.what());
+    unrecorded_.insert(run.status.id);
+    registry_failure_ = error.what();
   }
+}
+
+bool RunManager::record_unrecorded() {
+  const std::set<std::string> pending = unrecorded_;
+  for (const std::string& id : pending) {
+    if (Run* run = find(id))
+      record_state(*run);
+    else
+      unrecorded_.erase(id);
+    if (registry_failure_) return false;
+  }
+  return true;
+}
+
+void RunManager::note_registry_write(const RegistryError* failure) {
+  const std::lock_guard lock(mutex_);
+  if (failure != nullptr)
+    registry_failure_ = failure->what();
+  else if (unrecorded_.empty())
+    registry_failure_.reset();
+}
+
+RunManager::Storage RunManager::storage() {
+  Storage storage;
+  std::error_code error;
+  storage.free_bytes = fs::space(config_.data_dir, error).available;
+  const std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (registry_failure_ && now - last_probe_ >= std::chrono::seconds(1)) {
+    last_probe_ = now;
+    try {
+      registry_.probe_write();
+      registry_failure_.reset();
+      record_unrecorded();
+    } catch (const RegistryError& failure) {
+      registry_failure_ = failure.what();
+    }
+  }
+  storage.registry_writable = !registry_failure_;
+  storage.registry_error = registry_failure_.value_or("");
+  return storage;
 }
 
 RunManager::Run* RunManager::find(const std::string& id) const {
@@ -233,7 +278,13 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
   }
   if (queued(false) >= config_.queue_limit) return {Submit::queue_full, ""};
   auto [run, record] = make_run(c, request, "");
-  registry_.put(record);
+  try {
+    registry_.put(record);
+  } catch (const RegistryError& failure) {
+    registry_failure_ = failure.what();
+    throw;
+  }
+  if (unrecorded_.empty()) registry_failure_.reset();
   const std::string id = run->status.id;
   add_run(std::move(run));
   lock.unlock();
@@ -344,7 +395,12 @@ Control RunManager::remove(const std::string& id) {
       return Control::ok;
     }
     if (!next(found->second->status.state, RunEvent::remove)) return Control::conflict;
-    registry_.remove(id);  // throws RegistryError, and then nothing has changed
+    try {
+      registry_.remove(id);
+    } catch (const RegistryError& failure) {
+      registry_failure_ = failure.what();
+      throw;  // and nothing has changed
+    }
     apply(*found->second, RunEvent::remove);
     if (!found->second->idempotency_key.empty()) by_key_.erase(found->second->idempotency_key);
     removed = std::move(found->second);
@@ -373,6 +429,22 @@ std::optional<RunRecord> RunManager::status(const std::string& id) const {
   const Run* found = find(id);
   if (found == nullptr) return std::nullopt;
   return status_of(*found);
+}
+
+RunManager::Census RunManager::census() const {
+  Census census;
+  for (const RunState state : {RunState::queued, RunState::running, RunState::paused,
+                               RunState::succeeded, RunState::failed, RunState::cancelled})
+    census.by_state[state] = 0;
+  const std::lock_guard lock(mutex_);
+  for (const auto& [id, run] : runs_) {
+    ++census.by_state[run->status.state];
+    if (run->status.state == RunState::running) {
+      const std::lock_guard guard(run->progress_mutex);
+      census.steps_per_s += run->progress.steps_per_s;
+    }
+  }
+  return census;
 }
 
 std::vector<RunRecord> RunManager::list() const {

@@ -13,6 +13,7 @@
 // a run whose case no longer validates is marked failed with the reason.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -163,6 +164,25 @@ class RunManager {
   Control remove(const std::string& id);
   std::optional<RunRecord> status(const std::string& id) const;
   std::vector<RunRecord> list() const;
+  // The runs by state and the steps per second of those running, without copying a record:
+  // what /healthz and /metrics need however many runs there are.
+  struct Census {
+    std::map<RunState, int> by_state;  // every state, zero when no run is in it
+    double steps_per_s = 0.0;
+  };
+  Census census() const;
+
+  // Whether the data directory can take what a run writes: its free space, and whether the
+  // registry's last write failed (a full disk, a read-only mount). While it has failed, each
+  // call tries again, at most once a second, to write the states not yet recorded and a probe.
+  struct Storage {
+    std::uintmax_t free_bytes = 0;
+    bool registry_writable = true;
+    std::string registry_error;  // of the last failed write, while it is not writable
+  };
+  Storage storage();
+  // What the study manager's registry connection met: a failed or a successful write.
+  void note_registry_write(const RegistryError* failure);
   std::size_t queue_depth() const;
   std::size_t queue_limit() const { return config_.queue_limit; }
   // Runs recovered from the registry at start, and those of them marked failed.
@@ -209,6 +229,8 @@ class RunManager {
   void recover();
   void remove_orphaned_directories();
   void record_state(Run& run);
+  // Writes the states of unrecorded_ (the caller holds mutex_); false while a write fails.
+  bool record_unrecorded();
   void work();
   void finish(Run& run, const RunOutcome& outcome);
 
@@ -225,6 +247,12 @@ class RunManager {
   Reconciliation reconciliation_;
   std::set<std::string> removing_;       // runs removed whose directories are being removed
   std::size_t reserved_study_runs_ = 0;  // made by reserve_study_runs, not yet admitted
+  // The registry's last failed write while no write has succeeded since, and the runs whose
+  // state it holds older than the run's (written again when the registry takes writes again,
+  // so that a run that failed on a full disk is not run again after a restart).
+  std::optional<std::string> registry_failure_;
+  std::set<std::string> unrecorded_;
+  std::chrono::steady_clock::time_point last_probe_{};
   std::vector<std::jthread> workers_;
 };
 

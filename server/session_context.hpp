@@ -17,9 +17,10 @@
 
 namespace riser::server {
 
-// Connections waiting for a request, idle or sending their headers slowly, oldest first: what
-// the daemon closes to make room when it holds as many connections as it may, or has no
-// descriptor left, so that a fresh request is still answered.
+// Connections waiting on their clients, oldest first: idle between requests, or sending a
+// request's headers or body slowly. They are what the daemon closes to make room when it holds
+// as many connections as it may, or has no descriptor left, so that a fresh request is still
+// answered; a connection whose request is being handled or answered is never among them.
 class IdleConnections {
  public:
   using Id = std::uint64_t;

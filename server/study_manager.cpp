@@ -101,9 +101,15 @@ SubmitResult StudyManager::submit(const Study& study, const std::string& study_j
   entry.run_ids = reserved->ids();
   // One transaction on this manager's own connection, outside the run manager's lock: the
   // study is on disk with every run, or not at all, and nothing waits for the fsync meanwhile.
-  registry_.put_study_with_runs({entry.id, study_json, entry.created_s, entry.idempotency_key,
-                                 entry.request_digest, ids_json(entry.run_ids)},
-                                reserved->records());
+  try {
+    registry_.put_study_with_runs({entry.id, study_json, entry.created_s, entry.idempotency_key,
+                                   entry.request_digest, ids_json(entry.run_ids)},
+                                  reserved->records());
+  } catch (const RegistryError& failure) {
+    runs_.note_registry_write(&failure);
+    throw;
+  }
+  runs_.note_registry_write(nullptr);
   runs_.admit_study_runs(std::move(*reserved));
   ++next_id_;
   if (!entry.idempotency_key.empty()) by_key_[entry.idempotency_key] = entry.id;

@@ -118,12 +118,14 @@ target_link_libraries(riser_daemon_client PUBLIC Boost::headers Threads::Threads
                                                  riser_compiler_options)
 target_compile_definitions(riser_daemon_client PRIVATE RISERD_PATH="$<TARGET_FILE:riserd>")
 set_source_files_properties(support/daemon_client.cpp integration/hostile_test.cpp
+                            integration/hostile_second_round_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
-foreach(name riserd stream crash hostile)
+foreach(name riserd stream crash hostile hostile_second_round)
   riser_gtest(${name}_test integration integration/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_daemon_client riser_run riser_output_internals)
   add_dependencies(${name}_test riserd)
 endforeach()
+target_link_libraries(hostile_second_round_test PRIVATE SQLite::SQLite3)
 
 # riserd killed 24 times while a client submits and deletes (label soak, about a minute).
 riser_gtest(kill_soak_test soak integration/kill_soak_test.cpp)

@@ -3,7 +3,6 @@
 // it ends bit for bit where an uninterrupted run of the same case ends. A kill in the middle of a
 // DELETE leaves no run half there: the next start removes what the DELETE left and says so.
 
-#include <poll.h>
 #include <signal.h>
 #include <sys/inotify.h>
 #include <unistd.h>
@@ -13,7 +12,6 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "sim/output/snapshot.hpp"
 #include "tests/support/daemon_client.hpp"
@@ -111,22 +109,10 @@ TEST(Crash, AKillDuringADeleteLeavesWhatTheNextStartRemovesAndReports) {
     for (int k = 0; k < kFiles; ++k)
       std::ofstream(snapshots / ("filler_" + std::to_string(k))) << k;
 
-    const int watch = inotify_init1(IN_CLOEXEC);
-    ASSERT_GE(watch, 0);
-    ASSERT_GE(inotify_add_watch(watch, snapshots.c_str(), IN_DELETE), 0);
-    std::thread request([&] {
-      try {
-        http(daemon.port(), "DELETE", "/api/v1/runs/" + deleted);
-      } catch (const std::exception&) {
-        // The connection ends with the daemon: the client never learns whether it was deleted.
-      }
+    const bool during = kill_at_first(daemon, snapshots, IN_DELETE, [&] {
+      http(daemon.port(), "DELETE", "/api/v1/runs/" + deleted);
     });
-    pollfd event{watch, POLLIN, 0};
-    const int ready = poll(&event, 1, 60'000);
-    EXPECT_EQ(daemon.stop(SIGKILL), 128 + SIGKILL);
-    request.join();
-    close(watch);
-    ASSERT_EQ(ready, 1) << "the DELETE never began to remove the directory";
+    ASSERT_TRUE(during) << "the DELETE never began to remove the directory";
     const std::size_t left = files_in(data / "runs" / deleted);
     EXPECT_GT(left, std::size_t{kFiles / 2}) << "the kill came after the delete, not during it";
     RecordProperty("files_left_by_the_kill", static_cast<int>(left));

@@ -296,25 +296,45 @@ TEST(Hostile, AtTheConnectionLimitAnIdleConnectionMakesRoomAndOnlyBusyOnesRefuse
   EXPECT_GE(metric(daemon.port(), "riser_idle_connections_closed_total"), 1);
 }
 
-TEST(Hostile, OutOfDescriptorsIdleConnectionsMakeRoomAndNothingSpins) {
-  // The daemon inherits a limit of 64 descriptors and may hold 1000 connections, so the limit
-  // is what stops it. 150 idle and slowloris connections exhaust it while they are held. The
-  // daemon closes the idle ones to make room (EMFILE), so a fresh request is answered within a
-  // second, and its CPU stays idle.
+// Runs `body` with a soft limit of `descriptors` open files, restored after.
+template <typename Body>
+void with_descriptor_limit(rlim_t descriptors, Body body) {
   rlimit saved{};
   ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &saved), 0);
   rlimit low = saved;
-  low.rlim_cur = 64;
+  low.rlim_cur = descriptors;
   ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
-  std::unique_ptr<DaemonProcess> daemon;
   try {
-    daemon = std::make_unique<DaemonProcess>(fresh_directory("descriptors"),
-                                             std::vector<std::string>{"--max-connections", "1000"});
+    body();
   } catch (...) {
     setrlimit(RLIMIT_NOFILE, &saved);
     throw;
   }
   ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &saved), 0);
+}
+
+TEST(Hostile, MoreConnectionsThanTheDescriptorsAllowAreRefusedAtStart) {
+  // Once a run failed ("series.csv: cannot append a record") when sockets took every
+  // descriptor: the files of runs must never lose to connections.
+  with_descriptor_limit(256, [] {
+    const auto [code, message] = riserd_refusal({"--max-connections", "1000", "--workers", "2"});
+    EXPECT_EQ(code, 2);
+    EXPECT_NE(message.find("--max-connections: 1000"), std::string::npos) << message;
+    EXPECT_NE(message.find("expected 1 to 160"), std::string::npos) << message;
+    EXPECT_NE(message.find("ulimit -n"), std::string::npos) << message;
+  });
+}
+
+TEST(Hostile, AtTheDescriptorLimitIdleConnectionsMakeRoomAndNothingSpins) {
+  // The daemon inherits a limit of 128 descriptors, and holds as many connections as that
+  // leaves beside its registry and one run's files. 150 idle and slowloris connections reach
+  // it while they are held. The daemon closes the idle ones to make room, so a fresh request is
+  // answered within a second, and its CPU stays idle.
+  std::unique_ptr<DaemonProcess> daemon;
+  with_descriptor_limit(128, [&] {
+    daemon = std::make_unique<DaemonProcess>(fresh_directory("descriptors"),
+                                             std::vector<std::string>{"--workers", "1"});
+  });
   boost::asio::io_context io;
   const auto held = idle_connections(io, daemon->port(), 150);
   std::this_thread::sleep_for(std::chrono::seconds(1));

@@ -1,6 +1,8 @@
 #include "tests/support/daemon_client.hpp"
 
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -131,6 +133,26 @@ std::pair<int, std::string> riserd_refusal(const std::vector<std::string>& args)
   return {exit_code(status), output};
 }
 
+bool kill_at_first(DaemonProcess& daemon, const std::filesystem::path& watched, std::uint32_t mask,
+                   const std::function<void()>& request) {
+  const int watch = inotify_init1(IN_CLOEXEC);
+  if (watch < 0 || inotify_add_watch(watch, watched.c_str(), mask) < 0)
+    throw std::runtime_error("cannot watch " + watched.string());
+  std::thread requesting([&] {
+    try {
+      request();
+    } catch (const std::exception&) {
+      // The connection ends with the daemon: the client never learns the outcome.
+    }
+  });
+  pollfd event{watch, POLLIN, 0};
+  const int ready = poll(&event, 1, 60'000);
+  daemon.stop(SIGKILL);
+  requesting.join();
+  close(watch);
+  return ready == 1;
+}
+
 HttpReply http(unsigned short port, const std::string& method, const std::string& target,
                const std::string& body, const std::map<std::string, std::string>& headers) {
   net::io_context io;
@@ -197,15 +219,28 @@ struct StreamClient::Impl {
   bool open = false;
 };
 
-StreamClient::StreamClient(unsigned short port, const std::string& target, int receive_buffer_bytes)
+StreamClient::StreamClient(unsigned short port, const std::string& target, int receive_buffer_bytes,
+                           const std::map<std::string, std::string>& headers)
     : impl_(std::make_unique<Impl>()) {
   tcp::socket& socket = impl_->ws.next_layer();
   socket.open(tcp::v4());
   if (receive_buffer_bytes > 0)
     socket.set_option(net::socket_base::receive_buffer_size(receive_buffer_bytes));
   socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  impl_->ws.set_option(websocket::stream_base::decorator([headers](websocket::request_type& r) {
+    for (const auto& [name, value] : headers)
+      r.set(name, value);
+  }));
   impl_->ws.handshake("127.0.0.1", target);
   impl_->open = true;
+}
+
+std::optional<int> StreamClient::close_with(int code) {
+  beast::error_code error;
+  impl_->ws.close(websocket::close_reason(static_cast<std::uint16_t>(code)), error);
+  impl_->open = false;
+  if (error) return std::nullopt;
+  return impl_->ws.reason().code;
 }
 
 StreamClient::~StreamClient() {

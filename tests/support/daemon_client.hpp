@@ -6,7 +6,9 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -41,6 +43,13 @@ class DaemonProcess {
   unsigned short port_ = 0;
 };
 
+// Sends `request` (an HTTP call that may fail as the daemon dies) on a thread of its own and
+// kills the daemon with SIGKILL at the first inotify event of `mask` on `watched`, waiting at
+// most a minute for it; true when the event came (the kill fell inside the request), false
+// when the minute passed (the daemon is killed all the same).
+bool kill_at_first(DaemonProcess& daemon, const std::filesystem::path& watched, std::uint32_t mask,
+                   const std::function<void()>& request);
+
 // Starts riserd with these arguments and returns its exit code and what it wrote to stderr,
 // for configurations it must refuse (it exits before listening).
 std::pair<int, std::string> riserd_refusal(const std::vector<std::string>& args);
@@ -65,12 +74,17 @@ class StreamClient {
     std::string data;
   };
 
-  StreamClient(unsigned short port, const std::string& target, int receive_buffer_bytes = 0);
+  // `headers` go on the handshake request (an Origin, an Authorization).
+  StreamClient(unsigned short port, const std::string& target, int receive_buffer_bytes = 0,
+               const std::map<std::string, std::string>& headers = {});
   ~StreamClient();
   void send_text(const std::string& text);
   // The next message, or nothing when the server closed the stream.
   std::optional<Message> read();
   bool open() const;
+  // Sends a close frame with `code` and returns the code of the server's close frame; none when
+  // the server closed the connection without one.
+  std::optional<int> close_with(int code);
 
  private:
   struct Impl;
