@@ -31,6 +31,14 @@ if(NOT RISER_SANITIZER STREQUAL "none")
     -fsanitize=${riser_sanitizer_flag} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(riser_compiler_options INTERFACE -fsanitize=${riser_sanitizer_flag})
 endif()
+# Under ThreadSanitizer GCC warns once per translation unit that std::atomic_thread_fence is not
+# modelled (-Wtsan, 84 times in the daemon's build). The fences are Boost.Asio's, in its fenced
+# blocks and reference counts (riser's own code has none): a fence TSan does not model can only
+# make it report a race that is not one, never hide one, and the suite's TSan phase reports
+# none. Silenced so that a warning of riser's own is seen.
+if("thread" IN_LIST RISER_SANITIZER AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(riser_compiler_options INTERFACE -Wno-tsan)
+endif()
 
 # GCC 12 at -O3 reports -Wrestrict for "literal" + std::string (GCC bug 105329, fixed in 13).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -1,6 +1,6 @@
 # libFuzzer targets for what reads untrusted text: the case reader, the merge patch, the
-# request-target decoder, a viewer's subscription messages, and the router with the API's
-# handlers behind it. A project of its own, configured with clang (Debian's clang-14), built
+# request-target decoder, a viewer's subscription messages, the router with the API's handlers
+# behind it, and the study reader. A project of its own, configured with clang (Debian's clang-14), built
 # with -fsanitize=fuzzer,address,undefined; fuzz/run.sh configures, builds and runs it, and the
 # CTest label fuzz runs that for a short bounded time.
 cmake_minimum_required(VERSION 3.25)
@@ -48,7 +48,7 @@ target_compile_options(riser_fuzzed PUBLIC ${sanitize})
 target_link_libraries(riser_fuzzed PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 hdf5::hdf5)
 target_link_options(riser_fuzzed PUBLIC -fsanitize=fuzzer,address,undefined)
 
-foreach(name case_reader merge_patch request_target subscription api_router)
+foreach(name case_reader merge_patch request_target subscription api_router study_reader)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE riser_fuzzed)
 endforeach()

@@ -15,13 +15,16 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cmake --build "$build" -j2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; echo "FAIL: the fuzz targets do not build"; exit 1; }
 status=0
-for target in case_reader merge_patch request_target subscription api_router; do
+for target in case_reader merge_patch request_target subscription api_router study_reader; do
   corpus="$work/$target"
   mkdir -p "$corpus"
   [ -d "$here/seeds/$target" ] && cp "$here/seeds/$target"/* "$corpus"/
   cp "$here/regressions/$target"/* "$corpus"/
   if [ "$target" = case_reader ]; then
     for preset in "$source_dir"/configs/*/*.json; do cp "$preset" "$corpus/$(basename "$(dirname "$preset")")_$(basename "$preset")"; done
+  fi
+  if [ "$target" = study_reader ]; then
+    cp "$source_dir"/configs/studies/*.json "$corpus"/
   fi
   # 100 000 levels of nesting once overflowed the stack: made here rather than stored (600 kB).
   if [ "$target" = case_reader ] || [ "$target" = merge_patch ]; then

@@ -97,7 +97,9 @@ TEST(HostileSecondRound, AKillWhileAStudyIsStoredLeavesAllOfItOrNone) {
   DaemonProcess restarted(data, {"--workers", "1"});
   const Json studies = Json::parse(http(restarted.port(), "GET", "/api/v1/studies").body);
   ASSERT_LE(studies["studies"].size(), 1u);
-  if (!studies["studies"].empty()) EXPECT_EQ(studies["studies"][0]["run_count"], 300);
+  if (!studies["studies"].empty()) {
+    EXPECT_EQ(studies["studies"][0]["run_count"], 300);
+  }
   const std::size_t runs_stored =
       Json::parse(http(restarted.port(), "GET", "/api/v1/runs?limit=1000").body)["runs"].size();
   EXPECT_TRUE(runs_stored == 0 || runs_stored == 300) << runs_stored << " runs of 300 stored";

@@ -2,6 +2,7 @@
 // reads runs. After the last kill, a daemon on the same data directory must account for
 // everything:
 // - every acknowledged submission is there, or it was deleted (a delete was sent for it);
+// - every study is whole, with all of its runs, and every acknowledged study is there;
 // - every run ends;
 // - no run directory lacks a registry row;
 // - every run that succeeded gives its results.
@@ -36,9 +37,13 @@ struct Ledger {
   std::set<std::string> delete_sent;  // a delete the kill cut may still have been carried out
   int submissions_sent = 0;
   int deletes_sent = 0;
-  int requests_cut = 0;  // requests the kill interrupted
-  int queue_full = 0;    // submissions answered 503 (the queue holds 16)
+  int requests_cut = 0;                        // requests the kill interrupted
+  int queue_full = 0;                          // submissions answered 503 (the queue holds 16)
+  std::map<std::string, std::string> studies;  // study id -> Idempotency-Key, acknowledged
+  int studies_sent = 0;
 };
+
+constexpr int kStudyRuns = 2 * 10;  // members x seeds
 
 // Submits short runs, each with a key of its own, and deletes every third run that ended, until
 // `stop`; what the daemon acknowledged goes into the ledger.
@@ -54,6 +59,17 @@ void client(unsigned short port, int round, const std::atomic<bool>& stop, Ledge
           http(port, "POST", "/api/v1/runs", body,
                {{"Content-Type", "application/json"}, {"Idempotency-Key", key}});
       if (reply.status == 201) ledger.acknowledged[Json::parse(reply.body)["id"]] = key;
+      if (k == 2 && round % 2 == 0) {
+        ++ledger.studies_sent;
+        const HttpReply study = http(
+            port, "POST", "/api/v1/studies",
+            R"({"name": "soak", "base": {"preset": "inelastic", "overrides": {"time": {"end_s": 0.0005}}},
+                "members": [{"name": "a", "patch": {}},
+                            {"name": "b", "patch": {"collisions": {"particle_particle": {"restitution": 0.5}}}}],
+                "seeds": 10})",
+            {{"Content-Type", "application/json"}, {"Idempotency-Key", "study-" + key}});
+        if (study.status == 201) ledger.studies[Json::parse(study.body)["id"]] = key;
+      }
       if (reply.status == 503) {
         ++ledger.queue_full;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -95,6 +111,17 @@ TEST(KillSoak, TwentyFourKillsLoseNoAcknowledgedSubmissionAndLeaveNoOrphans) {
   const Json health = Json::parse(http(daemon.port(), "GET", "/healthz").body);
   recovered += health["recovered_at_start"].get<int>();
   orphans += health["orphaned_directories_removed_at_start"].get<int>();
+  // The studies first, and then cancelled, so that their runs do not hold up the single ones.
+  int lost_studies = 0, partial_studies = 0;
+  const Json studies = Json::parse(http(daemon.port(), "GET", "/api/v1/studies").body)["studies"];
+  std::set<std::string> listed;
+  for (const Json& study : studies) {
+    listed.insert(study["id"].get<std::string>());
+    if (study["run_count"] != kStudyRuns) ++partial_studies;
+    http(daemon.port(), "POST", "/api/v1/studies/" + study["id"].get<std::string>() + "/cancel");
+  }
+  for (const auto& [id, key] : ledger.studies)
+    if (!listed.contains(id)) ++lost_studies;
   int lost = 0;
   int unfinished = 0;
   int without_results = 0;
@@ -130,7 +157,10 @@ TEST(KillSoak, TwentyFourKillsLoseNoAcknowledgedSubmissionAndLeaveNoOrphans) {
             << " runs resumed at a start; " << orphans
             << " orphaned directories removed at a start; " << succeeded << " runs succeeded, "
             << without_results << " without results; " << directories_without_row
-            << " directories without a row at the end\n";
+            << " directories without a row at the end; " << ledger.studies_sent << " studies sent, "
+            << ledger.studies.size() << " acknowledged, " << studies.size() << " stored, "
+            << partial_studies << " of them in part, " << lost_studies
+            << " acknowledged and lost\n";
   RecordProperty("acknowledged", static_cast<int>(ledger.acknowledged.size()));
   RecordProperty("resumed", recovered);
   RecordProperty("orphans_removed", orphans);
@@ -140,6 +170,8 @@ TEST(KillSoak, TwentyFourKillsLoseNoAcknowledgedSubmissionAndLeaveNoOrphans) {
   EXPECT_EQ(unfinished, 0);
   EXPECT_EQ(without_results, 0);
   EXPECT_EQ(directories_without_row, 0);
+  EXPECT_EQ(partial_studies, 0);
+  EXPECT_EQ(lost_studies, 0);
 }
 
 }  // namespace
