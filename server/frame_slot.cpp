@@ -81,4 +81,33 @@ std::uint64_t FrameSlot::encodings() const {
   return encodings_;
 }
 
+void FrameSlot::publish_status(RunRecord status) {
+  status.case_json.clear();
+  const std::lock_guard lock(mutex_);
+  if (status_) {
+    status.latest = status_->latest;
+    status.matrices = status_->matrices;
+  }
+  status_ = std::make_shared<const RunRecord>(std::move(status));
+}
+
+void FrameSlot::publish_series(std::vector<SeriesValue> latest,
+                               std::shared_ptr<const std::vector<SeriesMatrixInfo>> matrices) {
+  const std::lock_guard lock(mutex_);
+  auto status = std::make_shared<RunRecord>(status_ ? *status_ : RunRecord{});
+  status->latest = std::move(latest);
+  status->matrices = std::move(matrices);
+  status_ = std::move(status);
+}
+
+void FrameSlot::publish_removed() {
+  const std::lock_guard lock(mutex_);
+  status_.reset();
+}
+
+std::shared_ptr<const RunRecord> FrameSlot::status() const {
+  const std::lock_guard lock(mutex_);
+  return status_;
+}
+
 }  // namespace riser::server

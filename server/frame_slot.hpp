@@ -4,6 +4,8 @@
 // thread asks `due` after each step and publishes a frame only when some viewer wants one that
 // soon; it never waits for a viewer. Each viewer reads the latest frame at its own rate, and a
 // frame is encoded once per distinct request and shared by every viewer that asks for the same.
+// Beside the frame, the run manager publishes the run's status as viewers are told of it (its
+// state at each change, the series once named), so that a viewer never takes the manager's lock.
 
 #include <chrono>
 #include <cstdint>
@@ -13,7 +15,9 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
+#include "server/run_record.hpp"
 #include "sim/run/frame.hpp"
 
 namespace riser::server {
@@ -49,6 +53,16 @@ class FrameSlot {
   // Encodings made, for tests.
   std::uint64_t encodings() const;
 
+  // Run manager side: the run's record at a change of state, without its case; the series'
+  // names and latest values when its first record is made; that the run was deleted.
+  void publish_status(RunRecord status);
+  void publish_series(std::vector<SeriesValue> latest,
+                      std::shared_ptr<const std::vector<SeriesMatrixInfo>> matrices);
+  void publish_removed();
+  // Viewer side: the status last published, with the series once named; null before the first
+  // and once the run is deleted.
+  std::shared_ptr<const RunRecord> status() const;
+
  private:
   mutable std::mutex mutex_;
   int max_viewers_;
@@ -59,6 +73,7 @@ class FrameSlot {
   std::shared_ptr<const Frame> latest_;
   std::map<std::string, std::shared_ptr<const std::string>> encoded_;  // for latest_
   std::uint64_t encodings_ = 0;
+  std::shared_ptr<const RunRecord> status_;
 };
 
 }  // namespace riser::server

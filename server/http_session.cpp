@@ -219,16 +219,32 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
            false);
       return;
     }
-    const std::shared_ptr<FrameSlot> slot = context_.runs.frames(*id);
+    // The run and its frames are found on the handler threads: the run manager's lock, and for
+    // a run that has ended the read of its last snapshot, never hold up an I/O thread.
+    auto request = std::make_shared<http::request<http::string_body>>(std::move(message));
+    net::post(context_.handler_threads, [self = shared_from_this(), request, id = *id,
+                                         token_holder] {
+      std::shared_ptr<FrameSlot> slot = self->context_.runs.frames(id);
+      std::optional<RunRecord> run = slot ? self->context_.runs.status(id) : std::nullopt;
+      net::post(self->stream_.get_executor(), [self, request, id, slot = std::move(slot),
+                                               run = std::move(run), token_holder]() mutable {
+        self->open_stream(std::move(*request), id, std::move(slot), std::move(run), token_holder);
+      });
+    });
+  }
+
+  void open_stream(http::request<http::string_body> message, const std::string& id,
+                   std::shared_ptr<FrameSlot> slot, std::optional<RunRecord> run,
+                   bool token_holder) {
     if (!slot) {
-      send(problem(404, "run-not-found", "No such run", "there is no run " + *id), false);
+      send(problem(404, "run-not-found", "No such run", "there is no run " + id), false);
       return;
     }
     const std::optional<std::uint64_t> viewer = slot->attach(10.0, token_holder);
     if (!viewer) {
       ++context_.metrics.viewers_refused;
       send(problem(503, "too-many-viewers", "Too many viewers",
-                   "run " + *id + " has as many viewers as this daemon allows" +
+                   "run " + id + " has as many viewers as this daemon allows" +
                        (token_holder ? " bearing its token"
                                      : "; a viewer bearing the daemon's token has slots of its "
                                        "own"))
@@ -237,7 +253,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     stream_.expires_never();
-    serve_stream(stream_.release_socket(), std::move(message), context_, *id, slot, *viewer);
+    serve_stream(stream_.release_socket(), std::move(message), context_, id, slot, *viewer,
+                 std::move(run));
   }
 
   void send(const Response& response, bool keep_alive) {

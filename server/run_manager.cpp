@@ -135,6 +135,7 @@ void RunManager::recover() {
     }
     if (!run->idempotency_key.empty()) by_key_[run->idempotency_key] = record.id;
     next_id_ = std::max(next_id_, id_number(record.id) + 1);
+    run->frames->publish_status(status_of(*run));
     runs_.emplace(record.id, std::move(run));
   }
 }
@@ -246,6 +247,7 @@ std::pair<std::unique_ptr<RunManager::Run>, RegistryRecord> RunManager::make_run
   run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
   run->idempotency_key = request.idempotency_key;
   run->request_digest = request.request_digest;
+  run->frames->publish_status(status_of(*run));
   RegistryRecord record{id,
                         "queued",
                         run->status.case_json,
@@ -358,6 +360,7 @@ Control RunManager::apply(Run& run, RunEvent event) {
   if (transition->to != run.status.state) {
     run.status.state = transition->to;
     record_state(run);
+    run.frames->publish_status(status_of(run));
   }
   return Control::ok;
 }
@@ -406,6 +409,7 @@ Control RunManager::remove(const std::string& id) {
     removed = std::move(found->second);
     runs_.erase(found);
     removing_.insert(id);
+    removed->frames->publish_removed();
   }
   std::error_code ignored;
   fs::remove_all(removed->status.directory, ignored);
@@ -519,6 +523,7 @@ void RunManager::work() {
           for (const SeriesMatrix& m : p.series->matrices())
             matrices.push_back({m.name, m.unit, m.axis_name, m.axis_unit, m.axis});
           run.matrices = std::make_shared<const std::vector<SeriesMatrixInfo>>(std::move(matrices));
+          run.frames->publish_series(run.latest, run.matrices);
         }
       }
     };

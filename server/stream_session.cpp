@@ -41,8 +41,9 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
  public:
   StreamSession(tcp::socket socket, http::request<http::string_body> upgrade,
                 SessionContext& context, std::string id, std::shared_ptr<FrameSlot> slot,
-                std::uint64_t viewer)
-      : ws_(std::move(socket)),
+                std::uint64_t viewer, std::optional<RunRecord> run)
+      : run_(std::move(run)),
+        ws_(std::move(socket)),
         timer_(ws_.get_executor()),
         upgrade_(std::move(upgrade)),
         context_(context),
@@ -82,14 +83,14 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     if (error) return detach();
     ++context_.metrics.viewers;
     counted_ = true;
-    const std::optional<RunRecord> status = context_.runs.status(id_);
-    if (!status) {
+    if (!run_) {
       control_.push_back(ended_message(std::nullopt));
       ended_ = true;
     } else {
-      state_ = status->state;
-      scalars_sent_ = !status->latest.empty();
-      control_.push_back(hello_message(*status));
+      state_ = run_->state;
+      scalars_sent_ = !run_->latest.empty();
+      control_.push_back(hello_message(*run_));
+      run_.reset();
     }
     read();
     poll();
@@ -150,7 +151,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
 
   void poll() {
     if (ended_) return pump();
-    const std::optional<RunRecord> status = context_.runs.status(id_);
+    const std::shared_ptr<const RunRecord> status = slot_->status();
     if (!status) {
       control_.push_back(ended_message(std::nullopt));
       ended_ = true;
@@ -171,7 +172,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
       ++context_.metrics.frames_dropped;
     }
     if (is_terminal(status->state) && !writing_ && latest <= sent_sequence_) {
-      control_.push_back(ended_message(status));
+      control_.push_back(ended_message(*status));
       ended_ = true;
     }
     pump();
@@ -237,6 +238,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     timer_.cancel(ignored);
   }
 
+  std::optional<RunRecord> run_;  // for the hello, then dropped
   websocket::stream<beast::tcp_stream> ws_;
   net::steady_timer timer_;
   http::request<http::string_body> upgrade_;
@@ -262,9 +264,9 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
 
 void serve_stream(tcp::socket socket, http::request<http::string_body> upgrade,
                   SessionContext& context, std::string id, std::shared_ptr<FrameSlot> slot,
-                  std::uint64_t viewer) {
+                  std::uint64_t viewer, std::optional<RunRecord> run) {
   std::make_shared<StreamSession>(std::move(socket), std::move(upgrade), context, std::move(id),
-                                  std::move(slot), viewer)
+                                  std::move(slot), viewer, std::move(run))
       ->start();
 }
 

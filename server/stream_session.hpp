@@ -10,6 +10,7 @@
 #include <boost/beast/http/message.hpp>
 #include <boost/beast/http/string_body.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "server/frame_slot.hpp"
@@ -17,10 +18,13 @@
 
 namespace riser::server {
 
-// Accepts the upgrade and streams run `id` to the viewer registered in `slot` as `viewer`.
+// Accepts the upgrade and streams run `id` to the viewer registered in `slot` as `viewer`: the
+// hello from `run` (the run as the handler threads found it, none if it was gone), then frames
+// and the status the run manager publishes in the slot. Nothing here takes the manager's lock
+// or reads a file.
 void serve_stream(boost::asio::ip::tcp::socket socket,
                   boost::beast::http::request<boost::beast::http::string_body> upgrade,
                   SessionContext& context, std::string id, std::shared_ptr<FrameSlot> slot,
-                  std::uint64_t viewer);
+                  std::uint64_t viewer, std::optional<RunRecord> run);
 
 }  // namespace riser::server

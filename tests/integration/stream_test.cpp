@@ -137,12 +137,11 @@ TEST(Stream, HelloFramesAndTheEnd) {
 }
 
 TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
-  DaemonProcess daemon(fresh_directory("slow"), {"--workers", "1", "--viewer-timeout", "1"});
-  // A run far longer than the test: it waits for the condition it asserts, frames dropped for
-  // the stalled viewer, however slow the machine, instead of hoping a short run lasts that long.
+  DaemonProcess daemon(fresh_directory("slow"), {"--workers", "1", "--viewer-timeout", "5"});
+  // A run far longer than the test, which waits for the conditions it asserts however slow the
+  // machine: the run stepping before the viewer comes (a viewer that answers no ping is closed
+  // after the 5 s timeout), then frames dropped for it, then the run stepping on.
   const std::string id = submit(daemon.port(), 1.0);
-  StreamClient stalled(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
-  stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
   const auto steps = [&] {
     return Json::parse(http(daemon.port(), "GET", "/api/v1/runs/" + id).body)["progress"]["steps"]
         .get<std::int64_t>();
@@ -150,17 +149,20 @@ TEST(Stream, AViewerThatReadsNothingDoesNotHoldTheRunBack) {
   const auto until = [](auto condition, int seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
     while (!condition() && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     return condition();
   };
-  EXPECT_TRUE(until([&] { return metric(daemon.port(), "riser_frames_dropped_total") > 0.0; }, 120))
+  ASSERT_TRUE(until([&] { return steps() > 0; }, 120)) << "the run never started";
+  StreamClient stalled(daemon.port(), "/api/v1/runs/" + id + "/stream", 4096);
+  stalled.send_text(R"({"type":"subscribe","rate_hz":60})");
+  EXPECT_TRUE(until([&] { return metric(daemon.port(), "riser_frames_dropped_total") > 0.0; }, 5))
       << "no frame was dropped for a viewer that reads nothing";
   const std::int64_t steps_then = steps();
   EXPECT_TRUE(until([&] { return steps() > steps_then + 20; }, 60))
       << "the run stopped stepping behind the stalled viewer";
   EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/runs/" + id + "/cancel").status, 202);
-  // It answers no ping, so the daemon closes it after the 1 s idle timeout.
-  EXPECT_TRUE(until([&] { return metric(daemon.port(), "riser_viewers") == 0.0; }, 15));
+  // It answers no ping, so the daemon closes it after the 5 s idle timeout.
+  EXPECT_TRUE(until([&] { return metric(daemon.port(), "riser_viewers") == 0.0; }, 20));
   EXPECT_EQ(http(daemon.port(), "GET", "/healthz").status, 200);
 }
 
