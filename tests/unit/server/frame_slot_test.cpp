@@ -68,5 +68,45 @@ TEST(FrameSlot, TheViewerLimitHolds) {
   EXPECT_TRUE(slot.attach(10.0));
 }
 
+TEST(FrameSlot, TokenHoldersHaveSlotsOfTheirOwn) {
+  FrameSlot slot(2);
+  ASSERT_TRUE(slot.attach(10.0));
+  ASSERT_TRUE(slot.attach(10.0));
+  EXPECT_FALSE(slot.attach(10.0)) << "the anonymous slots are full";
+  std::vector<std::uint64_t> holders;
+  for (int k = 0; k < FrameSlot::kTokenHolderSlots; ++k) {
+    const std::optional<std::uint64_t> viewer = slot.attach(10.0, true);
+    ASSERT_TRUE(viewer) << k;
+    holders.push_back(*viewer);
+  }
+  EXPECT_FALSE(slot.attach(10.0, true)) << "nor are the token holders' without bound";
+  EXPECT_FALSE(slot.attach(10.0)) << "and they take no anonymous slot";
+  slot.detach(holders.front());
+  EXPECT_TRUE(slot.attach(10.0, true));
+  EXPECT_EQ(slot.viewers(), 2 + FrameSlot::kTokenHolderSlots);
+}
+
+TEST(FrameSlot, TheStatusViewersReadIsTheLastPublishedWithTheSeriesOnceNamed) {
+  FrameSlot slot(1);
+  EXPECT_FALSE(slot.status());
+  RunRecord run;
+  run.id = "run-000001";
+  run.case_json = std::string(4000, 'c');
+  slot.publish_status(run);
+  ASSERT_TRUE(slot.status());
+  EXPECT_TRUE(slot.status()->case_json.empty()) << "no case copied at every poll";
+  EXPECT_TRUE(slot.status()->latest.empty());
+  slot.publish_series({{"holdup", "kg", 1.5}}, nullptr);
+  run.state = RunState::running;
+  slot.publish_status(run);
+  const std::shared_ptr<const RunRecord> seen = slot.status();
+  EXPECT_EQ(seen->state, RunState::running);
+  ASSERT_EQ(seen->latest.size(), 1u) << "a change of state keeps the series";
+  EXPECT_EQ(seen->latest[0].name, "holdup");
+  slot.publish_removed();
+  EXPECT_FALSE(slot.status()) << "a deleted run";
+  EXPECT_EQ(seen->state, RunState::running) << "a viewer's copy stays whole";
+}
+
 }  // namespace
 }  // namespace riser::server
