@@ -20,6 +20,9 @@ if(TARGET riser_daemon_client)
   add_executable(riser_bench_riserd bench_riserd.cpp)
   target_link_libraries(riser_bench_riserd PRIVATE riser_daemon_client nlohmann_json::nlohmann_json)
   add_dependencies(riser_bench_riserd riserd)
+  # GCC 12 at -O2 reports null dereferences inside libstdc++'s inlined streambuf (reading
+  # /proc), as it does in the hostile tests: false positives in the library's headers.
+  set_source_files_properties(bench_riserd.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 endif()
 
 add_executable(riser_bench_coupled_step bench_coupled_step.cpp)

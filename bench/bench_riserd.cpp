@@ -5,14 +5,24 @@
 //      run's own steps per wall second (GET /api/v1/runs/{id}, progress.steps_per_s);
 //   2. REST latency: sequential GET /api/v1/runs/{id}, GET /api/v1/runs and GET /healthz while
 //      a run computes; median and 99th percentile.
-//   bench_riserd [--steps N] [--repeats R] [--requests K]
+//   3. load (--load S): one long run computing, measured for S seconds alone, then with 64
+//      viewers at 30 frames/s and 200 REST requests per second, then alone again (A/B/A): riserd's
+//      CPU (cores, from /proc), the run's steps per second, the frames each viewer received per
+//      second and the REST latency. The serving cost is B's CPU less the mean of the two A's.
+//   bench_riserd [--steps N] [--repeats R] [--requests K] [--load S]
+// $RISER_RISERD names another riserd to measure (another build).
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,7 +49,12 @@ double percentile(std::vector<double> values, double p) {
 
 std::string submit(unsigned short port, int steps) {
   const Json body{{"preset", "inelastic"}, {"overrides", {{"time", {{"end_s", steps * 5e-5}}}}}};
-  return Json::parse(http(port, "POST", "/api/v1/runs", body.dump()).body)["id"];
+  const riser::test::HttpReply reply = http(port, "POST", "/api/v1/runs", body.dump());
+  if (reply.status != 201) {
+    std::fprintf(stderr, "bench_riserd: the run was refused: %s\n", reply.body.c_str());
+    std::exit(1);
+  }
+  return Json::parse(reply.body)["id"];
 }
 
 struct Throughput {
@@ -71,21 +86,125 @@ Throughput run_with_viewers(unsigned short port, int steps, int viewers) {
   return {status["progress"]["steps_per_s"].get<double>(), frames.load()};
 }
 
+// User and system CPU seconds riserd has used so far.
+double cpu_seconds(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int k = 3; k <= 15 && fields >> field; ++k)
+    if (k == 14 || k == 15) ticks += std::stod(field);
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+std::int64_t steps_of(unsigned short port, const std::string& id) {
+  return Json::parse(http(port, "GET", "/api/v1/runs/" + id).body)["progress"]["steps"]
+      .get<std::int64_t>();
+}
+
+struct Phase {
+  double cores = 0.0, steps_per_s = 0.0, frames_per_viewer_s = 0.0, rest_p99_ms = 0.0;
+  long rest_errors = 0;
+};
+
+// `seconds` of the run computing, with `viewers` viewers at 30 Hz and `rest_per_s` GETs a
+// second when loaded.
+Phase measure(const riser::test::DaemonProcess& daemon, const std::string& id, double seconds,
+              int viewers, int rest_per_s) {
+  const unsigned short port = daemon.port();
+  std::atomic<bool> stop = false;
+  std::atomic<long> frames = 0, rest_errors = 0;
+  std::vector<double> rest_ms;
+  std::vector<std::thread> threads;
+  for (int v = 0; v < viewers; ++v) {
+    threads.emplace_back([&] {
+      riser::test::StreamClient client(port, "/api/v1/runs/" + id + "/stream");
+      client.send_text(R"({"type":"subscribe","rate_hz":30})");
+      while (!stop)
+        if (const auto message = client.read(); !message)
+          break;
+        else if (message->binary)
+          ++frames;
+    });
+  }
+  if (rest_per_s > 0) {
+    threads.emplace_back([&] {
+      const auto interval = std::chrono::microseconds(1'000'000 / rest_per_s);
+      auto next = Clock::now();
+      while (!stop) {
+        const auto start = Clock::now();
+        if (http(port, "GET", "/api/v1/runs/" + id).status != 200) ++rest_errors;
+        rest_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        next += interval;
+        std::this_thread::sleep_until(next);
+      }
+    });
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the viewers attached and subscribed
+  const double cpu_before = cpu_seconds(daemon.pid());
+  const std::int64_t steps_before = steps_of(port, id);
+  const long frames_before = frames;
+  const auto start = Clock::now();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  Phase phase;
+  phase.cores = (cpu_seconds(daemon.pid()) - cpu_before) / wall;
+  phase.steps_per_s = static_cast<double>(steps_of(port, id) - steps_before) / wall;
+  phase.frames_per_viewer_s =
+      viewers > 0 ? static_cast<double>(frames - frames_before) / wall / viewers : 0.0;
+  stop = true;
+  for (std::thread& thread : threads)
+    thread.join();
+  phase.rest_p99_ms = rest_ms.empty() ? 0.0 : percentile(rest_ms, 0.99);
+  phase.rest_errors = rest_errors;
+  return phase;
+}
+
+void print_phase(const char* name, const Phase& p) {
+  std::printf(
+      "  %-6s riserd %.3f cores, run %.1f steps/s, %.1f frames/s per viewer, REST p99 %.2f ms "
+      "(%ld errors)\n",
+      name, p.cores, p.steps_per_s, p.frames_per_viewer_s, p.rest_p99_ms, p.rest_errors);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 600, repeats = 3, requests = 2000;
+  int steps = 600, repeats = 3, requests = 2000, load_s = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     const int value = std::stoi(argv[i + 1]);
     if (option == "--steps") steps = value;
     if (option == "--repeats") repeats = value;
     if (option == "--requests") requests = value;
+    if (option == "--load") load_s = value;
   }
   const std::filesystem::path data = std::filesystem::temp_directory_path() / "bench_riserd";
   std::filesystem::remove_all(data);
-  riser::test::DaemonProcess daemon(data, {"--workers", "1"});
+  riser::test::DaemonProcess daemon(
+      data, {"--workers", "1", "--threads-per-run", "1", "--viewers-per-run", "64"});
   const unsigned short port = daemon.port();
+  if (load_s > 0) {
+    // 50 simulated seconds: longer than the three phases, and within riserd's limits.
+    const std::string id = submit(port, 1'000'000);
+    riser::test::wait_for_state(port, id, "running");
+    std::printf("load: %s, one run computing, %d s per phase, A/B/A\n",
+                riser::test::riserd_path().c_str(), load_s);
+    const Phase alone = measure(daemon, id, load_s, 0, 0);
+    print_phase("alone", alone);
+    const Phase loaded = measure(daemon, id, load_s, 64, 200);
+    print_phase("loaded", loaded);
+    const Phase again = measure(daemon, id, load_s, 0, 0);
+    print_phase("alone", again);
+    const double base_cores = 0.5 * (alone.cores + again.cores);
+    const double base_steps = 0.5 * (alone.steps_per_s + again.steps_per_s);
+    std::printf("serving 64 viewers at 30 Hz and 200 REST/s: %.3f cores; the run %.1f%% slower\n",
+                loaded.cores - base_cores, 100.0 * (1.0 - loaded.steps_per_s / base_steps));
+    http(port, "POST", "/api/v1/runs/" + id + "/cancel");
+    return 0;
+  }
 
   std::printf("throughput: reference case, %d steps per run, %d repeats, interleaved\n", steps,
               repeats);

@@ -15,6 +15,7 @@
 #include <boost/beast/websocket.hpp>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <thread>
 
@@ -74,6 +75,8 @@ std::string HttpReply::header(const std::string& name) const {
 }
 
 std::filesystem::path riserd_path() {
+  if (const char* other = std::getenv("RISER_RISERD"); other != nullptr && *other != '\0')
+    return other;
   return RISERD_PATH;
 }
 

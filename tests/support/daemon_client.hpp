@@ -91,6 +91,7 @@ class StreamClient {
   std::unique_ptr<Impl> impl_;
 };
 
+// The riserd this build made, or the one $RISER_RISERD names (a benchmark's other build).
 std::filesystem::path riserd_path();
 
 }  // namespace riser::test
