@@ -23,6 +23,7 @@ add_library(riser_server STATIC
   listener.cpp
   slurm_executor.cpp
   slurm_job.cpp
+  slurm_queue.cpp
   subprocess.cpp
   stream_session.cpp
   ${openapi_source}

@@ -33,8 +33,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
                          build's sim/riser)
   --sbatch-option OPT    an option for every sbatch, e.g. --sbatch-option --partition=debug
                          (repeatable)
-  --slurm-poll S         how often each job is looked at, in seconds (default 0.5): one squeue
-                         call per job followed; raise it on a busy cluster
+  --slurm-poll S         how often the jobs are looked at, in seconds (default 0.5): one
+                         squeue call for all the jobs followed; raise it on a busy cluster
   --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
   --allow-host NAME      a DNS name the Host header may give besides IP addresses and
                          localhost (repeatable); requests for other names are refused (403),

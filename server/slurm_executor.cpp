@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <stdexcept>
-#include <thread>
 
 #include "server/in_process_executor.hpp"
 #include "server/subprocess.hpp"
@@ -76,17 +75,6 @@ std::string SlurmExecutor::submit(const Case& c, const fs::path& directory, bool
   return *job;
 }
 
-std::string SlurmExecutor::queue_state(const std::string& job) const {
-  const CommandResult result = run_command({"squeue", "--noheader", "--jobs=" + job, "--format=%T"},
-                                           settings_.command_timeout);
-  // An unknown job is an error; a timeout or a controller that does not answer is taken as the
-  // job going on, and asked again at the next poll.
-  if (result.timed_out ||
-      (result.exit_status != 0 && result.err.find("Invalid job id") == std::string::npos))
-    return "RUNNING";
-  return trimmed(result.out);
-}
-
 void SlurmExecutor::signal_stop(const std::string& job) const {
   // A job still pending is cancelled (its run has not started); a running one is signalled, every
   // process of it (--full: the batch script's child too), and riser run stops at its next step
@@ -106,7 +94,7 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
   const fs::path& directory = options.directory;
   fs::create_directories(directory);
   std::string job = trimmed(read_text_file(directory / "slurm-job").value_or(""));
-  std::string state = job.empty() ? "" : queue_state(job);
+  std::string state = job.empty() ? "" : queue_->next_state(job);
   // No job followed, or one that ended with no word of how (its exit-code file) : a new job.
   if (job.empty() || (!is_live_job_state(state) && !exit_code_in(directory))) {
     const bool resume = options.resume && fs::exists(directory / "checkpoint.bin");
@@ -138,6 +126,7 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
   };
   while (is_live_job_state(state)) {
     if (detached_) {
+      queue_->forget(job);
       RunOutcome left;
       left.status = RunStatus::stopped;
       return left;
@@ -155,9 +144,9 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
           options.on_frame(std::move(*frame));
       }
     }
-    std::this_thread::sleep_for(settings_.poll);
-    state = queue_state(job);
+    state = queue_->next_state(job);
   }
+  queue_->forget(job);
   report_progress();
   const std::optional<int> exit_code = exit_code_in(directory);
   const std::string reason =

@@ -3,7 +3,8 @@
 // riserd --executor slurm: each run is a Slurm batch job that runs `riser run` into the run's
 // directory, on storage the daemon and the cluster's nodes share (the files: slurm_job.hpp). A
 // worker thread of the run manager submits the job (sbatch) and follows it: its state from
-// squeue, its progress from progress.json, a frame for viewers from each new snapshot. Pause and
+// squeue (one call per poll for all the jobs riserd follows, slurm_queue.hpp), its progress from
+// progress.json, a frame for viewers from each new snapshot. Pause and
 // cancel signal the job (scancel --full --signal=TERM), and riser run stops at its next step with a
 // checkpoint; resume submits a new job that continues from it. When the daemon stops, the jobs go
 // on; after a restart (or a kill -9) a run's worker finds its job by the id in slurm-job and
@@ -19,6 +20,7 @@
 
 #include "server/run_executor.hpp"
 #include "server/slurm_job.hpp"
+#include "server/slurm_queue.hpp"
 
 namespace riser::server {
 
@@ -32,7 +34,9 @@ struct SlurmSettings {
 
 class SlurmExecutor final : public RunExecutor {
  public:
-  explicit SlurmExecutor(SlurmSettings settings) : settings_(std::move(settings)) {}
+  explicit SlurmExecutor(SlurmSettings settings)
+      : settings_(std::move(settings)),
+        queue_(std::make_unique<SlurmQueue>(settings_.poll, settings_.command_timeout)) {}
   RunOutcome run(const Case& c, const RunOptions& options) override;
   std::optional<Frame> last_frame(const std::filesystem::path& directory) override;
   bool outlives_daemon() const override { return true; }
@@ -42,12 +46,11 @@ class SlurmExecutor final : public RunExecutor {
   // The job's id, submitted for the run in `directory`; throws std::runtime_error with sbatch's
   // words if it refuses.
   std::string submit(const Case& c, const std::filesystem::path& directory, bool resume) const;
-  // squeue's state of the job ("" when it no longer lists it).
-  std::string queue_state(const std::string& job) const;
   void signal_stop(const std::string& job) const;
   SlurmJobInfo job_info(const std::string& job) const;
 
   SlurmSettings settings_;
+  std::unique_ptr<SlurmQueue> queue_;  // one squeue call per poll for every job followed
   std::atomic<bool> detached_ = false;
 };
 

@@ -1,5 +1,6 @@
 #include "server/slurm_job.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace riser::server {
@@ -90,6 +91,27 @@ RunOutcome job_outcome(std::optional<int> exit_code, bool stop_requested, const 
                      "; see slurm.out";
   }
   return outcome;
+}
+
+std::map<std::string, std::string> parse_squeue_states(std::string_view out) {
+  std::map<std::string, std::string> states;
+  while (!out.empty()) {
+    const std::size_t end = std::min(out.find('\n'), out.size());
+    std::string_view line = out.substr(0, end);
+    out.remove_prefix(std::min(end + 1, out.size()));
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+      line.remove_suffix(1);
+    while (!line.empty() && line.front() == ' ')
+      line.remove_prefix(1);
+    const std::size_t space = line.find(' ');
+    if (space == std::string_view::npos || space == 0) continue;
+    const std::string_view id = line.substr(0, space), state = line.substr(space + 1);
+    if (state.empty() || state.find(' ') != std::string_view::npos ||
+        id.find_first_not_of("0123456789_") != std::string_view::npos)
+      continue;
+    states[std::string(id)] = std::string(state);
+  }
+  return states;
 }
 
 }  // namespace riser::server

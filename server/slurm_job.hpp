@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -38,6 +39,10 @@ SlurmJobInfo parse_scontrol_job(std::string_view out);
 
 // Whether a state that squeue prints (%T) is one of a job not yet ended.
 bool is_live_job_state(std::string_view state);
+
+// The states in what `squeue --noheader --format="%i %T"` printed, by job id; a line that is not
+// an id and a state is skipped.
+std::map<std::string, std::string> parse_squeue_states(std::string_view out);
 
 // What a job's end means for its run. `exit_code` is riser run's exit status from the exit-code
 // file (none when the script did not get to write it: the job was killed, or never started);

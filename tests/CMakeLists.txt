@@ -87,7 +87,7 @@ find_package(SQLite3 REQUIRED)
 riser_unit_test(registry_test unit/server/registry_test.cpp)
 target_link_libraries(registry_test PRIVATE riser_server SQLite::SQLite3)
 foreach(name request_target request_origin router frame_slot api api_outputs api_studies
-        stream_protocol run_state study_manager slurm_job subprocess)
+        stream_protocol run_state study_manager slurm_job slurm_queue subprocess)
   riser_unit_test(${name}_test unit/server/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_server)
 endforeach()
