@@ -5,7 +5,8 @@
 //      run's own steps per wall second (GET /api/v1/runs/{id}, progress.steps_per_s);
 //   2. REST latency: sequential GET /api/v1/runs/{id}, GET /api/v1/runs and GET /healthz while
 //      a run computes; median and 99th percentile.
-//   3. load (--load S): one long run computing, measured for S seconds alone, then with 64
+//   3. load (--load S): one long run of the closed loop computing, measured for S seconds alone,
+//   then with 64
 //      viewers at 30 frames/s and 200 REST requests per second, then alone again (A/B/A): riserd's
 //      CPU (cores, from /proc), the run's steps per second, the frames each viewer received per
 //      second and the REST latency. The serving cost is B's CPU less the mean of the two A's.
@@ -187,10 +188,17 @@ int main(int argc, char** argv) {
       data, {"--workers", "1", "--threads-per-run", "1", "--viewers-per-run", "64"});
   const unsigned short port = daemon.port();
   if (load_s > 0) {
-    // 50 simulated seconds: longer than the three phases, and within riserd's limits.
-    const std::string id = submit(port, 1'000'000);
+    // The closed loop: its inventory is fixed, so a step costs about the same in each phase
+    // (the reference case fills as it runs, and its steps grow dearer by half within a minute).
+    const Json body{{"preset", "closed_loop"}, {"overrides", {{"time", {{"end_s", 50.0}}}}}};
+    const riser::test::HttpReply reply = http(port, "POST", "/api/v1/runs", body.dump());
+    if (reply.status != 201) {
+      std::fprintf(stderr, "bench_riserd: the run was refused: %s\n", reply.body.c_str());
+      return 1;
+    }
+    const std::string id = Json::parse(reply.body)["id"];
     riser::test::wait_for_state(port, id, "running");
-    std::printf("load: %s, one run computing, %d s per phase, A/B/A\n",
+    std::printf("load: %s, the closed loop computing, %d s per phase, A/B/A\n",
                 riser::test::riserd_path().c_str(), load_s);
     const Phase alone = measure(daemon, id, load_s, 0, 0);
     print_phase("alone", alone);
