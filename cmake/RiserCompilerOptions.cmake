@@ -40,6 +40,14 @@ if("thread" IN_LIST RISER_SANITIZER AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(riser_compiler_options INTERFACE -Wno-tsan)
 endif()
 
+# gold links riser's executables in half the time of the default BFD ld (the release build's 102
+# relinked in 7.0 s against 14.1 s here); both come with Debian's binutils.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=gold" RISER_LINKER_GOLD)
+if(RISER_LINKER_GOLD)
+  target_link_options(riser_compiler_options INTERFACE -fuse-ld=gold)
+endif()
+
 # GCC 12 at -O3 reports -Wrestrict for "literal" + std::string (GCC bug 105329, fixed in 13).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(riser_compiler_options INTERFACE -Wno-restrict)
