@@ -231,14 +231,15 @@ std::size_t RunManager::queued(bool of_studies) const {
 }
 
 std::pair<std::unique_ptr<RunManager::Run>, RegistryRecord> RunManager::make_run(
-    const Case& c, const SubmitRequest& request, const std::string& study_id) {
+    const Case& c, std::string case_json, const SubmitRequest& request,
+    const std::string& study_id) {
   char id[24];
   std::snprintf(id, sizeof id, "run-%06llu", static_cast<unsigned long long>(next_id_++));
   auto run = std::make_unique<Run>();
   run->status.id = id;
   run->status.directory = config_.data_dir / "runs" / id;
   run->status.created_s = unix_now();
-  run->status.case_json = write_case_json(c);
+  run->status.case_json = std::move(case_json);
   run->status.case_name = c.name;
   run->status.study_id = study_id;
   run->progress.end_s = c.time.end_s;
@@ -269,6 +270,7 @@ void RunManager::add_run(std::unique_ptr<Run> run) {
 }
 
 SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
+  std::string case_json = write_case_json(c);
   std::unique_lock lock(mutex_);
   if (!request.idempotency_key.empty()) {
     if (const auto found = by_key_.find(request.idempotency_key); found != by_key_.end()) {
@@ -279,7 +281,7 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
     }
   }
   if (queued(false) >= config_.queue_limit) return {Submit::queue_full, ""};
-  auto [run, record] = make_run(c, request, "");
+  auto [run, record] = make_run(c, std::move(case_json), request, "");
   try {
     registry_.put(record);
   } catch (const RegistryError& failure) {
@@ -308,12 +310,16 @@ RunManager::StudyRuns::~StudyRuns() {
 
 std::optional<RunManager::StudyRuns> RunManager::reserve_study_runs(const std::vector<Case>& cases,
                                                                     const std::string& study_id) {
+  // The cases' JSON before the lock, which a thousand of them would hold for a while.
+  std::vector<std::string> case_jsons;
+  for (const Case& c : cases)
+    case_jsons.push_back(write_case_json(c));
   const std::lock_guard lock(mutex_);
   if (queued(true) + reserved_study_runs_ + cases.size() > config_.study_queue_limit)
     return std::nullopt;
   StudyRuns reserved(*this);
-  for (const Case& c : cases) {
-    auto [run, record] = make_run(c, {}, study_id);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    auto [run, record] = make_run(cases[k], std::move(case_jsons[k]), {}, study_id);
     reserved.ids_.push_back(record.id);
     reserved.records_.push_back(std::move(record));
     reserved.runs_.push_back(std::move(run));

@@ -174,8 +174,9 @@ class RunManager {
 
   // The run with this id, or null; the caller holds mutex_.
   Run* find(const std::string& id) const;
-  // A new run with the next id, and its registry row (the caller holds mutex_).
-  std::pair<std::unique_ptr<Run>, RegistryRecord> make_run(const Case& c,
+  // A new run with the next id, and its registry row (the caller holds mutex_). `case_json` is
+  // write_case_json(c), made before the lock is taken.
+  std::pair<std::unique_ptr<Run>, RegistryRecord> make_run(const Case& c, std::string case_json,
                                                            const SubmitRequest& request,
                                                            const std::string& study_id);
   // Shows and queues a run whose row the registry holds (the caller holds mutex_).

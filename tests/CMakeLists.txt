@@ -136,7 +136,10 @@ add_dependencies(kill_soak_test riserd)
 # each in CI (label fuzz, a minute in all), 10 minutes each on request (label long). The short
 # run goes beside the other tests: it fuzzes one target at a time, in one process.
 add_test(NAME fuzz.short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 12 ${CMAKE_BINARY_DIR}/fuzz)
-set_tests_properties(fuzz.short PROPERTIES LABELS fuzz TIMEOUT 600)
+# COST (seconds in the CI build): on a clean clone ctest has no timings of its own yet, and the
+# longest tests would start last, after the short ones, with one core idle beside them; with a
+# cost they start first.
+set_tests_properties(fuzz.short PROPERTIES LABELS fuzz TIMEOUT 600 COST 280)
 add_test(NAME fuzz.long COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 600 ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz.long PROPERTIES LABELS long TIMEOUT 3600 RUN_SERIAL TRUE)
 
@@ -169,7 +172,7 @@ if(RISER_BUILD_WEB)
            COMMAND ${RISER_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.mjs
                    $<TARGET_FILE:riserd> ${RISER_WEB_ROOT} ${RISER_WEB_NODE_MODULES}
                    ${CMAKE_CURRENT_BINARY_DIR}/browser)
-  set_tests_properties(browser.viewer PROPERTIES LABELS browser TIMEOUT 600)
+  set_tests_properties(browser.viewer PROPERTIES LABELS browser TIMEOUT 600 COST 150)
   # The viewer's pure modules under Node's test runner (label unit).
   foreach(name frame json_patch case_schema colour ui study_stats)
     add_test(NAME web.${name} COMMAND ${RISER_NODE} --test

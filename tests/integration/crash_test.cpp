@@ -109,7 +109,7 @@ TEST(Crash, AKillDuringADeleteLeavesWhatTheNextStartRemovesAndReports) {
     for (int k = 0; k < kFiles; ++k)
       std::ofstream(snapshots / ("filler_" + std::to_string(k))) << k;
 
-    const bool during = kill_at_first(daemon, snapshots, IN_DELETE, [&] {
+    const bool during = kill_at_event(daemon, snapshots, IN_DELETE, 1, [&] {
       http(daemon.port(), "DELETE", "/api/v1/runs/" + deleted);
     });
     ASSERT_TRUE(during) << "the DELETE never began to remove the directory";

@@ -82,15 +82,16 @@ constexpr const char* kDiskFreed =
 
 TEST(HostileSecondRound, AKillWhileAStudyIsStoredLeavesAllOfItOrNone) {
   // Finding 1: killed 0.05-0.5 s into the POST of 3 x 100, a restart replayed 11, 59 or 154
-  // runs as the whole study. Here the kill comes as the registry's journal is first written to
-  // for the study (seen through inotify), the moment the old riserd had stored the row alone.
+  // runs as the whole study. Here the kill comes at the 40th write to the registry's journal
+  // (seen through inotify): the old riserd had by then committed the study's row and some of its
+  // runs, one commit each; now it falls inside the one transaction, or after it.
   const fs::path data = fresh_directory("study_kill");
   const std::string body = study(3, 100);
   const std::map<std::string, std::string> keyed = {{"Content-Type", "application/json"},
                                                     {"Idempotency-Key", "study-kill-1"}};
   {
     DaemonProcess daemon(data, {"--workers", "1"});
-    ASSERT_TRUE(kill_at_first(daemon, data / "registry.sqlite-wal", IN_MODIFY, [&] {
+    ASSERT_TRUE(kill_at_event(daemon, data / "registry.sqlite-wal", IN_MODIFY, 40, [&] {
       http(daemon.port(), "POST", "/api/v1/studies", body, keyed);
     })) << "the study was never written";
   }
@@ -196,7 +197,9 @@ TEST(HostileSecondRound, ABigStudyDoesNotStallTheDaemon) {
   health.join();
   ASSERT_EQ(reply.status, 201) << reply.body;
   EXPECT_EQ(Json::parse(reply.body)["run_count"], 990);
-  EXPECT_LT(worst_s, 1.0) << "/healthz waited behind the study";
+  // Before, /healthz waited through nearly the whole post (0.31 s of 0.36 here); now only the
+  // moment the runs are made, without their JSON, is under the lock it takes.
+  EXPECT_LT(worst_s, std::max(0.1, 0.5 * post_s)) << "/healthz waited behind the study";
   RecordProperty("post_ms", static_cast<int>(post_s * 1e3));
   RecordProperty("worst_healthz_ms", static_cast<int>(worst_s * 1e3));
   EXPECT_EQ(http(daemon.port(), "POST", "/api/v1/studies/study-000001/cancel").status, 202);

@@ -16,6 +16,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -136,8 +137,8 @@ std::pair<int, std::string> riserd_refusal(const std::vector<std::string>& args)
   return {exit_code(status), output};
 }
 
-bool kill_at_first(DaemonProcess& daemon, const std::filesystem::path& watched, std::uint32_t mask,
-                   const std::function<void()>& request) {
+bool kill_at_event(DaemonProcess& daemon, const std::filesystem::path& watched, std::uint32_t mask,
+                   int events, const std::function<void()>& request) {
   const int watch = inotify_init1(IN_CLOEXEC);
   if (watch < 0 || inotify_add_watch(watch, watched.c_str(), mask) < 0)
     throw std::runtime_error("cannot watch " + watched.string());
@@ -148,12 +149,26 @@ bool kill_at_first(DaemonProcess& daemon, const std::filesystem::path& watched, 
       // The connection ends with the daemon: the client never learns the outcome.
     }
   });
-  pollfd event{watch, POLLIN, 0};
-  const int ready = poll(&event, 1, 60'000);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  int seen = 0;
+  while (seen < events) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    pollfd event{watch, POLLIN, 0};
+    if (left.count() <= 0 || poll(&event, 1, static_cast<int>(left.count())) != 1) break;
+    // Reading each batch at once keeps the kernel from merging the events that follow.
+    alignas(inotify_event) char buffer[4096];
+    const ssize_t bytes = read(watch, buffer, sizeof buffer);
+    for (ssize_t at = 0; at < bytes; ++seen) {
+      inotify_event header{};
+      std::memcpy(&header, buffer + at, sizeof header);
+      at += static_cast<ssize_t>(sizeof header + header.len);
+    }
+  }
   daemon.stop(SIGKILL);
   requesting.join();
   close(watch);
-  return ready == 1;
+  return seen >= events;
 }
 
 HttpReply http(unsigned short port, const std::string& method, const std::string& target,

@@ -44,11 +44,11 @@ class DaemonProcess {
 };
 
 // Sends `request` (an HTTP call that may fail as the daemon dies) on a thread of its own and
-// kills the daemon with SIGKILL at the first inotify event of `mask` on `watched`, waiting at
-// most a minute for it; true when the event came (the kill fell inside the request), false
-// when the minute passed (the daemon is killed all the same).
-bool kill_at_first(DaemonProcess& daemon, const std::filesystem::path& watched, std::uint32_t mask,
-                   const std::function<void()>& request);
+// kills the daemon with SIGKILL at the `events`-th inotify event of `mask` on `watched`, waiting
+// at most a minute for them; true when they came (the kill fell inside the request), false when
+// the minute passed (the daemon is killed all the same).
+bool kill_at_event(DaemonProcess& daemon, const std::filesystem::path& watched, std::uint32_t mask,
+                   int events, const std::function<void()>& request);
 
 // Starts riserd with these arguments and returns its exit code and what it wrote to stderr,
 // for configurations it must refuse (it exits before listening).

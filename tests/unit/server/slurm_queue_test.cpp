@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -33,7 +34,8 @@ TEST(SlurmQueue, OneCallPerPollForEveryJobFollowed) {
   SlurmQueue queue(20ms, 1s, [&](const std::vector<std::string>& argv, std::chrono::milliseconds) {
     ++calls;
     const std::string list = argv.at(2).substr(std::string("--jobs=").size());
-    most_jobs = std::max<std::size_t>(most_jobs, std::count(list.begin(), list.end(), ',') + 1);
+    most_jobs = std::max<std::size_t>(
+        most_jobs, static_cast<std::size_t>(std::count(list.begin(), list.end(), ',')) + 1);
     CommandResult result;
     result.exit_status = 0;
     for (const char* job : {"1", "2", "3", "4"})
