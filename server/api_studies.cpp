@@ -163,7 +163,14 @@ Response Api::cancel_study(const PathParams& params) {
 
 Response Api::remove_study(const PathParams& params) {
   const std::string& id = params.at("id");
-  switch (studies_.remove(id)) {
+  Control outcome = Control::ok;
+  try {
+    outcome = studies_.remove(id);
+  } catch (const RegistryError& error) {
+    return problem(503, "registry-unavailable", "Cannot record the delete", error.what())
+        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+  }
+  switch (outcome) {
     case Control::ok:
       return no_content();
     case Control::not_found:

@@ -66,13 +66,9 @@ void Registry::execute(const std::string& sql) const {
 }
 
 bool Registry::has_column(const std::string& table, const std::string& column) const {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_, ("PRAGMA table_info(" + table + ")").c_str(), -1, &raw, nullptr) !=
-      SQLITE_OK)
-    fail("cannot prepare a query");
-  const Statement statement(raw);
-  while (sqlite3_step(raw) == SQLITE_ROW)
-    if (column_text(raw, 1) == column) return true;
+  const Statement statement = prepare(("PRAGMA table_info(" + table + ")").c_str());
+  while (sqlite3_step(statement.get()) == SQLITE_ROW)
+    if (column_text(statement.get(), 1) == column) return true;
   return false;
 }
 
@@ -135,13 +131,9 @@ void Registry::put_study_with_runs(const StudyRegistryRecord& study,
 
 void Registry::set_state(const std::string& id, const std::string& state, const std::string& reason,
                          const std::string& progress_json) {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(
-          db_, "UPDATE runs SET state = ?2, reason = ?3, progress_json = ?4 WHERE id = ?1", -1,
-          &raw, nullptr) != SQLITE_OK) {
-    fail("cannot prepare an update");
-  }
-  const Statement statement(raw);
+  const Statement statement =
+      prepare("UPDATE runs SET state = ?2, reason = ?3, progress_json = ?4 WHERE id = ?1");
+  sqlite3_stmt* raw = statement.get();
   bind(raw, 1, id);
   bind(raw, 2, state);
   bind(raw, 3, reason);
@@ -152,23 +144,17 @@ void Registry::set_state(const std::string& id, const std::string& state, const 
 }
 
 void Registry::remove(const std::string& id) {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_, "DELETE FROM runs WHERE id = ?1", -1, &raw, nullptr) != SQLITE_OK)
-    fail("cannot prepare a delete");
-  const Statement statement(raw);
+  const Statement statement = prepare("DELETE FROM runs WHERE id = ?1");
+  sqlite3_stmt* raw = statement.get();
   bind(raw, 1, id);
   if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot delete run " + id);
 }
 
 std::vector<RegistryRecord> Registry::all() const {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_,
-                         "SELECT id, state, case_json, directory, reason, idempotency_key, "
-                         "request_digest, created_s, progress_json, study_id FROM runs ORDER BY id",
-                         -1, &raw, nullptr) != SQLITE_OK) {
-    fail("cannot prepare a query");
-  }
-  const Statement statement(raw);
+  const Statement statement = prepare(
+      "SELECT id, state, case_json, directory, reason, idempotency_key, "
+      "request_digest, created_s, progress_json, study_id FROM runs ORDER BY id");
+  sqlite3_stmt* raw = statement.get();
   std::vector<RegistryRecord> records;
   int status = SQLITE_ROW;
   while ((status = sqlite3_step(raw)) == SQLITE_ROW) {
@@ -182,23 +168,17 @@ std::vector<RegistryRecord> Registry::all() const {
 }
 
 void Registry::remove_study(const std::string& id) {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_, "DELETE FROM studies WHERE id = ?1", -1, &raw, nullptr) != SQLITE_OK)
-    fail("cannot prepare a delete");
-  const Statement statement(raw);
+  const Statement statement = prepare("DELETE FROM studies WHERE id = ?1");
+  sqlite3_stmt* raw = statement.get();
   bind(raw, 1, id);
   if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot delete study " + id);
 }
 
 std::vector<StudyRegistryRecord> Registry::all_studies() const {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_,
-                         "SELECT id, study_json, created_s, idempotency_key, request_digest, "
-                         "run_ids_json FROM studies ORDER BY id",
-                         -1, &raw, nullptr) != SQLITE_OK) {
-    fail("cannot prepare a query");
-  }
-  const Statement statement(raw);
+  const Statement statement = prepare(
+      "SELECT id, study_json, created_s, idempotency_key, request_digest, "
+      "run_ids_json FROM studies ORDER BY id");
+  sqlite3_stmt* raw = statement.get();
   std::vector<StudyRegistryRecord> records;
   int status = SQLITE_ROW;
   while ((status = sqlite3_step(raw)) == SQLITE_ROW) {
@@ -215,10 +195,8 @@ void Registry::probe_write() {
 }
 
 std::string Registry::journal_mode() const {
-  sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_, "PRAGMA journal_mode", -1, &raw, nullptr) != SQLITE_OK)
-    fail("cannot prepare a query");
-  const Statement statement(raw);
+  const Statement statement = prepare("PRAGMA journal_mode");
+  sqlite3_stmt* raw = statement.get();
   if (sqlite3_step(raw) != SQLITE_ROW) fail("cannot read the journal mode");
   return column_text(raw, 0);
 }

@@ -55,7 +55,8 @@ class StudyManager {
   std::optional<StudyView> get(const std::string& id) const;
   // Cancels every run of the study that has not ended; conflict when all have.
   Control cancel(const std::string& id);
-  // Removes a study whose runs have all ended, with its runs; conflict otherwise.
+  // Removes a study whose runs have all ended, with its runs; conflict otherwise. Throws
+  // RegistryError when the registry cannot record it (the runs removed before stay removed).
   Control remove(const std::string& id);
   // The study's numbers so far; none for an unknown id. They are computed again only when a run
   // of the study has changed state since the last time (a succeeded run's files do not change).
