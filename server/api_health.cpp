@@ -71,10 +71,10 @@ Response Api::ready() const {
 std::optional<Response> Api::storage_problem() const {
   const RunManager::Storage storage = runs_.storage();
   if (!storage.registry_writable) {
-    return problem(503, "registry-unavailable", "Cannot store anything now",
-                   "the registry cannot be written (" + storage.registry_error +
-                       "); free space in the data directory")
-        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+    return registry_unavailable("Cannot store anything now",
+                                "the registry cannot be written (" + storage.registry_error +
+                                    "); free space in the data directory",
+                                config_.retry_after_s);
   }
   if (storage.free_bytes < config_.min_free_bytes) {
     return problem(507, "insufficient-storage", "Insufficient storage",

@@ -136,6 +136,12 @@ std::string iso_time(double unix_s) {
   return text;
 }
 
+Response registry_unavailable(const std::string& title, const std::string& detail,
+                              int retry_after_s) {
+  return problem(503, "registry-unavailable", title, detail)
+      .with_header("Retry-After", std::to_string(retry_after_s));
+}
+
 std::string digest(std::string_view text) {
   std::uint64_t hash = 14695981039346656037ull;
   for (const char c : text) {
@@ -240,8 +246,7 @@ Response Api::submit(const Request& request) {
   try {
     result = runs_.submit(*parsed.value, {key.value_or(""), digest(request.body)});
   } catch (const RegistryError& error) {
-    return problem(503, "registry-unavailable", "Cannot store the run", error.what())
-        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+    return registry_unavailable("Cannot store the run", error.what(), config_.retry_after_s);
   }
   if (std::optional<Response> refused = submission_not_accepted(
           result.outcome, "run " + result.id,
@@ -348,8 +353,7 @@ Response Api::remove(const PathParams& params) {
   try {
     outcome = runs_.remove(id);
   } catch (const RegistryError& error) {
-    return problem(503, "registry-unavailable", "Cannot record the delete", error.what())
-        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+    return registry_unavailable("Cannot record the delete", error.what(), config_.retry_after_s);
   }
   switch (outcome) {
     case Control::ok:

@@ -122,8 +122,7 @@ Response Api::submit_study(const Request& request) {
   try {
     result = studies_.submit(*parsed.value, request.body, {key.value_or(""), digest(request.body)});
   } catch (const RegistryError& error) {
-    return problem(503, "registry-unavailable", "Cannot store the study", error.what())
-        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+    return registry_unavailable("Cannot store the study", error.what(), config_.retry_after_s);
   }
   if (std::optional<Response> refused = submission_not_accepted(
           result.outcome, "study " + result.id,
@@ -167,8 +166,7 @@ Response Api::remove_study(const PathParams& params) {
   try {
     outcome = studies_.remove(id);
   } catch (const RegistryError& error) {
-    return problem(503, "registry-unavailable", "Cannot record the delete", error.what())
-        .with_header("Retry-After", std::to_string(config_.retry_after_s));
+    return registry_unavailable("Cannot record the delete", error.what(), config_.retry_after_s);
   }
   switch (outcome) {
     case Control::ok:

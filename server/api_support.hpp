@@ -57,6 +57,11 @@ std::optional<Response> refuse_submission(const Request& request, bool draining,
 std::optional<Response> submission_not_accepted(Submit outcome, const std::string& what,
                                                 const std::string& queue_detail, int retry_after_s);
 
+// The 503 of a request the registry could not store (a full disk, a read-only mount): `title`
+// says what could not be stored, the detail is SQLite's, and nothing of the request was kept.
+Response registry_unavailable(const std::string& title, const std::string& detail,
+                              int retry_after_s);
+
 // 204 No Content, as a delete answers.
 inline Response no_content() {
   Response response;
