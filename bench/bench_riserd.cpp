@@ -105,7 +105,8 @@ std::int64_t steps_of(unsigned short port, const std::string& id) {
 }
 
 struct Phase {
-  double cores = 0.0, steps_per_s = 0.0, frames_per_viewer_s = 0.0, rest_p99_ms = 0.0;
+  double cores = 0.0, steps_per_s = 0.0, frames_per_viewer_s = 0.0, frame_bytes = 0.0;
+  double rest_p99_ms = 0.0;
   long rest_errors = 0;
 };
 
@@ -116,17 +117,20 @@ Phase measure(const riser::test::DaemonProcess& daemon, const std::string& id, d
   const unsigned short port = daemon.port();
   std::atomic<bool> stop = false;
   std::atomic<long> frames = 0, rest_errors = 0;
+  std::atomic<std::int64_t> bytes = 0;
   std::vector<double> rest_ms;
   std::vector<std::thread> threads;
   for (int v = 0; v < viewers; ++v) {
     threads.emplace_back([&] {
       riser::test::StreamClient client(port, "/api/v1/runs/" + id + "/stream");
       client.send_text(R"({"type":"subscribe","rate_hz":30})");
-      while (!stop)
-        if (const auto message = client.read(); !message)
-          break;
-        else if (message->binary)
-          ++frames;
+      while (!stop) {
+        const auto message = client.read();
+        if (!message) break;
+        if (!message->binary) continue;
+        ++frames;
+        bytes += static_cast<std::int64_t>(message->data.size());
+      }
     });
   }
   if (rest_per_s > 0) {
@@ -146,6 +150,7 @@ Phase measure(const riser::test::DaemonProcess& daemon, const std::string& id, d
   const double cpu_before = cpu_seconds(daemon.pid());
   const std::int64_t steps_before = steps_of(port, id);
   const long frames_before = frames;
+  const std::int64_t bytes_before = bytes;
   const auto start = Clock::now();
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -154,6 +159,9 @@ Phase measure(const riser::test::DaemonProcess& daemon, const std::string& id, d
   phase.steps_per_s = static_cast<double>(steps_of(port, id) - steps_before) / wall;
   phase.frames_per_viewer_s =
       viewers > 0 ? static_cast<double>(frames - frames_before) / wall / viewers : 0.0;
+  if (frames > frames_before)
+    phase.frame_bytes =
+        static_cast<double>(bytes - bytes_before) / static_cast<double>(frames - frames_before);
   stop = true;
   for (std::thread& thread : threads)
     thread.join();
@@ -164,9 +172,10 @@ Phase measure(const riser::test::DaemonProcess& daemon, const std::string& id, d
 
 void print_phase(const char* name, const Phase& p) {
   std::printf(
-      "  %-6s riserd %.3f cores, run %.1f steps/s, %.1f frames/s per viewer, REST p99 %.2f ms "
-      "(%ld errors)\n",
-      name, p.cores, p.steps_per_s, p.frames_per_viewer_s, p.rest_p99_ms, p.rest_errors);
+      "  %-6s riserd %.3f cores, run %.1f steps/s, %.1f frames/s per viewer of %.0f kB, REST "
+      "p99 %.2f ms (%ld errors)\n",
+      name, p.cores, p.steps_per_s, p.frames_per_viewer_s, p.frame_bytes / 1e3, p.rest_p99_ms,
+      p.rest_errors);
   std::fflush(stdout);
 }
 
@@ -188,8 +197,8 @@ int main(int argc, char** argv) {
       data, {"--workers", "1", "--threads-per-run", "1", "--viewers-per-run", "64"});
   const unsigned short port = daemon.port();
   if (load_s > 0) {
-    // The closed loop: its inventory is fixed, so a step costs about the same in each phase
-    // (the reference case fills as it runs, and its steps grow dearer by half within a minute).
+    // The closed loop: its inventory is fixed, so its two A phases agree (the reference case
+    // fills as it runs, and its steps grow dearer by half within a minute).
     const Json body{{"preset", "closed_loop"}, {"overrides", {{"time", {{"end_s", 50.0}}}}}};
     const riser::test::HttpReply reply = http(port, "POST", "/api/v1/runs", body.dump());
     if (reply.status != 201) {

@@ -15,10 +15,6 @@ bool constant_time_equal(std::string_view a, std::string_view b) {
   return difference == 0;
 }
 
-bool is_mutating(const std::string& method) {
-  return method != "GET" && method != "HEAD" && method != "OPTIONS";
-}
-
 }  // namespace
 
 Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)

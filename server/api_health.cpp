@@ -13,6 +13,27 @@ namespace {
 
 using Json = ApiJson;
 
+// What keeps the data directory from taking a new run: the registry cannot be written (503), or
+// the free space is below the floor (507); none when it can take one. /healthz, /readyz and the
+// submissions all read it from here.
+struct StorageTrouble {
+  int status = 0;
+  std::string detail;
+};
+
+std::optional<StorageTrouble> storage_trouble(const RunManager::Storage& storage,
+                                              std::uintmax_t min_free_bytes) {
+  if (!storage.registry_writable)
+    return StorageTrouble{503, "the registry cannot be written (" + storage.registry_error +
+                                   "); free space in the data directory"};
+  if (storage.free_bytes < min_free_bytes)
+    return StorageTrouble{507, "the data directory has " +
+                                   std::to_string(storage.free_bytes >> 20) +
+                                   " MiB free, below the " + std::to_string(min_free_bytes >> 20) +
+                                   " MiB a run needs to write its results (riserd --min-free-mb)"};
+  return std::nullopt;
+}
+
 }  // namespace
 
 Response Api::health() const {
@@ -22,7 +43,7 @@ Response Api::health() const {
   const auto [recovered, unrecoverable] = runs_.recovered();
   const Reconciliation reconciled = runs_.reconciliation();
   const RunManager::Storage storage = runs_.storage();
-  const bool storage_ok = storage.registry_writable && storage.free_bytes >= config_.min_free_bytes;
+  const bool storage_ok = !storage_trouble(storage, config_.min_free_bytes);
   Json body{{"status", draining_    ? "draining"
                        : storage_ok ? "ok"
                                     : "degraded"},
@@ -59,9 +80,10 @@ Response Api::ready() const {
   if (draining_) {
     response.status = 503;
     response.body = "draining\n";
-  } else if (const std::optional<Response> storage = storage_problem()) {
+  } else if (const std::optional<StorageTrouble> trouble =
+                 storage_trouble(runs_.storage(), config_.min_free_bytes)) {
     response.status = 503;
-    response.body = "not ready: " + nlohmann::json::parse(storage->body).value("detail", "") + "\n";
+    response.body = "not ready: " + trouble->detail + "\n";
   } else {
     response.body = "ready\n";
   }
@@ -69,20 +91,13 @@ Response Api::ready() const {
 }
 
 std::optional<Response> Api::storage_problem() const {
-  const RunManager::Storage storage = runs_.storage();
-  if (!storage.registry_writable) {
-    return registry_unavailable("Cannot store anything now",
-                                "the registry cannot be written (" + storage.registry_error +
-                                    "); free space in the data directory",
+  const std::optional<StorageTrouble> trouble =
+      storage_trouble(runs_.storage(), config_.min_free_bytes);
+  if (!trouble) return std::nullopt;
+  if (trouble->status == 503)
+    return registry_unavailable("Cannot store anything now", trouble->detail,
                                 config_.retry_after_s);
-  }
-  if (storage.free_bytes < config_.min_free_bytes) {
-    return problem(507, "insufficient-storage", "Insufficient storage",
-                   "the data directory has " + std::to_string(storage.free_bytes >> 20) +
-                       " MiB free, below the " + std::to_string(config_.min_free_bytes >> 20) +
-                       " MiB a run needs to write its results (riserd --min-free-mb)");
-  }
-  return std::nullopt;
+  return problem(507, "insufficient-storage", "Insufficient storage", trouble->detail);
 }
 
 Response Api::metrics() const {

@@ -160,9 +160,7 @@ std::optional<Response> refuse_submission(const Request& request, bool draining,
     return problem(503, "shutting-down", "Shutting down", "the daemon is shutting down")
         .with_header("Retry-After", std::to_string(retry_after_s));
   const std::string type = request.header("content-type").value_or("application/json");
-  // application/json, in any case, with parameters (charset) or none: RFC 9110 section 8.3.1.
-  if (lower_case(trim_whitespace(std::string_view(type).substr(0, type.find(';')))) !=
-      "application/json") {
+  if (media_type(type) != "application/json") {
     return problem(
         415, "unsupported-media-type", "Unsupported media type",
         "a submission is JSON: send \"Content-Type: application/json\" (got \"" + type + "\")",

@@ -13,9 +13,6 @@ namespace {
 
 using Json = ApiJson;
 
-constexpr RunState kStates[] = {RunState::queued,    RunState::running, RunState::paused,
-                                RunState::succeeded, RunState::failed,  RunState::cancelled};
-
 // A study's state from its runs': running while any has not ended (queued while none has
 // started), and once all have, succeeded, or failed or cancelled if any was.
 std::string study_state(const StudyView& study) {
@@ -35,7 +32,7 @@ std::string study_state(const StudyView& study) {
 Json study_document(const StudyView& study, bool with_members) {
   const std::string self = "/api/v1/studies/" + study.id;
   Json counts = Json::object();
-  for (const RunState state : kStates)
+  for (const RunState state : kRunStates)
     counts[std::string(state_name(state))] = 0;
   counts["deleted"] = 0;
   std::int64_t steps = 0, total_steps = 0, remaining_steps = 0;

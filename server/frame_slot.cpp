@@ -84,7 +84,8 @@ std::uint64_t FrameSlot::encodings() const {
 void FrameSlot::publish_status(RunRecord status) {
   status.case_json.clear();
   const std::lock_guard lock(mutex_);
-  if (status_) {
+  // A record made before the series were named keeps those published since.
+  if (status_ && status.latest.empty()) {
     status.latest = status_->latest;
     status.matrices = status_->matrices;
   }

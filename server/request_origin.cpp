@@ -45,13 +45,16 @@ std::optional<std::string> host_name(std::string_view host) {
 }
 
 bool is_json_type(std::string_view content_type) {
-  const std::string type =
-      lower_case(trim_whitespace(content_type.substr(0, content_type.find(';'))));
+  const std::string type = media_type(content_type);
   return type == "application/json" ||
          (type.starts_with("application/") && type.ends_with("+json"));
 }
 
 }  // namespace
+
+bool is_mutating(std::string_view method) {
+  return method != "GET" && method != "HEAD" && method != "OPTIONS";
+}
 
 bool is_allowed_host(std::string_view host, const std::vector<std::string>& allowed_names) {
   const std::optional<std::string> name = host_name(host);
@@ -75,14 +78,13 @@ std::optional<Response> cross_site_problem(const Request& request, bool websocke
         {{FieldProblem::Where::header, "host",
           "expected an IP address, localhost or an --allow-host name, got \"" + host + "\""}});
   }
-  const bool changes =
-      request.method != "GET" && request.method != "HEAD" && request.method != "OPTIONS";
+  const bool changes = is_mutating(request.method);
   if (!changes && !websocket_handshake) return std::nullopt;
   const std::optional<std::string> origin = request.header("origin");
-  const std::string own_origin_http = "http://" + lower_case(trim_whitespace(host));
-  const std::string own_origin_https = "https://" + lower_case(trim_whitespace(host));
-  const bool foreign_origin = origin && lower_case(trim_whitespace(*origin)) != own_origin_http &&
-                              lower_case(trim_whitespace(*origin)) != own_origin_https;
+  const std::string own_host = lower_case(trim_whitespace(host));
+  const std::string own_origin_http = "http://" + own_host;
+  const std::string seen = origin ? lower_case(trim_whitespace(*origin)) : "";
+  const bool foreign_origin = origin && seen != own_origin_http && seen != "https://" + own_host;
   if (foreign_origin || lower_case(request.header("sec-fetch-site").value_or("")) == "cross-site") {
     return problem(
         403, "cross-origin-request", "Cross-origin request refused",

@@ -15,6 +15,9 @@
 
 namespace riser::server {
 
+// Whether a request of this method changes something: any but GET, HEAD and OPTIONS.
+bool is_mutating(std::string_view method);
+
 // A Host header riserd answers: an IP address literal (v4, or v6 in brackets), "localhost" or a
 // name under it, or one of `allowed_names` (riserd --allow-host), with or without a port; names
 // compare without regard to case. A DNS name that is not allowed is what rebinding uses.

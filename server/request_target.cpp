@@ -145,6 +145,10 @@ std::string lower_case(std::string_view text) {
   return out;
 }
 
+std::string media_type(std::string_view content_type) {
+  return lower_case(trim_whitespace(content_type.substr(0, content_type.find(';'))));
+}
+
 std::vector<std::string> split_list(std::string_view text, char separator) {
   std::vector<std::string> parts;
   std::size_t start = 0;

@@ -35,4 +35,8 @@ std::string_view trim_whitespace(std::string_view text);
 // media types).
 std::string lower_case(std::string_view text);
 
+// The media type of a Content-Type value without its parameters, in lower case
+// ("Application/JSON; charset=utf-8" -> "application/json"), RFC 9110 section 8.3.1.
+std::string media_type(std::string_view content_type);
+
 }  // namespace riser::server

@@ -178,20 +178,23 @@ void RunManager::record_state(Run& run) {
   }
 }
 
-bool RunManager::record_unrecorded() {
+void RunManager::record_unrecorded() {
   const std::set<std::string> pending = unrecorded_;
   for (const std::string& id : pending) {
     if (Run* run = find(id))
       record_state(*run);
     else
       unrecorded_.erase(id);
-    if (registry_failure_) return false;
+    if (registry_failure_) return;
   }
-  return true;
 }
 
 void RunManager::note_registry_write(const RegistryError* failure) {
   const std::lock_guard lock(mutex_);
+  note_write_locked(failure);
+}
+
+void RunManager::note_write_locked(const RegistryError* failure) {
   if (failure != nullptr)
     registry_failure_ = failure->what();
   else if (unrecorded_.empty())
@@ -281,16 +284,12 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
     }
   }
   if (queued(false) >= config_.queue_limit) return {Submit::queue_full, ""};
-  auto [run, record] = make_run(c, std::move(case_json), request, "");
-  try {
-    registry_.put(record);
-  } catch (const RegistryError& failure) {
-    registry_failure_ = failure.what();
-    throw;
-  }
-  if (unrecorded_.empty()) registry_failure_.reset();
-  const std::string id = run->status.id;
-  add_run(std::move(run));
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  std::pair<std::unique_ptr<Run>, RegistryRecord> made =
+      make_run(c, std::move(case_json), request, "");
+  write_registry([&] { registry_.put(made.second); });
+  const std::string id = made.first->status.id;
+  add_run(std::move(made.first));
   lock.unlock();
   wake_.notify_one();
   return {Submit::accepted, id};
@@ -299,8 +298,14 @@ SubmitResult RunManager::submit(const Case& c, const SubmitRequest& request) {
 RunManager::StudyRuns::StudyRuns(StudyRuns&& other) noexcept
     : manager_(std::exchange(other.manager_, nullptr)),
       runs_(std::move(other.runs_)),
-      records_(std::move(other.records_)),
-      ids_(std::move(other.ids_)) {}
+      records_(std::move(other.records_)) {}
+
+std::vector<std::string> RunManager::StudyRuns::ids() const {
+  std::vector<std::string> ids;
+  for (const RegistryRecord& record : records_)
+    ids.push_back(record.id);
+  return ids;
+}
 
 RunManager::StudyRuns::~StudyRuns() {
   if (manager_ == nullptr) return;
@@ -320,7 +325,6 @@ std::optional<RunManager::StudyRuns> RunManager::reserve_study_runs(const std::v
   StudyRuns reserved(*this);
   for (std::size_t k = 0; k < cases.size(); ++k) {
     auto [run, record] = make_run(cases[k], std::move(case_jsons[k]), {}, study_id);
-    reserved.ids_.push_back(record.id);
     reserved.records_.push_back(std::move(record));
     reserved.runs_.push_back(std::move(run));
   }
@@ -404,12 +408,7 @@ Control RunManager::remove(const std::string& id) {
       return Control::ok;
     }
     if (!next(found->second->status.state, RunEvent::remove)) return Control::conflict;
-    try {
-      registry_.remove(id);
-    } catch (const RegistryError& failure) {
-      registry_failure_ = failure.what();
-      throw;  // and nothing has changed
-    }
+    write_registry([&] { registry_.remove(id); });  // a throw changes nothing
     apply(*found->second, RunEvent::remove);
     if (!found->second->idempotency_key.empty()) by_key_.erase(found->second->idempotency_key);
     removed = std::move(found->second);
@@ -443,8 +442,7 @@ std::optional<RunRecord> RunManager::status(const std::string& id) const {
 
 RunManager::Census RunManager::census() const {
   Census census;
-  for (const RunState state : {RunState::queued, RunState::running, RunState::paused,
-                               RunState::succeeded, RunState::failed, RunState::cancelled})
+  for (const RunState state : kRunStates)
     census.by_state[state] = 0;
   const std::lock_guard lock(mutex_);
   for (const auto& [id, run] : runs_) {

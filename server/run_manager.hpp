@@ -98,7 +98,7 @@ class RunManager {
     StudyRuns(StudyRuns&& other) noexcept;
     StudyRuns& operator=(StudyRuns&&) = delete;
     ~StudyRuns();
-    const std::vector<std::string>& ids() const { return ids_; }  // in the order of the cases
+    std::vector<std::string> ids() const;  // in the order of the cases
     const std::vector<RegistryRecord>& records() const { return records_; }
 
    private:
@@ -107,7 +107,6 @@ class RunManager {
     RunManager* manager_;  // null once admitted or moved from
     std::vector<std::unique_ptr<Run>> runs_;
     std::vector<RegistryRecord> records_;
-    std::vector<std::string> ids_;
   };
   // Makes every case a run of study `study_id`; none when they would take the study runs waiting
   // (and reserved) beyond study_queue_limit.
@@ -192,8 +191,23 @@ class RunManager {
   void recover();
   void remove_orphaned_directories();
   void record_state(Run& run);
-  // Writes the states of unrecorded_ (the caller holds mutex_); false while a write fails.
-  bool record_unrecorded();
+  // Writes the states of unrecorded_ (the caller holds mutex_), until a write fails.
+  void record_unrecorded();
+  // Notes a registry write's failure (or, with none, its success) for storage(); the caller
+  // holds mutex_.
+  void note_write_locked(const RegistryError* failure);
+  // Carries out a registry write (the caller holds mutex_), noting how it went, and throws its
+  // RegistryError on.
+  template <typename Write>
+  void write_registry(Write&& write) {
+    try {
+      write();
+    } catch (const RegistryError& failure) {
+      note_write_locked(&failure);
+      throw;
+    }
+    note_write_locked(nullptr);
+  }
   void work();
   void finish(Run& run, const RunOutcome& outcome);
 

@@ -77,8 +77,7 @@ std::string_view state_name(RunState state) {
 }
 
 std::optional<RunState> state_named(std::string_view name) {
-  for (const RunState state : {RunState::queued, RunState::running, RunState::paused,
-                               RunState::succeeded, RunState::failed, RunState::cancelled}) {
+  for (const RunState state : kRunStates) {
     if (state_name(state) == name) return state;
   }
   return std::nullopt;

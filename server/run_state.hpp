@@ -15,6 +15,9 @@
 namespace riser::server {
 
 enum class RunState { queued, running, paused, succeeded, failed, cancelled };
+inline constexpr RunState kRunStates[] = {RunState::queued, RunState::running,
+                                          RunState::paused, RunState::succeeded,
+                                          RunState::failed, RunState::cancelled};
 
 std::string_view state_name(RunState state);
 std::optional<RunState> state_named(std::string_view name);

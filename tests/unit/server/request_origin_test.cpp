@@ -25,6 +25,13 @@ int status(const std::optional<Response>& refused) {
   return refused ? refused->status : 0;
 }
 
+TEST(RequestOrigin, EveryMethodButGetHeadAndOptionsChangesSomething) {
+  for (const char* method : {"POST", "DELETE", "PUT", "PATCH"})
+    EXPECT_TRUE(is_mutating(method)) << method;
+  for (const char* method : {"GET", "HEAD", "OPTIONS"})
+    EXPECT_FALSE(is_mutating(method)) << method;
+}
+
 TEST(RequestOrigin, HostsAreIpLiteralsLocalhostOrAllowedNames) {
   const std::vector<std::string> allowed = {"riser.lab.example"};
   for (const char* host :

@@ -74,5 +74,12 @@ TEST(Utf8, AcceptsEveryWellFormedLengthAndRefusesTheIllFormedOnes) {
   EXPECT_FALSE(is_utf8("\xFF"));
 }
 
+TEST(RequestTarget, AMediaTypeIsReadWithoutItsParametersInLowerCase) {
+  EXPECT_EQ(media_type("Application/JSON; charset=utf-8"), "application/json");
+  EXPECT_EQ(media_type(" text/plain "), "text/plain");
+  EXPECT_EQ(media_type("application/merge-patch+json;x=1"), "application/merge-patch+json");
+  EXPECT_EQ(media_type(""), "");
+}
+
 }  // namespace
 }  // namespace riser::server
