@@ -11,6 +11,8 @@ option(RISER_WERROR "Treat compiler warnings as errors" OFF)
 option(RISER_BUILD_TESTS "Build the tests" ON)
 option(RISER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(RISER_BUILD_WEB "Assemble the browser viewer (needs npm)" ON)
+option(RISER_UNOPTIMISED_TESTS
+       "Compile the tests' own sources at -O0; the code they test keeps the build's flags" OFF)
 set(RISER_SANITIZER "none" CACHE STRING "Sanitizers: none, address, undefined, address;undefined, thread")
 set_property(CACHE RISER_SANITIZER PROPERTY STRINGS none address undefined "address;undefined" thread)
 

@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 // and deleted across inputs; few enough that the registry and the runs held stay small.
 constexpr int kInputsPerDirectory = 256;
 
-class InstantExecutor final : public RunExecutor {
+class InstantExecutor final : public BlockingRunExecutor {
  public:
   RunOutcome run(const Case& c, const RunOptions& options) override {
     fs::create_directories(options.directory);

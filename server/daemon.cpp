@@ -26,6 +26,8 @@ namespace net = boost::asio;
 
 int threads_per_run(const DaemonConfig& config) {
   if (config.threads_per_run > 0) return config.threads_per_run;
+  // A job's cores are the cluster's, not this machine's over the workers.
+  if (config.executor == "slurm") return 1;
   const auto cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, cores / std::max(1, config.workers));
 }

@@ -9,7 +9,7 @@
 
 namespace riser::server {
 
-class InProcessExecutor final : public RunExecutor {
+class InProcessExecutor final : public BlockingRunExecutor {
  public:
   RunOutcome run(const Case& c, const RunOptions& options) override;
   std::optional<Frame> last_frame(const std::filesystem::path& directory) override;

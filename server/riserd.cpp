@@ -22,10 +22,11 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
                          Beyond loopback a token is required.
   --data DIR             registry and run directories (default ./riserd-data)
   --workers N            runs computed at once (default: the number of cores; with
-                         --executor slurm, the jobs followed at once, default 32)
+                         --executor slurm, the runs handed to sbatch at once, default 4: every
+                         job is followed, however many, and waits in Slurm's queue)
   --threads-per-run N    threads of each run, 1 to 64 (default: the cores over the workers,
                          at least 1); a run's results are bit for bit the same for any count.
-                         With --executor slurm, each job's --cpus-per-task
+                         With --executor slurm, each job's --cpus-per-task (default 1)
   --executor local|slurm where runs are computed: in riserd's worker threads (local, the
                          default), or each as a Slurm batch job that runs `riser run` into the
                          run's directory, which the cluster's nodes must see at the same path
@@ -168,7 +169,7 @@ int main(int argc, char** argv) {
     }
   }
   if (config.executor == "slurm") {
-    if (!workers_given) config.workers = 32;
+    if (!workers_given) config.workers = 4;
     const std::filesystem::path here =
         std::filesystem::read_symlink("/proc/self/exe", ignored).parent_path();
     for (const std::filesystem::path& candidate :

@@ -85,6 +85,10 @@ RunManager::~RunManager() {
   }
   config_.executor->detach();
   wake_.notify_all();
+  {
+    std::unique_lock lock(mutex_);
+    all_ended_.wait(lock, [this] { return handed_over_ == 0; });
+  }
   workers_.clear();  // joins
 }
 
@@ -540,16 +544,22 @@ void RunManager::work() {
     options.frame_due = [frames] { return frames->due(FrameSlot::Clock::now()); };
     options.on_frame = [frames](Frame frame) { frames->publish(std::move(frame)); };
     const Case spec = run.spec;
+    ++handed_over_;
     lock.unlock();
-    RunOutcome outcome;
+    const auto ended = [this, &run](const RunOutcome& outcome) {
+      const std::lock_guard guard(mutex_);
+      finish(run, outcome);
+      --handed_over_;
+      all_ended_.notify_all();
+    };
     try {
-      outcome = config_.executor->run(spec, options);
+      config_.executor->start(spec, std::move(options), ended);
     } catch (const std::exception& error) {
-      outcome.status = riser::RunStatus::failed;
-      outcome.reason = error.what();
+      RunOutcome failed;
+      failed.status = riser::RunStatus::failed;
+      failed.reason = error.what();
+      ended(failed);
     }
-    lock.lock();
-    finish(run, outcome);
   }
 }
 

@@ -215,6 +215,10 @@ class RunManager {
   Registry registry_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
+  // Runs handed to the executor whose end it has not yet reported; the destructor waits for
+  // them (a Slurm run ends as stopped, left to go on, once detached).
+  std::size_t handed_over_ = 0;
+  std::condition_variable all_ended_;
   std::map<std::string, std::unique_ptr<Run>> runs_;
   std::map<std::string, std::string> by_key_;  // idempotency key -> run id
   std::deque<std::string> queue_;

@@ -90,25 +90,19 @@ SlurmJobInfo SlurmExecutor::job_info(const std::string& job) const {
       run_command({"scontrol", "--oneliner", "show", "job", job}, settings_.command_timeout).out);
 }
 
-RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
-  const fs::path& directory = options.directory;
-  fs::create_directories(directory);
-  std::string job = trimmed(read_text_file(directory / "slurm-job").value_or(""));
-  std::string state = job.empty() ? "" : queue_->next_state(job);
-  // No job followed, or one that ended with no word of how (its exit-code file) : a new job.
-  if (job.empty() || (!is_live_job_state(state) && !exit_code_in(directory))) {
-    const bool resume = options.resume && fs::exists(directory / "checkpoint.bin");
-    job = submit(c, directory, resume);
-    state = "PENDING";
-  }
-  std::fprintf(stderr, "riserd: %s is Slurm job %s\n", directory.filename().c_str(), job.c_str());
+struct SlurmExecutor::Followed {
+  std::string job;
+  RunOptions options;
+  Ended ended;
   bool stop_requested = false;
-  std::size_t snapshots = snapshot_files(directory).size();
+  std::size_t snapshots = 0;
   RunProgress progress;
   // The series are read again only when series.csv has grown.
   std::optional<SeriesTable> series;
   std::uintmax_t series_bytes = 0;
-  const auto report_progress = [&] {
+
+  void report_progress() {
+    const fs::path& directory = options.directory;
     if (const std::optional<std::string> text = read_text_file(directory / "progress.json"))
       if (const std::optional<RunProgress> read = read_progress_file(*text)) progress = *read;
     if (!options.on_progress || progress.total_steps <= 0) return;
@@ -123,44 +117,77 @@ RunOutcome SlurmExecutor::run(const Case& c, const RunOptions& options) {
     progress.series = series ? &*series : nullptr;
     options.on_progress(progress);
     progress.series = nullptr;
-  };
-  while (is_live_job_state(state)) {
-    if (detached_) {
-      queue_->forget(job);
-      RunOutcome left;
-      left.status = RunStatus::stopped;
-      return left;
-    }
-    if (!stop_requested && options.should_stop && options.should_stop()) {
-      signal_stop(job);
-      stop_requested = true;
-    }
-    report_progress();
-    if (options.on_frame) {
-      const std::size_t now = snapshot_files(directory).size();
-      if (now != snapshots && (!options.frame_due || options.frame_due())) {
-        snapshots = now;
-        if (std::optional<Frame> frame = last_snapshot_frame(directory))
-          options.on_frame(std::move(*frame));
-      }
-    }
-    state = queue_->next_state(job);
   }
-  queue_->forget(job);
-  report_progress();
+
+  void offer_frame() {
+    if (!options.on_frame) return;
+    const std::size_t now = snapshot_files(options.directory).size();
+    if (now == snapshots || (options.frame_due && !options.frame_due())) return;
+    snapshots = now;
+    if (std::optional<Frame> frame = last_snapshot_frame(options.directory))
+      options.on_frame(std::move(*frame));
+  }
+};
+
+void SlurmExecutor::start(const Case& c, RunOptions options, Ended ended) {
+  const fs::path directory = options.directory;
+  fs::create_directories(directory);
+  std::string job = trimmed(read_text_file(directory / "slurm-job").value_or(""));
+  const std::string state = job.empty() ? "" : queue_->next_state(job);
+  // No job followed, or one that ended with no word of how (its exit-code file) : a new job.
+  if (job.empty() || (!is_live_job_state(state) && !exit_code_in(directory))) {
+    const bool resume = options.resume && fs::exists(directory / "checkpoint.bin");
+    job = submit(c, directory, resume);
+  }
+  std::fprintf(stderr, "riserd: %s is Slurm job %s\n", directory.filename().c_str(), job.c_str());
+  auto run = std::make_shared<Followed>();
+  run->job = job;
+  run->options = std::move(options);
+  run->ended = std::move(ended);
+  run->snapshots = snapshot_files(directory).size();
+  queue_->watch(job, [this, run](const std::string& now) { return look_at(*run, now); });
+}
+
+bool SlurmExecutor::look_at(Followed& run, const std::string& state) const {
+  RunOutcome outcome;
+  try {
+    if (detached_) {
+      outcome.status = RunStatus::stopped;
+    } else if (is_live_job_state(state)) {
+      if (!run.stop_requested && run.options.should_stop && run.options.should_stop()) {
+        signal_stop(run.job);
+        run.stop_requested = true;
+      }
+      run.report_progress();
+      run.offer_frame();
+      return true;
+    } else {
+      outcome = outcome_of(run);
+    }
+  } catch (const std::exception& error) {
+    outcome.status = RunStatus::failed;
+    outcome.reason = std::string("following Slurm job ") + run.job + ": " + error.what();
+  }
+  run.ended(outcome);
+  return false;
+}
+
+RunOutcome SlurmExecutor::outcome_of(Followed& run) const {
+  const fs::path& directory = run.options.directory;
+  run.report_progress();
   const std::optional<int> exit_code = exit_code_in(directory);
   const std::string reason =
       output::read_results_attribute(directory / "results.h5", "reason").value_or("");
   // Slurm's word is needed only for an end that riser run did not report as success.
-  const SlurmJobInfo info = exit_code == 0 ? SlurmJobInfo{} : job_info(job);
-  RunOutcome outcome = job_outcome(exit_code, stop_requested, job, info, reason);
-  outcome.steps = progress.steps;
-  outcome.time_s = progress.time_s;
-  outcome.wall_s = progress.wall_s;
-  if (options.on_frame)
+  const SlurmJobInfo info = exit_code == 0 ? SlurmJobInfo{} : job_info(run.job);
+  RunOutcome outcome = job_outcome(exit_code, run.stop_requested, run.job, info, reason);
+  outcome.steps = run.progress.steps;
+  outcome.time_s = run.progress.time_s;
+  outcome.wall_s = run.progress.wall_s;
+  if (run.options.on_frame)
     if (std::optional<Frame> frame = last_snapshot_frame(directory))
-      options.on_frame(std::move(*frame));
-  // Its end is read: a later call for this directory submits a new job.
+      run.options.on_frame(std::move(*frame));
+  // Its end is read: a later start for this directory submits a new job.
   fs::remove(directory / "slurm-job");
   fs::remove(directory / "exit-code");
   return outcome;

@@ -2,12 +2,14 @@
 
 // riserd --executor slurm: each run is a Slurm batch job that runs `riser run` into the run's
 // directory, on storage the daemon and the cluster's nodes share (the files: slurm_job.hpp). A
-// worker thread of the run manager submits the job (sbatch) and follows it: its state from
-// squeue (one call per poll for all the jobs riserd follows, slurm_queue.hpp), its progress from
-// progress.json, a frame for viewers from each new snapshot. Pause and
+// worker thread of the run manager submits the job (sbatch) and is free again at once: the
+// queue's one thread follows every job, its state from squeue (one call per poll for all the jobs
+// riserd follows, slurm_queue.hpp), its progress from progress.json, a frame for viewers from
+// each new snapshot, and reports its end. So every queued run is handed to Slurm as soon as a
+// worker takes it, however few --workers there are, and waits in Slurm's queue. Pause and
 // cancel signal the job (scancel --full --signal=TERM), and riser run stops at its next step with a
 // checkpoint; resume submits a new job that continues from it. When the daemon stops, the jobs go
-// on; after a restart (or a kill -9) a run's worker finds its job by the id in slurm-job and
+// on; after a restart (or a kill -9) the run's next start finds its job by the id in slurm-job and
 // follows it again, or reads how it ended. A job that Slurm ends (time limit, node failure, an
 // scancel riserd did not send) fails its run with Slurm's state and reason (scontrol show job).
 
@@ -37,7 +39,7 @@ class SlurmExecutor final : public RunExecutor {
   explicit SlurmExecutor(SlurmSettings settings)
       : settings_(std::move(settings)),
         queue_(std::make_unique<SlurmQueue>(settings_.poll, settings_.command_timeout)) {}
-  RunOutcome run(const Case& c, const RunOptions& options) override;
+  void start(const Case& c, RunOptions options, Ended ended) override;
   std::optional<Frame> last_frame(const std::filesystem::path& directory) override;
   bool outlives_daemon() const override { return true; }
   void detach() override { detached_ = true; }
@@ -48,6 +50,10 @@ class SlurmExecutor final : public RunExecutor {
   std::string submit(const Case& c, const std::filesystem::path& directory, bool resume) const;
   void signal_stop(const std::string& job) const;
   SlurmJobInfo job_info(const std::string& job) const;
+  struct Followed;
+  // What the queue's thread does for a job after each poll; false once the run has ended.
+  bool look_at(Followed& run, const std::string& state) const;
+  RunOutcome outcome_of(Followed& run) const;
 
   SlurmSettings settings_;
   std::unique_ptr<SlurmQueue> queue_;  // one squeue call per poll for every job followed

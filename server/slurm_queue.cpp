@@ -54,10 +54,36 @@ void SlurmQueue::poll_loop() {
     std::map<std::string, std::string> states = ask(jobs);
     lock.lock();
     ++rounds_;
-    for (auto& [job, state] : states)
-      if (followed_.contains(job)) states_[job] = {std::move(state), rounds_};
+    struct Due {
+      std::string job;
+      Watch watch;
+      std::string state;
+    };
+    std::vector<Due> due;
+    for (auto& [job, state] : states) {
+      if (!followed_.contains(job)) continue;
+      if (const auto watched = watches_.find(job); watched != watches_.end())
+        due.push_back({job, watched->second, state});
+      states_[job] = {std::move(state), rounds_};
+    }
     polled_.notify_all();
+    lock.unlock();
+    std::vector<std::string> done;
+    for (const Due& one : due)
+      if (!one.watch(one.state)) done.push_back(one.job);
+    lock.lock();
+    for (const std::string& job : done) {
+      watches_.erase(job);
+      followed_.erase(job);
+      states_.erase(job);
+    }
   }
+}
+
+void SlurmQueue::watch(const std::string& job, Watch watch) {
+  const std::lock_guard lock(mutex_);
+  followed_.insert(job);
+  watches_[job] = std::move(watch);
 }
 
 std::string SlurmQueue::next_state(const std::string& job) {
@@ -76,6 +102,7 @@ std::string SlurmQueue::next_state(const std::string& job) {
 void SlurmQueue::forget(const std::string& job) {
   const std::lock_guard lock(mutex_);
   followed_.erase(job);
+  watches_.erase(job);
   states_.erase(job);
 }
 

@@ -2,8 +2,8 @@
 
 // Slurm's queue as riserd's runs see it: one thread asks squeue for the states of every job it
 // follows at once, each poll, so that the controller answers one call per poll however many runs
-// are Slurm jobs (before, each run's worker called squeue for its own job every poll). A run's
-// worker follows its job and waits for the next poll's word on it.
+// are Slurm jobs. The executor hands each job a watch that the same thread calls after every
+// poll, so that following a job takes no thread of its own.
 
 #include <chrono>
 #include <condition_variable>
@@ -39,6 +39,11 @@ class SlurmQueue {
   // until forget().
   std::string next_state(const std::string& job);
   void forget(const std::string& job);
+  // Follows the job: after every poll, calls `watch` with the job's state from it (as
+  // next_state would give it) on the queue's thread, one watch at a time, until `watch` returns
+  // false; then forgets the job. A watch must not throw nor call back into the queue.
+  using Watch = std::function<bool(const std::string& state)>;
+  void watch(const std::string& job, Watch watch);
   // squeue calls made, for tests and the log.
   std::uint64_t polls() const;
 
@@ -58,6 +63,7 @@ class SlurmQueue {
     std::uint64_t round = 0;  // the poll that said it
   };
   std::map<std::string, Word> states_;
+  std::map<std::string, Watch> watches_;
   std::uint64_t rounds_ = 0;  // completed polls
   std::uint64_t calls_ = 0;
   bool stopping_ = false;

@@ -5,6 +5,14 @@
 # single-node Slurm), browser (the viewer in Chromium), soak, fuzz, long (validation runs, on
 # request only: scripts/test --long), paraview, container.
 find_package(GTest REQUIRED)
+# The CI build (preset ci) compiles the tests' own sources at -O0: at -O1 with AddressSanitizer
+# and UndefinedBehaviorSanitizer they took 617 of its 1104 compile seconds, and -O0 halves that
+# (case_json_test.cpp 28.8 s against 14.1 s). Their run time is the simulation's and the daemon's,
+# which keep -O1. What -O0 gives up is the warnings that need the optimiser's data flow
+# (-Wnull-dereference, -Wmaybe-uninitialized) in test code only.
+if(RISER_UNOPTIMISED_TESTS)
+  add_compile_options(-O0)
+endif()
 include(GoogleTest)
 
 function(riser_gtest name label)

@@ -2,7 +2,9 @@
 # riserd --executor slurm against a real single-node Slurm (tests/support/slurm_cluster.sh starts
 # slurmctld and slurmd on this machine), end to end:
 #   1. a study of 2 members x 2 seeds runs as 4 Slurm jobs (one per run, each COMPLETED in
-#      scontrol), reports progress and the latest diagnostics, and summarises over its seeds;
+#      scontrol), all four handed to Slurm at once by riserd's one worker thread (they wait in
+#      Slurm's queue while its partition is down), reports progress and the latest diagnostics,
+#      and summarises over its seeds;
 #   2. riserd killed with -9 while a job runs, and started again, follows the same job (no second
 #      job for the run) to the run's success;
 #   3. pause signals the job, which stops with a checkpoint (the run paused), and resume submits
@@ -33,7 +35,7 @@ say "cluster up in $((SECONDS - started)) s ($SLURM_CONF)"
 
 start_riserd() {
   "$riserd" --listen 127.0.0.1:0 --data "$work/data" --executor slurm --slurm-riser "$riser" \
-    --workers 8 >>"$work/riserd.log" 2>&1 &
+    --workers 1 >>"$work/riserd.log" 2>&1 &
   daemon=$!
   for _ in $(seq 200); do
     [[ $(grep -c listening "$work/riserd.log" || true) -gt ${1:-0} ]] && break
@@ -59,7 +61,8 @@ jobs_named() { scontrol --oneliner show job 2>/dev/null | grep -c "JobName=riser
 
 start_riserd 0
 
-# 1. A study: each run a job.
+# 1. A study: each run a job, all handed over at once and waiting in Slurm's queue.
+scontrol update PartitionName=riser State=DOWN
 study='{"name": "drain", "base": {"preset": "resting_bed", "overrides": {
   "boundaries": {"bottom": {"kind": "outlet"}},
   "initial_particles": {"random_beds": [{"count": 60,
@@ -69,6 +72,10 @@ study='{"name": "drain", "base": {"preset": "resting_bed", "overrides": {
   "seeds": 2, "window": {"from_s": 0.0, "to_s": 0.1}}'
 id=$(post /api/v1/studies "$study" | jq -r .id)
 [[ $id == study-* ]] || fail "the study was not accepted"
+jobs_pending() { [[ $(squeue -h -t PENDING -o %j | grep -c '^riser-run-' || true) -ge 4 ]]; }
+wait_for 30 jobs_pending ||
+  fail "riserd's one worker handed $(squeue -h -t PENDING -o %j | grep -c '^riser-run-' || true) of the 4 runs to Slurm"
+scontrol update PartitionName=riser State=UP
 study_done() { get "/api/v1/studies/$id" | jq -e .terminal >/dev/null; }
 wait_for 240 study_done || fail "the study did not end within 240 s"
 body=$(get "/api/v1/studies/$id")
@@ -85,7 +92,7 @@ done
 summary=$(get "/api/v1/studies/$id/summary")
 [[ $(jq '[.members[].statistics[] | select(.name == "particles_in_riser") | .seeds] | min' <<<"$summary") == 2 ]] ||
   fail "the summary does not cover both seeds: $summary"
-say "1. a study of 4 runs as 4 Slurm jobs: passed ($((SECONDS - started)) s)"
+say "1. a study of 4 runs as 4 Slurm jobs, handed over at once by one worker: passed ($((SECONDS - started)) s)"
 
 # The gas of the empty riser: a cost per step that stays the same, about 15 s of wall time here.
 long='{"preset": "empty_riser", "overrides": {"time": {"end_s": 0.15},

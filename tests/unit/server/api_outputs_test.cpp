@@ -31,7 +31,7 @@ const std::string kSummary =
     R"("datasets": {}})";
 
 // Ends every run at once, leaving series.csv with three records and half of a fourth line.
-class SeriesExecutor final : public RunExecutor {
+class SeriesExecutor final : public BlockingRunExecutor {
  public:
   RunOutcome run(const Case& c, const RunOptions& options) override {
     fs::create_directories(options.directory);
@@ -48,7 +48,7 @@ class SeriesExecutor final : public RunExecutor {
 };
 
 // Never starts a run: its directory has no series.csv.
-class IdleExecutor final : public RunExecutor {
+class IdleExecutor final : public BlockingRunExecutor {
  public:
   RunOutcome run(const Case&, const RunOptions&) override { return {}; }
   std::optional<Frame> last_frame(const fs::path&) override { return std::nullopt; }

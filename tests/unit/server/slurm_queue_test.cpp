@@ -1,7 +1,8 @@
 // Slurm's queue as riserd follows it (server/slurm_queue.cpp), against a stand-in for squeue:
 // one call per poll for all the jobs followed, however many workers wait; a job squeue no longer
 // lists has ended; a list squeue refuses because one job is unknown is asked job by job; a
-// controller that does not answer leaves the jobs going on. And the parser of squeue's lines.
+// controller that does not answer leaves the jobs going on; watched jobs are looked at after every
+// poll by the queue's one thread until their watch is done. And the parser of squeue's lines.
 
 #include "server/slurm_queue.hpp"
 
@@ -9,6 +10,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
+#include <mutex>
 #include <thread>
 
 #include "server/slurm_job.hpp"
@@ -83,6 +86,50 @@ TEST(SlurmQueue, EndedUnknownAndUnansweredJobs) {
   queue.forget("99");
   controller_down = true;
   EXPECT_EQ(queue.next_state("7"), "RUNNING") << "a controller that does not answer: going on";
+}
+
+TEST(SlurmQueue, WatchedJobsAreLookedAtAfterEveryPollUntilTheirWatchIsDone) {
+  std::atomic<int> calls = 0;
+  std::atomic<bool> job_2_ended = false;
+  SlurmQueue queue(10ms, 1s, [&](const std::vector<std::string>& argv, std::chrono::milliseconds) {
+    ++calls;
+    CommandResult result;
+    result.exit_status = 0;
+    const std::string list = argv.at(2);
+    for (const char* job : {"1", "2", "3"})
+      if (list.find(job) != std::string::npos && (job != std::string("2") || !job_2_ended))
+        result.out += std::string(job) + " RUNNING\n";
+    return result;
+  });
+  std::mutex seen_mutex;
+  std::map<std::string, std::vector<std::string>> seen;
+  std::atomic<int> done = 0;
+  const std::thread::id test_thread = std::this_thread::get_id();
+  for (const char* job : {"1", "2", "3"}) {
+    const std::string id = job;
+    queue.watch(id, [&, id](const std::string& state) {
+      EXPECT_NE(std::this_thread::get_id(), test_thread);
+      const std::lock_guard lock(seen_mutex);
+      seen[id].push_back(state);
+      if (id == "2" && seen[id].size() == 3) job_2_ended = true;
+      const bool going_on = state == "RUNNING" && (id != "1" || seen[id].size() < 5);
+      if (!going_on) ++done;
+      return going_on;
+    });
+  }
+  for (int k = 0; k < 500 && done < 2; ++k)
+    std::this_thread::sleep_for(5ms);
+  ASSERT_EQ(done.load(), 2) << "jobs 1 and 2 were done within 2.5 s";
+  queue.forget("3");
+  std::this_thread::sleep_for(50ms);  // a poll under way when job 3 was forgotten ends
+  const int calls_when_done = calls;
+  std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(calls.load(), calls_when_done) << "nothing followed: no more squeue calls";
+  const std::lock_guard lock(seen_mutex);
+  EXPECT_EQ(seen["1"].size(), 5u) << "looked at after every poll until the watch said done";
+  EXPECT_EQ(seen["2"].back(), "") << "squeue no longer lists it: the watch hears it has ended";
+  EXPECT_EQ(seen["2"].size(), 4u);
+  EXPECT_GE(seen["3"].size(), 5u) << "forgotten, never done: watched while followed";
 }
 
 }  // namespace
