@@ -1,13 +1,13 @@
 // The daemon under load, measured against a real riserd process (not Google Benchmark: the
 // figures are of a live service). Two measurements in one run of this program:
 //   1. throughput: the reference case (configs/paper/inelastic.json, shortened) with 0, 1 and
-//      10 WebSocket viewers at 30 frames/s, the configurations interleaved and repeated, as the
-//      run's own steps per wall second (GET /api/v1/runs/{id}, progress.steps_per_s);
+//      10 WebSocket viewers at 30 quantised frames/s, the configurations interleaved and repeated,
+//      as the run's own steps per wall second (GET /api/v1/runs/{id}, progress.steps_per_s);
 //   2. REST latency: sequential GET /api/v1/runs/{id}, GET /api/v1/runs and GET /healthz while
 //      a run computes; median and 99th percentile.
 //   3. load (--load S): one long run of the closed loop computing, measured for S seconds alone,
-//   then with 64
-//      viewers at 30 frames/s and 200 REST requests per second, then alone again (A/B/A): riserd's
+//      then with 64 viewers at 30 frames/s (quantised, as the browser's viewer subscribes) and
+//      200 REST requests per second, then alone again (A/B/A): riserd's
 //      CPU (cores, from /proc), the run's steps per second, the frames each viewer received per
 //      second and the REST latency. The serving cost is B's CPU less the mean of the two A's.
 //   bench_riserd [--steps N] [--repeats R] [--requests K] [--load S]
@@ -70,7 +70,7 @@ Throughput run_with_viewers(unsigned short port, int steps, int viewers) {
   for (int v = 0; v < viewers; ++v) {
     threads.emplace_back([&, v] {
       riser::test::StreamClient client(port, "/api/v1/runs/" + id + "/stream");
-      client.send_text(R"({"type":"subscribe","rate_hz":30})");
+      client.send_text(R"({"type":"subscribe","rate_hz":30,"quantise":true})");
       while (auto message = client.read())
         if (message->binary) ++frames;
       (void)v;
@@ -123,7 +123,7 @@ Phase measure(const riser::test::DaemonProcess& daemon, const std::string& id, d
   for (int v = 0; v < viewers; ++v) {
     threads.emplace_back([&] {
       riser::test::StreamClient client(port, "/api/v1/runs/" + id + "/stream");
-      client.send_text(R"({"type":"subscribe","rate_hz":30})");
+      client.send_text(R"({"type":"subscribe","rate_hz":30,"quantise":true})");
       while (!stop) {
         const auto message = client.read();
         if (!message) break;

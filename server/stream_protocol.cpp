@@ -24,9 +24,9 @@ Json sections_json() {
     int components;
     const char* unit;
   };
-  const Described described[] = {{FrameSection::position, "f32", 2, "m"},
+  const Described described[] = {{FrameSection::position, "f32|u16", 2, "m"},
                                  {FrameSection::species, "u8", 1, "1"},
-                                 {FrameSection::speed, "f32", 1, "m/s"},
+                                 {FrameSection::speed, "f32|u16", 1, "m/s"},
                                  {FrameSection::porosity, "f32|u16", 1, "1"},
                                  {FrameSection::gas_velocity, "f32|u16", 2, "m/s"},
                                  {FrameSection::pressure, "f32|u16", 1, "Pa"},
@@ -117,7 +117,7 @@ std::variant<Subscription, SubscriptionError> read_subscription(std::string_view
   }
   if (const Json* quantise = member("quantise")) {
     if (!quantise->is_boolean()) return SubscriptionError{"/quantise", "expected true or false"};
-    next.request.quantise_fields = quantise->get<bool>();
+    next.request.quantise = quantise->get<bool>();
   }
   return next;
 }
@@ -133,7 +133,7 @@ std::string subscribed_message(const Subscription& subscription) {
   return json_text(Json{{"type", "subscribed"},
                         {"rate_hz", subscription.rate_hz},
                         {"sections", names},
-                        {"quantise", subscription.request.quantise_fields}});
+                        {"quantise", subscription.request.quantise}});
 }
 
 std::string error_message(const SubscriptionError& error) {

@@ -55,8 +55,13 @@ struct PlannedSection {
   const std::vector<float>* quantise = nullptr;
 };
 
-// The quantised field: stored = round((value - min) / scale), scale = (max - min) / 65535.
+// The quantised section: stored = round((value - min) / scale), scale = (max - min) / 65535.
 PlannedSection quantised(FrameSection section, const std::vector<float>& values) {
+  if (values.empty())
+    return {{static_cast<std::uint32_t>(section), static_cast<std::uint32_t>(FrameElement::u16), 0,
+             0, 0.0f, 1.0f},
+            nullptr,
+            &values};
   const auto [low, high] = std::minmax_element(values.begin(), values.end());
   const float add = *low;
   const float scale = *high > *low ? (*high - *low) / 65535.0f : 1.0f;
@@ -77,10 +82,12 @@ PlannedSection raw(FrameSection section, FrameElement element, const void* data,
 std::optional<PlannedSection> plan(const Frame& frame, FrameSection section, bool quantise) {
   switch (section) {
     case FrameSection::position:
+      if (quantise) return quantised(section, frame.position);
       return raw(section, FrameElement::f32, frame.position.data(), frame.position.size());
     case FrameSection::species:
       return raw(section, FrameElement::u8, frame.species.data(), frame.species.size());
     case FrameSection::speed:
+      if (quantise) return quantised(section, frame.speed);
       return raw(section, FrameElement::f32, frame.speed.data(), frame.speed.size());
     case FrameSection::scalars:
       if (frame.scalars.empty()) return std::nullopt;
@@ -122,11 +129,11 @@ std::vector<T> array_at(std::string_view bytes, const SectionEntry& entry) {
   return values;
 }
 
-std::vector<float> field_at(std::string_view bytes, const SectionEntry& entry) {
+std::vector<float> floats_at(std::string_view bytes, const SectionEntry& entry) {
   if (entry.element == static_cast<std::uint32_t>(FrameElement::f32))
     return array_at<float>(bytes, entry);
   if (entry.element != static_cast<std::uint32_t>(FrameElement::u16))
-    throw std::invalid_argument("frame: a cell field is neither f32 nor u16");
+    throw std::invalid_argument("frame: a section of floats is neither f32 nor u16");
   const std::vector<std::uint16_t> stored = array_at<std::uint16_t>(bytes, entry);
   std::vector<float> values(stored.size());
   for (std::size_t k = 0; k < stored.size(); ++k)
@@ -196,7 +203,7 @@ Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars
 }
 
 std::string FrameRequest::key() const {
-  std::string text = quantise_fields ? "u16:" : "f32:";
+  std::string text = quantise ? "u16:" : "f32:";
   for (const FrameSection section : sections)
     text += std::to_string(static_cast<std::uint32_t>(section)) + ",";
   return text;
@@ -208,7 +215,7 @@ std::string encode_frame(const Frame& frame, const FrameRequest& request) {
     if (std::find(request.sections.begin(), request.sections.end(), section) ==
         request.sections.end())
       continue;
-    if (auto one = plan(frame, section, request.quantise_fields)) planned.push_back(*one);
+    if (auto one = plan(frame, section, request.quantise)) planned.push_back(*one);
   }
   std::size_t offset = aligned8(kFrameHeaderBytes + planned.size() * kFrameSectionEntryBytes);
   for (PlannedSection& section : planned) {
@@ -261,22 +268,22 @@ Frame decode_frame(std::string_view bytes) {
     if (entry.offset % 8 != 0) throw std::invalid_argument("frame: a section is not 8-aligned");
     switch (static_cast<FrameSection>(entry.kind)) {
       case FrameSection::position:
-        frame.position = array_at<float>(bytes, entry);
+        frame.position = floats_at(bytes, entry);
         break;
       case FrameSection::species:
         frame.species = array_at<std::uint8_t>(bytes, entry);
         break;
       case FrameSection::speed:
-        frame.speed = array_at<float>(bytes, entry);
+        frame.speed = floats_at(bytes, entry);
         break;
       case FrameSection::porosity:
-        frame.porosity = field_at(bytes, entry);
+        frame.porosity = floats_at(bytes, entry);
         break;
       case FrameSection::gas_velocity:
-        frame.gas_velocity = field_at(bytes, entry);
+        frame.gas_velocity = floats_at(bytes, entry);
         break;
       case FrameSection::pressure:
-        frame.pressure = field_at(bytes, entry);
+        frame.pressure = floats_at(bytes, entry);
         break;
       case FrameSection::scalars:
         frame.scalars = array_at<double>(bytes, entry);

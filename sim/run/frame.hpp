@@ -26,9 +26,9 @@
 namespace riser {
 
 enum class FrameSection : std::uint32_t {
-  position = 1,      // f32, x y per particle (m)
+  position = 1,      // x y per particle (m)
   species = 2,       // u8, species index per particle
-  speed = 3,         // f32, |v| per particle (m/s)
+  speed = 3,         // |v| per particle (m/s)
   porosity = 4,      // per cell, row-major from the lower left (1)
   gas_velocity = 5,  // per cell, x y interleaved, at cell centres (m/s)
   pressure = 6,      // per cell (Pa)
@@ -71,10 +71,11 @@ struct Frame {
 Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars,
                std::span<const double> matrices = {});
 
-// What one viewer asked for: the sections, and whether per-cell fields are quantised to u16.
+// What one viewer asked for: the sections, and whether the f32 sections (positions, speeds and
+// cell fields) are quantised to u16 over their range, which halves a frame.
 struct FrameRequest {
   std::vector<FrameSection> sections{kFrameSections.begin(), kFrameSections.end()};
-  bool quantise_fields = false;
+  bool quantise = false;
 
   // A key that two requests share exactly when they encode the same bytes.
   std::string key() const;
@@ -83,8 +84,9 @@ struct FrameRequest {
 // The frame's bytes on the wire. Sections the frame does not have are left out of the table.
 std::string encode_frame(const Frame& frame, const FrameRequest& request);
 
-// Reads bytes that encode_frame wrote, back into a frame (quantised fields come back within half
-// a step of their scale); for tests and clients. Throws std::invalid_argument on a malformed frame.
+// Reads bytes that encode_frame wrote, back into a frame (quantised sections come back within
+// half a step of their scale); for tests and clients. Throws std::invalid_argument on a malformed
+// frame.
 Frame decode_frame(std::string_view bytes);
 
 }  // namespace riser

@@ -359,8 +359,9 @@ await check("a study shows its members, runs, summary and mean curves", async ()
   // A member's run opens the run page, which leads back to the study.
   await page.locator(`[data-testid=members] li[data-run="${firstRun}"] a`).click();
   await page.waitForURL(new RegExp(`#/runs/${firstRun}$`), { timeout: 10000 });
-  await page.getByTestId("state").filter({ hasText: "succeeded" }).waitFor({ timeout: 10000 });
+  // The URL changes before the run page replaces the study's (whose runs also show a state).
   await page.getByTestId("run-study").filter({ hasText: study.id }).waitFor({ timeout: 10000 });
+  await page.getByTestId("state").filter({ hasText: "succeeded" }).waitFor({ timeout: 10000 });
 });
 
 await check("the study list cancels a study, then deletes it", async () => {

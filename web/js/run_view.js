@@ -36,6 +36,8 @@ export class RunView {
     this.build();
     this.onWindowResize = () => this.fitCanvas();
     window.addEventListener("resize", this.onWindowResize);
+    // Quantised frames are half the bytes, and a position within 15 micrometres over a 2 m riser
+    // is below a pixel.
     this.stream = new RunStream(id, {
       hello: (m) => this.onHello(m),
       scalars: (m) => this.onMatrices(m.matrices),
@@ -43,7 +45,7 @@ export class RunView {
       status: (m) => this.showRun(m.run),
       ended: (m) => this.onEnded(m),
       connection: (state, detail) => this.showConnection(state, detail),
-    }, { rate_hz: frameRateHz, quantise: false });
+    }, { rate_hz: frameRateHz, quantise: true });
     this.poller = new Poller(() => this.poll(), pollMs);
     this.poller.now();
   }

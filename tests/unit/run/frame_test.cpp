@@ -74,10 +74,10 @@ TEST(Frame, Float32SectionsRoundTripExactly) {
   EXPECT_EQ(back.matrices, frame.matrices);
 }
 
-TEST(Frame, QuantisedFieldsAreWithinHalfAStep) {
+TEST(Frame, QuantisedSectionsAreWithinHalfAStep) {
   const Frame frame = sample_frame();
   FrameRequest request;
-  request.quantise_fields = true;
+  request.quantise = true;
   const std::string bytes = encode_frame(frame, request);
   EXPECT_LT(bytes.size(), encode_frame(frame, {}).size());
   const Frame back = decode_frame(bytes);
@@ -91,7 +91,46 @@ TEST(Frame, QuantisedFieldsAreWithinHalfAStep) {
   check(frame.porosity, back.porosity);
   check(frame.gas_velocity, back.gas_velocity);
   check(frame.pressure, back.pressure);
-  EXPECT_EQ(back.position, frame.position);
+  check(frame.position, back.position);
+  check(frame.speed, back.speed);
+  EXPECT_EQ(back.species, frame.species);
+  EXPECT_EQ(back.scalars, frame.scalars) << "f64 sections are sent as they are";
+}
+
+TEST(Frame, AQuantisedFrameOfManyParticlesIsAboutHalfTheSize) {
+  Frame frame = sample_frame();
+  const std::size_t n = 10000;
+  frame.position.resize(2 * n);
+  frame.speed.resize(n);
+  frame.species.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    frame.position[2 * i] = 0.1f * static_cast<float>(i % 97) / 97.0f;
+    frame.position[2 * i + 1] = 2.0f * static_cast<float>(i) / static_cast<float>(n);
+    frame.speed[i] = static_cast<float>(i % 13);
+  }
+  FrameRequest quantised;
+  quantised.quantise = true;
+  const std::size_t f32_bytes = encode_frame(frame, {}).size();
+  const std::size_t u16_bytes = encode_frame(frame, quantised).size();
+  // 13 bytes a particle become 7 (a u8 species stays as it is).
+  EXPECT_NEAR(static_cast<double>(u16_bytes) / static_cast<double>(f32_bytes), 7.0 / 13.0, 0.01);
+  const Frame back = decode_frame(encode_frame(frame, quantised));
+  // Over a 2 m tall riser a position is within half of 2 m / 65535, 15 micrometres.
+  for (std::size_t k = 0; k < back.position.size(); ++k)
+    ASSERT_NEAR(back.position[k], frame.position[k], 1.6e-5f);
+}
+
+TEST(Frame, AQuantisedFrameWithoutParticlesHasEmptyParticleSections) {
+  Frame frame = sample_frame();
+  frame.position.clear();
+  frame.speed.clear();
+  frame.species.clear();
+  FrameRequest request;
+  request.quantise = true;
+  const Frame back = decode_frame(encode_frame(frame, request));
+  EXPECT_TRUE(back.position.empty());
+  EXPECT_TRUE(back.speed.empty());
+  EXPECT_EQ(back.porosity.size(), frame.porosity.size());
 }
 
 TEST(Frame, OnlyTheRequestedSectionsAreSent) {

@@ -33,7 +33,7 @@ TEST(Subscription, MembersChangeWhatTheyNameAndKeepTheRest) {
   EXPECT_EQ(s.rate_hz, 2.5);
   EXPECT_EQ(s.request.sections,
             (std::vector<FrameSection>{FrameSection::position, FrameSection::matrices}));
-  EXPECT_TRUE(s.request.quantise_fields);
+  EXPECT_TRUE(s.request.quantise);
 }
 
 TEST(Subscription, AnyOtherShapeIsAnErrorAtItsPointer) {
@@ -118,7 +118,7 @@ TEST(StreamProtocol, TheRepliesSayWhatTheyAnswer) {
   Subscription subscription;
   subscription.rate_hz = 2.0;
   subscription.request.sections = {FrameSection::position, FrameSection::pressure};
-  subscription.request.quantise_fields = true;
+  subscription.request.quantise = true;
   EXPECT_EQ(Json::parse(subscribed_message(subscription)),
             (Json{{"type", "subscribed"},
                   {"rate_hz", 2.0},
