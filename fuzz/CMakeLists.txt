@@ -13,8 +13,9 @@ endif()
 find_package(nlohmann_json 3.11 REQUIRED)
 get_filename_component(RISER_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 
+# Line tables are all a crash's stack needs; full debug information took 8% more of the build.
 set(sanitize -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-             -fno-omit-frame-pointer -g -O1)
+             -fno-omit-frame-pointer -gline-tables-only -O1)
 
 include(${RISER_SOURCE_DIR}/cmake/RiserSourceLists.cmake)
 find_package(SQLite3 REQUIRED)

@@ -258,26 +258,90 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   void send(const Response& response, bool keep_alive) {
-    keep_alive_ = keep_alive;
-    const auto status = static_cast<http::status>(response.status);
     if (!response.file.empty()) {
-      http::file_body::value_type body;
-      beast::error_code error;
-      body.open(response.file.c_str(), beast::file_mode::scan, error);
-      if (error) {
-        send(problem(404, "not-found", "Not found", "the file is gone"), keep_alive);
-        return;
-      }
-      auto message = std::make_shared<http::response<http::file_body>>(
-          std::piecewise_construct, std::make_tuple(std::move(body)), std::make_tuple(status, 11));
-      decorate(*message, response);
-      write(message);
-    } else {
-      auto message = std::make_shared<http::response<http::string_body>>(status, 11);
-      message->body() = response.body;
-      decorate(*message, response);
-      write(message);
+      send_file(response, keep_alive);
+      return;
     }
+    keep_alive_ = keep_alive;
+    auto message = std::make_shared<http::response<http::string_body>>(
+        static_cast<http::status>(response.status), 11);
+    message->body() = response.body;
+    decorate(*message, response);
+    message->prepare_payload();
+    write(message);
+  }
+
+  // A file goes out in chunks, each read on the handler threads, so that a slow disk never holds
+  // an I/O thread; the socket's writes stay on the session's strand.
+  struct FileReply {
+    http::response<http::buffer_body> message;
+    std::optional<http::response_serializer<http::buffer_body>> serializer;
+    beast::file file;
+    std::uint64_t left = 0;  // bytes not yet read
+    std::vector<char> chunk = std::vector<char>(kFileChunkBytes);
+    std::size_t filled = 0;
+    bool failed = false;  // the file could not be read to its end
+  };
+  static constexpr std::size_t kFileChunkBytes = 64 * 1024;
+
+  static void read_chunk(FileReply& reply) {
+    beast::error_code error;
+    const auto wanted = static_cast<std::size_t>(
+        std::min<std::uint64_t>(reply.left, static_cast<std::uint64_t>(reply.chunk.size())));
+    reply.filled = wanted == 0 ? 0 : reply.file.read(reply.chunk.data(), wanted, error);
+    if (error || (wanted > 0 && reply.filled == 0)) reply.failed = true;
+    reply.left -= reply.filled;
+  }
+
+  void send_file(const Response& response, bool keep_alive) {
+    auto reply = std::make_shared<FileReply>();
+    net::post(context_.handler_threads, [self = shared_from_this(), reply, response, keep_alive] {
+      beast::error_code error;
+      reply->file.open(response.file.c_str(), beast::file_mode::scan, error);
+      const std::uint64_t size = error ? 0 : reply->file.size(error);
+      const bool opened = !error;
+      if (opened) {
+        reply->left = size;
+        read_chunk(*reply);
+      }
+      net::post(self->stream_.get_executor(), [self, reply, response, keep_alive, opened, size] {
+        if (!opened) {
+          self->send(problem(404, "not-found", "Not found", "the file is gone"), keep_alive);
+          return;
+        }
+        self->keep_alive_ = keep_alive;
+        reply->message.result(static_cast<http::status>(response.status));
+        reply->message.version(11);
+        self->decorate(reply->message, response);
+        reply->message.content_length(size);
+        reply->serializer.emplace(reply->message);
+        self->write_chunk(reply);
+      });
+    });
+  }
+
+  void write_chunk(const std::shared_ptr<FileReply>& reply) {
+    if (reply->failed) {  // shorter than its header said: the connection cannot go on
+      close();
+      return;
+    }
+    http::buffer_body::value_type& body = reply->message.body();
+    body.data = reply->filled == 0 ? nullptr : reply->chunk.data();
+    body.size = reply->filled;
+    body.more = reply->left > 0;
+    stream_.expires_after(context_.request_timeout);
+    http::async_write(stream_, *reply->serializer,
+                      [self = shared_from_this(), reply](beast::error_code error, std::size_t) {
+                        if (error != http::error::need_buffer) {
+                          self->on_write(error);
+                          return;
+                        }
+                        net::post(self->context_.handler_threads, [self, reply] {
+                          read_chunk(*reply);
+                          net::post(self->stream_.get_executor(),
+                                    [self, reply] { self->write_chunk(reply); });
+                        });
+                      });
   }
 
   template <typename Message>
@@ -289,7 +353,6 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     for (const auto& [name, value] : response.headers)
       message.set(name, value);
     message.keep_alive(keep_alive_);
-    message.prepare_payload();
   }
 
   template <typename Message>

@@ -165,7 +165,9 @@ set_tests_properties(paper.cases_full_runs PROPERTIES LABELS long TIMEOUT 14400)
 add_test(NAME slurm.executor
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:riserd>
                  $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.executor PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)
+# Not run alone: its jobs compute beside the other tests, and every wait of it is bounded with
+# room for that; started early (COST) so that it does not end the suite with a core idle.
+set_tests_properties(slurm.executor PROPERTIES LABELS slurm TIMEOUT 900 COST 40)
 
 add_test(NAME scripts.api_walkthrough
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/api_walkthrough.sh $<TARGET_FILE:riserd>

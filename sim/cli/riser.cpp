@@ -30,10 +30,13 @@ constexpr int kExitInvalid = 2;
 constexpr int kExitRunFailed = 3;
 constexpr int kExitStopped = 4;
 
-constexpr std::string_view kUsage = R"(usage: riser COMMAND [OPTIONS]
-
-commands:
-  run [LIMITS] CASE [--set JSON] [--dir DIR] [--out FILE] [--resume] [--quiet]
+// Each command's usage, as `riser COMMAND --help` prints it and `riser help` lists them all.
+struct CommandUsage {
+  std::string_view name;
+  std::string_view text;
+};
+constexpr CommandUsage kCommands[] = {
+    {"run", R"(  run [LIMITS] CASE [--set JSON] [--dir DIR] [--out FILE] [--resume] [--quiet]
       [--progress-file FILE] [--threads N]
                               run the case: snapshots, XDMF indexes, series.csv and checkpoints
                               in DIR (default runs/NAME), the consolidated results in FILE
@@ -45,12 +48,16 @@ commands:
                               Ctrl-C stops at the next step with a checkpoint. Exit 0 when the
                               run succeeds, 3 when it fails (the reason is printed and kept in
                               the results), 4 when stopped
-  validate [LIMITS] CASE...   check cases; exit 0 if all are valid, 2 otherwise, printing every
+)"},
+    {"validate",
+     R"(  validate [LIMITS] CASE...   check cases; exit 0 if all are valid, 2 otherwise, printing every
                               error with its JSON pointer
-  resolve [LIMITS] CASE [--set JSON]
+)"},
+    {"resolve", R"(  resolve [LIMITS] CASE [--set JSON]
                               print the case with every default filled in; --set applies a JSON
                               merge patch (RFC 7396) first, e.g. --set '{"time":{"end_s":0.1}}'
-  bench [--report DIR] [--quick] [--only SECTIONS] [--scenes NAMES] [--seeds N]
+)"},
+    {"bench", R"(  bench [--report DIR] [--quick] [--only SECTIONS] [--scenes NAMES] [--seeds N]
                               the accuracy-cost report: every verification scene over its cost
                               knobs, the reference riser over gas algorithm and time step with
                               N seeds (default 8) against the paper's SIMPLE at 5e-5 s, cost per
@@ -60,7 +67,8 @@ commands:
                               SECTIONS: scenes,riser,scaling; with --only, the sections run
                               are merged into an existing DIR/results.json. Exit 0, 1 usage,
                               3 failed
-  study STUDY.json [--jobs N] [--dir DIR] [--resume] [--quiet]
+)"},
+    {"study", R"(  study STUDY.json [--jobs N] [--dir DIR] [--resume] [--quiet]
                               a study: a base case x variations x seeds, every run N at a time
                               into DIR/member-M/seed-S (default DIR runs/NAME), then
                               DIR/summary.json, summary.csv and results.h5: each statistic's and
@@ -68,14 +76,32 @@ commands:
                               stops the runs with a checkpoint; --resume keeps the runs that
                               succeeded and continues the others. Exit 0, 1 usage, 2 invalid
                               study, 3 a run failed, 4 stopped
-  schema                      print the JSON Schema of a case file
-  presets                     list the preset cases
-  help                        print this text
+)"},
+    {"schema", R"(  schema                      print the JSON Schema of a case file
+)"},
+    {"presets", R"(  presets                     list the preset cases
+)"},
+    {"help", R"(  help                        print this text
 
+)"},
+};
+constexpr std::string_view kUsageNotes = R"(
 CASE is a path to a JSON file, or preset:NAME for a preset (see `riser presets`).
 LIMITS bound what a case may ask for:
   --max-cells N  --max-particles N  --max-end-time SECONDS  --max-steps N  --max-snapshots N
 )";
+
+std::string usage() {
+  std::string text = "usage: riser COMMAND [OPTIONS]\n\ncommands:\n";
+  for (const CommandUsage& command : kCommands)
+    text += command.text;
+  return text + std::string(kUsageNotes);
+}
+
+// `riser COMMAND --help`: that command's usage, and what CASE and LIMITS are.
+std::string usage_of(const CommandUsage& command) {
+  return "usage: riser " + std::string(command.text.substr(2)) + std::string(kUsageNotes);
+}
 
 struct CaseSource {
   std::string label;
@@ -442,11 +468,19 @@ int list_presets() {
 int main(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   if (args.empty() || args.front() == "help" || args.front() == "--help" || args.front() == "-h") {
-    std::cout << kUsage;
+    std::cout << usage();
     return args.empty() ? kExitUsage : kExitOk;
   }
   const std::string_view command = args.front();
   const std::vector<std::string_view> rest(args.begin() + 1, args.end());
+  const auto asks_for_help = [](std::string_view a) { return a == "--help" || a == "-h"; };
+  if (std::any_of(rest.begin(), rest.end(), asks_for_help)) {
+    for (const CommandUsage& known : kCommands) {
+      if (known.name != command) continue;
+      std::cout << usage_of(known);
+      return kExitOk;
+    }
+  }
   if (command == "run") return run(rest);
   if (command == "bench") return riser::cli::bench(rest);
   if (command == "study") return riser::cli::study(rest);
@@ -457,6 +491,6 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (command == "presets" && rest.empty()) return list_presets();
-  std::cerr << "riser: unknown command or arguments: " << command << "\n\n" << kUsage;
+  std::cerr << "riser: unknown command or arguments: " << command << "\n\n" << usage();
   return kExitUsage;
 }

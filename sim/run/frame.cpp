@@ -125,7 +125,8 @@ std::vector<T> array_at(std::string_view bytes, const SectionEntry& entry) {
   std::vector<T> values(entry.count);
   if (entry.offset + entry.count * sizeof(T) > bytes.size())
     throw std::invalid_argument("frame: a section runs past the end");
-  std::memcpy(values.data(), bytes.data() + entry.offset, entry.count * sizeof(T));
+  if (entry.count > 0)  // an empty vector's data() may be null, which memcpy may not be given
+    std::memcpy(values.data(), bytes.data() + entry.offset, entry.count * sizeof(T));
   return values;
 }
 

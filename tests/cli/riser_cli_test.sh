@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The riser command line end to end: exit codes, error output with JSON pointers, the schema,
-# presets, limits and overrides. Usage: riser_cli_test.sh RISER SOURCE_DIR
+# presets, limits and overrides, and every command's --help. Usage: riser_cli_test.sh RISER SOURCE_DIR
 set -u
 riser=$1
 source_dir=$2
@@ -22,6 +22,14 @@ contains() {  # contains LABEL FILE TEXT
     echo "FAIL: $1: '$3' not in:"; cat "$2"; failures=$((failures + 1))
   fi
 }
+
+for command in run validate resolve bench study schema presets; do
+  check "riser $command --help" 0 "$riser" "$command" --help
+  contains "riser $command --help gives its usage" "$work/out" "usage: riser $command"
+done
+check "riser run -h, after other arguments" 0 "$riser" run preset:inelastic -h
+contains "riser run -h says what CASE is" "$work/out" "CASE is a path"
+check "an unknown command with --help is a usage error" 1 "$riser" nonesuch --help
 
 check "every preset validates" 0 "$riser" validate "$source_dir"/configs/paper/*.json "$source_dir"/configs/operation/*.json "$source_dir"/configs/verify/*.json
 contains "valid is reported" "$work/out" "configs/paper/inelastic.json: valid"

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sim/core/text_file.hpp"
 #include "sim/output/snapshot.hpp"
 #include "tests/support/daemon_client.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -59,6 +60,21 @@ TEST(Riserd, ASubmissionRunsAndItsResultsDownloadAndOpen) {
   const HttpReply results = http(daemon.port(), "GET", "/api/v1/runs/" + id + "/results.h5");
   ASSERT_EQ(results.status, 200);
   EXPECT_EQ(results.header("Content-Type"), "application/x-hdf5");
+  // Files go out in chunks of 64 KiB, each read on the handler threads: every byte, in order,
+  // with the length announced first; here one file of a chunk and one of several.
+  const std::string on_disk = read_text_file(data / "runs" / id / "results.h5").value_or("");
+  EXPECT_EQ(results.header("Content-Length"), std::to_string(on_disk.size()));
+  EXPECT_TRUE(results.body == on_disk) << results.body.size() << " bytes of " << on_disk.size();
+  std::string big(3 * 64 * 1024 + 12345, '\0');
+  for (std::size_t k = 0; k < big.size(); ++k)
+    big[k] = static_cast<char>((k * 2654435761u) >> 13);
+  std::ofstream(data / "runs" / id / "snapshots" / "snap_999998.h5", std::ios::binary) << big;
+  const HttpReply chunked =
+      http(daemon.port(), "GET", "/api/v1/runs/" + id + "/snapshots/snap_999998.h5");
+  ASSERT_EQ(chunked.status, 200);
+  EXPECT_EQ(chunked.header("Content-Length"), std::to_string(big.size()));
+  EXPECT_TRUE(chunked.body == big) << chunked.body.size() << " bytes of " << big.size();
+  fs::remove(data / "runs" / id / "snapshots" / "snap_999998.h5");
   const fs::path downloaded = data.parent_path() / "riserd_test_results.h5";
   std::ofstream(downloaded, std::ios::binary) << results.body;
   const hid_t file = H5Fopen(downloaded.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
