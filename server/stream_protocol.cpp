@@ -31,7 +31,8 @@ Json sections_json() {
                                  {FrameSection::gas_velocity, "f32|u16", 2, "m/s"},
                                  {FrameSection::pressure, "f32|u16", 1, "Pa"},
                                  {FrameSection::scalars, "f64", 1, ""},
-                                 {FrameSection::matrices, "f64", 1, ""}};
+                                 {FrameSection::matrices, "f64", 1, ""},
+                                 {FrameSection::vertical_velocity, "f32|u16", 1, "m/s"}};
   Json list = Json::array();
   for (const Described& d : described) {
     list.push_back({{"id", static_cast<std::uint32_t>(d.section)},

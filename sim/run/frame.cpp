@@ -89,6 +89,10 @@ std::optional<PlannedSection> plan(const Frame& frame, FrameSection section, boo
     case FrameSection::speed:
       if (quantise) return quantised(section, frame.speed);
       return raw(section, FrameElement::f32, frame.speed.data(), frame.speed.size());
+    case FrameSection::vertical_velocity:
+      if (quantise) return quantised(section, frame.vertical_velocity);
+      return raw(section, FrameElement::f32, frame.vertical_velocity.data(),
+                 frame.vertical_velocity.size());
     case FrameSection::scalars:
       if (frame.scalars.empty()) return std::nullopt;
       return raw(section, FrameElement::f64, frame.scalars.data(), frame.scalars.size());
@@ -162,6 +166,8 @@ std::string_view section_name(FrameSection section) {
       return "scalars";
     case FrameSection::matrices:
       return "matrices";
+    case FrameSection::vertical_velocity:
+      return "vertical_velocity";
   }
   return "unknown";
 }
@@ -181,10 +187,12 @@ Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars
   const std::size_t n = p.x.size();
   frame.position.resize(2 * n);
   frame.speed.resize(n);
+  frame.vertical_velocity.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     frame.position[2 * i] = static_cast<float>(p.x[i]);
     frame.position[2 * i + 1] = static_cast<float>(p.y[i]);
     frame.speed[i] = static_cast<float>(std::hypot(p.vx[i], p.vy[i]));
+    frame.vertical_velocity[i] = static_cast<float>(p.vy[i]);
   }
   frame.species = p.species;
   if (snapshot.grid) {
@@ -276,6 +284,9 @@ Frame decode_frame(std::string_view bytes) {
         break;
       case FrameSection::speed:
         frame.speed = floats_at(bytes, entry);
+        break;
+      case FrameSection::vertical_velocity:
+        frame.vertical_velocity = floats_at(bytes, entry);
         break;
       case FrameSection::porosity:
         frame.porosity = floats_at(bytes, entry);

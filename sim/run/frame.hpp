@@ -26,19 +26,20 @@
 namespace riser {
 
 enum class FrameSection : std::uint32_t {
-  position = 1,      // x y per particle (m)
-  species = 2,       // u8, species index per particle
-  speed = 3,         // |v| per particle (m/s)
-  porosity = 4,      // per cell, row-major from the lower left (1)
-  gas_velocity = 5,  // per cell, x y interleaved, at cell centres (m/s)
-  pressure = 6,      // per cell (Pa)
-  scalars = 7,       // f64, the latest record of the scalar series (names in the hello)
-  matrices = 8,      // f64, the latest row of each matrix series, one after another (hello)
+  position = 1,           // x y per particle (m)
+  species = 2,            // u8, species index per particle
+  speed = 3,              // |v| per particle (m/s)
+  porosity = 4,           // per cell, row-major from the lower left (1)
+  gas_velocity = 5,       // per cell, x y interleaved, at cell centres (m/s)
+  pressure = 6,           // per cell (Pa)
+  scalars = 7,            // f64, the latest record of the scalar series (names in the hello)
+  matrices = 8,           // f64, the latest row of each matrix series, one after another (hello)
+  vertical_velocity = 9,  // v_y per particle (m/s)
 };
-inline constexpr std::array<FrameSection, 8> kFrameSections = {
+inline constexpr std::array<FrameSection, 9> kFrameSections = {
     FrameSection::position, FrameSection::species,      FrameSection::speed,
     FrameSection::porosity, FrameSection::gas_velocity, FrameSection::pressure,
-    FrameSection::scalars,  FrameSection::matrices};
+    FrameSection::scalars,  FrameSection::matrices,     FrameSection::vertical_velocity};
 
 enum class FrameElement : std::uint32_t { f32 = 1, u16 = 2, u8 = 3, f64 = 4 };
 
@@ -55,6 +56,7 @@ struct Frame {
   std::vector<float> position;  // 2 per particle
   std::vector<std::uint8_t> species;
   std::vector<float> speed;
+  std::vector<float> vertical_velocity;
   std::int32_t nx = 0, ny = 0;                          // 0 without gas
   std::vector<float> porosity, gas_velocity, pressure;  // empty when the case does not output them
   std::vector<double> scalars;
@@ -71,8 +73,9 @@ struct Frame {
 Frame frame_of(const output::Snapshot& snapshot, std::span<const double> scalars,
                std::span<const double> matrices = {});
 
-// What one viewer asked for: the sections, and whether the f32 sections (positions, speeds and
-// cell fields) are quantised to u16 over their range, which halves a frame.
+// What one viewer asked for: the sections, and whether the f32 sections (positions, speeds,
+// vertical velocities and cell fields) are quantised to u16 over their range, which halves a
+// frame.
 struct FrameRequest {
   std::vector<FrameSection> sections{kFrameSections.begin(), kFrameSections.end()};
   bool quantise = false;

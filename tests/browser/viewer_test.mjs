@@ -159,12 +159,26 @@ await check("the plots update while the run goes on", async () => {
   // since that record (at most 1 ms earlier: 5.5 fed per ms at the preset's 5500 per s). The
   // profiles are redrawn every 250 ms, the read-out every frame, so the count is the one kept
   // with the profiles.
-  await page.waitForFunction(() => document.querySelector(".plot[data-total]"), null, { timeout: 30000 });
+  await page.waitForFunction(() => document.querySelector(".plot[data-frame-particles][data-total]"),
+                             null, { timeout: 30000 });
   const { total, particles } = await page.evaluate(() => ({
-    total: Number(document.querySelector(".plot[data-total]").dataset.total),
+    total: Number(document.querySelector(".plot[data-frame-particles]").dataset.total),
     particles: Number(document.querySelector("[data-frame-particles]").dataset.frameParticles),
   }));
   assert.ok(Math.abs(total - particles) <= 0.02 * particles, `distribution ${total}, frame ${particles}`);
+  // The two histograms are of the frame's particles, binned to the range of their values: every
+  // particle once, and enough bins of a round width to show the spread (the diagnostic series'
+  // fixed 0.5 m/s bins put nearly all of the reference riser's particles into two).
+  await page.waitForFunction(() => document.querySelectorAll(".plot[data-bin-width]").length === 2,
+                             null, { timeout: 30000 });
+  const histograms = await page.evaluate(() => [...document.querySelectorAll(".plot[data-bin-width]")]
+    .map((p) => ({ total: Number(p.dataset.total), bins: Number(p.dataset.bins),
+                   width: Number(p.dataset.binWidth) })));
+  for (const h of histograms) {
+    assert.ok(h.total >= 700, `a histogram counts the frame's particles: ${h.total}`);
+    assert.ok(h.bins >= 10 && h.bins <= 32, `bins: ${h.bins}`);
+    assert.ok(h.width > 0 && h.width < 0.5, `bin width ${h.width}`);
+  }
   const titles = await page.locator(".plots .u-title").allTextContents();
   assert.deepEqual(titles, ["Particles in the riser, fed and left", "Cluster measure",
                             "Solids circulation",
@@ -218,6 +232,15 @@ await check("colour by speed, velocity arrows and zoom redraw the canvas", async
   assert.match(await page.getByTestId("legend").textContent(), /particle speed: 0 .*5 m\/s/);
   assert.match(await page.getByTestId("legend").textContent(), /arrows: gas velocity, longest \d/);
   await page.screenshot({ path: path.join(artifactDir, "viewer_speed_arrows.png") });
+  // Coloured by vertical velocity: again no species orange, and the legend's scale runs from
+  // down to up.
+  await page.locator('select[name="colour"]').selectOption("vertical_velocity");
+  await page.locator('select[name="zoom"]').selectOption("1");
+  const vertical = await canvasStatistics();
+  assert.ok(vertical.particle < 0.01 * before.particle, `orange pixels left: ${vertical.particle}`);
+  assert.match(await page.getByTestId("legend").textContent(), /vertical velocity: -5 .*5 m\/s, down to up/);
+  await page.screenshot({ path: path.join(artifactDir, "viewer_vertical_velocity.png") });
+  await page.locator('select[name="colour"]').selectOption("species");
 });
 
 await check("a failed run shows why", async () => {

@@ -1,6 +1,6 @@
 // Colour scales and number formats of the viewer: a categorical palette for species, a
 // perceptually uniform sequential map (viridis, from its published control points) for particle
-// speeds, and a blue-grey ramp for the gas underlay, kept apart from both so that particles
+// speeds, a diverging map for vertical velocities, and a blue-grey ramp for the gas underlay, kept apart from both so that particles
 // always stand out on it.
 
 // Okabe-Ito colours: distinguishable with the common colour-vision deficiencies.
@@ -23,6 +23,12 @@ function interpolate(stops, t) {
 // The viridis colour of t in [0, 1] as [r, g, b] (0..255); t outside is clamped for display.
 export const viridis = (t) => interpolate(viridisStops, t);
 
+// Vertical velocity, down to up: a diverging blue-grey-red map (after ColorBrewer's RdBu, whose
+// two hues stay apart with the common colour-vision deficiencies), grey at rest.
+const divergingStops = [[33, 102, 172], [103, 169, 207], [209, 229, 240], [200, 200, 200],
+                        [253, 219, 199], [239, 138, 98], [178, 24, 43]];
+export const diverging = (t) => interpolate(divergingStops, t);
+
 // The gas underlay: from the canvas background (t = 0) to a light steel blue (t = 1).
 const underlayStops = [[16, 19, 26], [44, 62, 88], [92, 118, 150], [160, 180, 204]];
 export const underlayShade = (t) => interpolate(underlayStops, t);
@@ -37,6 +43,13 @@ export const rgb = ([r, g, b]) => `rgb(${r},${g},${b})`;
 export function speedLevel(speed, speedMax, levels) {
   const level = Math.floor((speed / speedMax) * levels);
   return Number.isFinite(level) ? Math.min(levels - 1, Math.max(0, level)) : 0;
+}
+
+// The colour level of a vertical velocity on a scale of `levels` from -speedMax (level 0) to
+// +speedMax (the top level); beyond either end saturates, anything not a velocity is at rest.
+export function verticalVelocityLevel(velocity, speedMax, levels) {
+  const v = Number.isFinite(velocity) ? velocity : 0;
+  return speedLevel(0.5 * (v + speedMax), speedMax, levels);
 }
 
 // The underlay position of a cell value: porosity runs from empty gas (1, dark) to the porosity

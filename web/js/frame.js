@@ -3,7 +3,7 @@
 
 const sectionNames = {
   1: "position", 2: "species", 3: "speed", 4: "porosity", 5: "gas_velocity", 6: "pressure",
-  7: "scalars", 8: "matrices",
+  7: "scalars", 8: "matrices", 9: "vertical_velocity",
 };
 const headerBytes = 48;
 const entryBytes = 24;

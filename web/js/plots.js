@@ -1,8 +1,9 @@
-// The live plots, drawn by uPlot: series over simulated time, and profiles (a vertical
-// distribution or a histogram) over their bin centres, replaced with each new record.
+// The live plots, drawn by uPlot: series over simulated time, profiles (a vertical distribution)
+// over their bin centres replaced with each new record, and histograms binned to their data.
 
 import uPlot from "../vendor/uplot/uPlot.esm.js";
 import { decimalsFor, speciesPalette } from "./colour.js";
+import { binToRange } from "./histogram.js";
 
 const lineColours = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
                      "#e377c2", "#17becf"];
@@ -92,11 +93,9 @@ export class TimePlot extends FittedPlot {
   }
 }
 
-// Profiles over a fixed axis, e.g. particles per height bin of each species. With `trim`, the
-// x axis shows only the bins that hold particles (a histogram's tail of empty bins says nothing).
+// Profiles over a fixed axis, e.g. particles per height bin of each species.
 export class ProfilePlot extends FittedPlot {
-  constructor(container, { title, axis, xLabel, yLabel, lines, bars = false, trim = false,
-                           height = 190 }) {
+  constructor(container, { title, axis, xLabel, yLabel, lines, bars = false, height = 190 }) {
     const data = [Array.from(axis), ...lines.map(() => axis.map(() => null))];
     const paths = bars ? uPlot.paths.bars({ size: [0.9, Infinity] }) : undefined;
     super({
@@ -109,16 +108,8 @@ export class ProfilePlot extends FittedPlot {
       axes: [{ label: xLabel, values: tickValues }, { label: yLabel, values: tickValues }],
     }, data, container, height);
     this.container = container;
-    this.title = title;
     this.lines = lines;
     this.data = data;
-    this.trim = trim;
-  }
-
-  // A note after the title, e.g. how many particles lie outside a histogram.
-  annotate(note) {
-    const title = this.container.querySelector(".u-title");
-    if (title) title.textContent = note ? `${this.title} (${note})` : this.title;
   }
 
   // rows: one array per line, as long as the axis. The container's data-total is the sum of the
@@ -129,24 +120,35 @@ export class ProfilePlot extends FittedPlot {
     });
     this.plot.setData(this.data);
     this.container.dataset.total = String(this.data[1].reduce((sum, v) => sum + (v ?? 0), 0));
-    if (this.trim) this.trimToOccupiedBins();
+  }
+}
+
+// A histogram of one value per particle, binned to the range of the values it is given
+// (histogram.js). The container's data-total is the number of values, data-bin-width the width
+// of a bin.
+export class HistogramPlot extends FittedPlot {
+  constructor(container, { title, xLabel, colour, bins = 30, height = 190 }) {
+    const data = [[], []];
+    super({
+      title,
+      scales: { x: { time: false } },
+      series: [{ label: xLabel },
+               { label: "particles", stroke: colour, width: 1.5, fill: colour + "88",
+                 paths: uPlot.paths.bars({ size: [0.9, Infinity] }), points: { show: false } }],
+      axes: [{ label: xLabel, values: tickValues }, { label: "particles", values: tickValues,
+                                                       incrs: wholeIncrements }],
+    }, data, container, height);
+    this.container = container;
+    this.bins = bins;
   }
 
-  trimToOccupiedBins() {
-    const axis = this.data[0];
-    let first = axis.length, last = -1;
-    for (let b = 0; b < axis.length; ++b) {
-      if (this.data.slice(1).some((row) => row[b] > 0)) {
-        first = Math.min(first, b);
-        last = b;
-      }
-    }
-    if (last < 0) return;
-    const halfBin = axis.length > 1 ? 0.5 * (axis[1] - axis[0]) : 0.5;
-    // A margin of two bins each side, so that a lone occupied bin still reads as a histogram.
-    const low = Math.max(axis[0] - halfBin, axis[first] - 5 * halfBin);
-    const high = Math.min(axis[axis.length - 1] + halfBin, axis[last] + 5 * halfBin);
-    this.plot.setScale("x", { min: low, max: high });
+  set(values) {
+    const { centres, counts, width } = binToRange(values, this.bins);
+    this.plot.setData([centres, counts]);
+    if (width > 0) this.plot.setScale("x", { min: centres[0] - width, max: centres.at(-1) + width });
+    this.container.dataset.total = String(counts.reduce((sum, c) => sum + c, 0));
+    this.container.dataset.binWidth = String(width);
+    this.container.dataset.bins = String(counts.length);
   }
 }
 

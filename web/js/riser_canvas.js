@@ -3,8 +3,8 @@
 // column and row lookup, particles by a disc stamp per species) and put on the canvas at once:
 // a path of 20 000 arcs or squares costs Canvas 2D ten times more (bench/bench_viewer.mjs).
 
-import { arrowColour, speciesPalette, speedLevel, underlayPosition, underlayShade,
-         viridis } from "./colour.js";
+import { arrowColour, diverging, speciesPalette, speedLevel, underlayPosition, underlayShade,
+         verticalVelocityLevel, viridis } from "./colour.js";
 
 const speedLevels = 64;
 const background = underlayShade(0);
@@ -14,6 +14,8 @@ const pixelWord = ([r, g, b]) => ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
 const hexColour = (hex) => [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16));
 const speciesWords = speciesPalette.map((hex) => pixelWord(hexColour(hex)));
 const speedWords = Array.from({ length: speedLevels }, (_, k) => pixelWord(viridis(k / (speedLevels - 1))));
+const verticalWords = Array.from({ length: speedLevels },
+                                 (_, k) => pixelWord(diverging(k / (speedLevels - 1))));
 
 // The pixel offsets of a disc of radius r pixels: every pixel whose centre lies inside, and at
 // least the one pixel under the centre.
@@ -133,11 +135,14 @@ export class RiserCanvas {
     const position = frame.position;
     const species = frame.species;
     const bySpeed = this.options.colour === "speed" && frame.speed;
+    const byVertical = this.options.colour === "vertical_velocity" && frame.vertical_velocity;
     const { speedMax } = this.options;
     for (let p = 0; p < frame.particles; ++p) {
       const s = species ? species[p] : 0;
       const word = bySpeed ? speedWords[speedLevel(frame.speed[p], speedMax, speedLevels)]
-                           : speciesWords[s % speciesWords.length];
+                 : byVertical
+                   ? verticalWords[verticalVelocityLevel(frame.vertical_velocity[p], speedMax, speedLevels)]
+                   : speciesWords[s % speciesWords.length];
       const cx = Math.floor(position[2 * p] * scale);
       const cy = Math.floor(height - position[2 * p + 1] * scale);
       const kind = s < stamps.length ? s : 0;

@@ -1,12 +1,13 @@
 // One run, live: its state and controls, the riser canvas, and the plots the paper shows
 // (particles in the riser, fed and left; the cluster measure and the solids circulation over
 // time; the vertical distribution of each species; the vertical-velocity and kinetic-energy
-// histograms).
+// histograms of the frame's particles, binned to the range of their values).
 
 import * as api from "./api.js";
-import { drawColourBar, formatNumber, simulationRateText, underlayShade, viridis } from "./colour.js";
-import { matrixRows, scalarValues } from "./frame.js";
-import { ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
+import { diverging, drawColourBar, formatNumber, simulationRateText, underlayShade,
+         viridis } from "./colour.js";
+import { matrixRows } from "./frame.js";
+import { HistogramPlot, ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
 import { RiserCanvas } from "./riser_canvas.js";
 import { RunStream } from "./stream.js";
 import { SteadyView } from "./steady_view.js";
@@ -81,7 +82,8 @@ export class RunView {
     const underlay = choose("gas", "underlay", underlayNames, "porosity");
     this.underlaySelect = underlay.querySelector("select");
     this.viewForm = element("form", { class: "view-controls" }, [
-      choose("colour", "colour", [["species", "species"], ["speed", "speed"]], "species"),
+      choose("colour", "colour", [["species", "species"], ["speed", "speed"],
+                                  ["vertical_velocity", "vertical velocity"]], "species"),
       underlay,
       element("label", {}, ["speed scale 0 to ", this.speedMax, " m/s"]),
       this.speedError,
@@ -189,12 +191,14 @@ export class RunView {
           scale: "y2" },
       ],
     }));
-    this.profileBoxes = profileTitles.map((title) => {
-      const div = box();
-      div.append(element("p", { class: "placeholder" },
-                         `${title}: shown from the run's first diagnostic record on.`));
-      return div;
-    });
+    this.profileBoxes = [box()];
+    this.profileBoxes[0].append(element("p", { class: "placeholder" },
+                                        `${profileTitles[0]}: shown from the run's first diagnostic record on.`));
+    // The histograms are of the frame's own particles, so that their bins follow the data.
+    this.velocityPlot = this.keep(new HistogramPlot(box(), {
+      title: profileTitles[1], xLabel: "vertical velocity (m/s)", colour: plotColour(0) }));
+    this.energyPlot = this.keep(new HistogramPlot(box(), {
+      title: profileTitles[2], xLabel: "kinetic energy per mass (J/kg)", colour: plotColour(0) }));
   }
 
   keep(plot) {
@@ -219,21 +223,6 @@ export class RunView {
                                         matrix: `height_distribution_${s.name}` })),
       }));
     }
-    const histogram = (box, name, title, outside) => {
-      const matrix = byName[name];
-      if (!matrix) return null;
-      const plot = this.keep(new ProfilePlot(box, {
-        title, axis: matrix.axis.values, xLabel: axisLabel(matrix), yLabel: "particles",
-        bars: true, trim: true,
-        lines: [{ label: "particles", colour: plotColour(0), matrix: name }],
-      }));
-      plot.outside = outside;
-      return plot;
-    };
-    this.velocityPlot = histogram(this.profileBoxes[1], "vertical_velocity_histogram",
-                                  profileTitles[1], "vertical_velocity_out_of_range");
-    this.energyPlot = histogram(this.profileBoxes[2], "kinetic_energy_histogram",
-                                profileTitles[2], "kinetic_energy_out_of_range");
   }
 
   onFrame(frame) {
@@ -254,20 +243,16 @@ export class RunView {
     this.showReadout();
     this.drawLegend();
     const now = performance.now();
-    if (this.matrices && frame.matrices && now - this.lastProfileMs >= profileIntervalMs) {
-      this.lastProfileMs = now;
+    if (now - this.lastProfileMs < profileIntervalMs) return;
+    this.lastProfileMs = now;
+    if (this.heightPlot && frame.matrices) {
       const rows = matrixRows(frame, this.matrices);
       // The particle count of the frame whose record the profiles show, beside their totals.
       this.profileBoxes[0].dataset.frameParticles = String(frame.particles);
-      const scalars = scalarValues(frame, this.hello.scalars);
-      for (const plot of [this.heightPlot, this.velocityPlot, this.energyPlot]) {
-        if (!plot) continue;
-        plot.set(plot.lines.map((line) => rows[line.matrix]));
-        // The histograms count the particles beyond their range apart; the title says how many.
-        const outside = scalars[plot.outside];
-        if (plot.outside) plot.annotate(outside > 0 ? `${outside} outside the range` : "");
-      }
+      this.heightPlot.set(this.heightPlot.lines.map((line) => rows[line.matrix]));
     }
+    if (frame.vertical_velocity) this.velocityPlot?.set(frame.vertical_velocity);
+    if (frame.speed) this.energyPlot?.set(frame.speed.map((s) => 0.5 * s * s));
   }
 
   // The gas fields this run sends decide the underlays; the others are disabled.
@@ -306,6 +291,8 @@ export class RunView {
         element("span", { class: "swatch", style: `background:${speciesColour(k)}` }),
         `${s.name} (${formatNumber(s.diameter_m * 1000)} mm, ${formatNumber(s.density_kg_m3)} kg/m³)`,
       ])));
+    } else if (colour === "vertical_velocity") {
+      items.push(colourBar("vertical velocity", -speedMax, speedMax, "m/s, down to up", diverging));
     } else {
       items.push(colourBar("particle speed", 0, speedMax, "m/s or more", viridis));
     }
@@ -427,9 +414,9 @@ export class RunView {
     // A run that ended before the daemon's last start streams its last snapshot, which has no
     // diagnostic record; so does one that failed before its first.
     if (!this.matrices && this.profileBoxes) {
-      this.profileBoxes.forEach((div, k) => div.replaceChildren(element("p", { class: "placeholder" },
-        `${profileTitles[k]}: not in this run's stream (it ended before the daemon's last start, ` +
-        "or before its first record); results.h5 holds every record.")));
+      this.profileBoxes[0].replaceChildren(element("p", { class: "placeholder" },
+        `${profileTitles[0]}: not in this run's stream (it ended before the daemon's last start, ` +
+        "or before its first record); results.h5 holds every record."));
     }
   }
 

@@ -26,6 +26,7 @@ Frame sample_frame() {
   frame.position = {0.01f, 0.02f, 0.03f, 0.5f, 0.07f, 1.1f};
   frame.species = {0, 1, 1};
   frame.speed = {0.5f, 1.25f, 3.0f};
+  frame.vertical_velocity = {-0.4f, 1.25f, 2.9f};
   frame.nx = 2;
   frame.ny = 3;
   frame.porosity = {1.0f, 0.95f, 0.6f, 0.71f, 0.99f, 1.0f};
@@ -65,6 +66,7 @@ TEST(Frame, Float32SectionsRoundTripExactly) {
   EXPECT_EQ(back.position, frame.position);
   EXPECT_EQ(back.species, frame.species);
   EXPECT_EQ(back.speed, frame.speed);
+  EXPECT_EQ(back.vertical_velocity, frame.vertical_velocity);
   EXPECT_EQ(back.nx, frame.nx);
   EXPECT_EQ(back.ny, frame.ny);
   EXPECT_EQ(back.porosity, frame.porosity);
@@ -93,6 +95,7 @@ TEST(Frame, QuantisedSectionsAreWithinHalfAStep) {
   check(frame.pressure, back.pressure);
   check(frame.position, back.position);
   check(frame.speed, back.speed);
+  check(frame.vertical_velocity, back.vertical_velocity);
   EXPECT_EQ(back.species, frame.species);
   EXPECT_EQ(back.scalars, frame.scalars) << "f64 sections are sent as they are";
 }
@@ -102,18 +105,20 @@ TEST(Frame, AQuantisedFrameOfManyParticlesIsAboutHalfTheSize) {
   const std::size_t n = 10000;
   frame.position.resize(2 * n);
   frame.speed.resize(n);
+  frame.vertical_velocity.resize(n);
   frame.species.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     frame.position[2 * i] = 0.1f * static_cast<float>(i % 97) / 97.0f;
     frame.position[2 * i + 1] = 2.0f * static_cast<float>(i) / static_cast<float>(n);
     frame.speed[i] = static_cast<float>(i % 13);
+    frame.vertical_velocity[i] = static_cast<float>(i % 7) - 3.0f;
   }
   FrameRequest quantised;
   quantised.quantise = true;
   const std::size_t f32_bytes = encode_frame(frame, {}).size();
   const std::size_t u16_bytes = encode_frame(frame, quantised).size();
-  // 13 bytes a particle become 7 (a u8 species stays as it is).
-  EXPECT_NEAR(static_cast<double>(u16_bytes) / static_cast<double>(f32_bytes), 7.0 / 13.0, 0.01);
+  // 17 bytes a particle become 9 (a u8 species stays as it is).
+  EXPECT_NEAR(static_cast<double>(u16_bytes) / static_cast<double>(f32_bytes), 9.0 / 17.0, 0.01);
   const Frame back = decode_frame(encode_frame(frame, quantised));
   // Over a 2 m tall riser a position is within half of 2 m / 65535, 15 micrometres.
   for (std::size_t k = 0; k < back.position.size(); ++k)
@@ -124,12 +129,14 @@ TEST(Frame, AQuantisedFrameWithoutParticlesHasEmptyParticleSections) {
   Frame frame = sample_frame();
   frame.position.clear();
   frame.speed.clear();
+  frame.vertical_velocity.clear();
   frame.species.clear();
   FrameRequest request;
   request.quantise = true;
   const Frame back = decode_frame(encode_frame(frame, request));
   EXPECT_TRUE(back.position.empty());
   EXPECT_TRUE(back.speed.empty());
+  EXPECT_TRUE(back.vertical_velocity.empty());
   EXPECT_EQ(back.porosity.size(), frame.porosity.size());
 }
 
@@ -177,6 +184,7 @@ TEST(Frame, TheLastFrameOfARunIsItsFinalSnapshot) {
   for (std::size_t i = 0; i < last.particle_count(); ++i) {
     EXPECT_EQ(last.position[2 * i], static_cast<float>(final_snapshot.particles.x[i]));
     EXPECT_EQ(last.position[2 * i + 1], static_cast<float>(final_snapshot.particles.y[i]));
+    EXPECT_EQ(last.vertical_velocity[i], static_cast<float>(final_snapshot.particles.vy[i]));
   }
   EXPECT_EQ(last.cell_count(), static_cast<std::size_t>(c.gas->grid.nx * c.gas->grid.ny));
   EXPECT_EQ(last.porosity.size(), last.cell_count());

@@ -2,8 +2,8 @@
 // the read-out and the plot axes.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { decimalsFor, formatNumber, simulationRateText, speedLevel, underlayPosition, viridis }
-  from "../../../web/js/colour.js";
+import { decimalsFor, diverging, formatNumber, simulationRateText, speedLevel, underlayPosition,
+         verticalVelocityLevel, viridis } from "../../../web/js/colour.js";
 
 test("speeds map to levels 0..levels-1, saturating above the scale and at 0 for non-speeds", () => {
   assert.equal(speedLevel(0, 5, 64), 0);
@@ -12,6 +12,18 @@ test("speeds map to levels 0..levels-1, saturating above the scale and at 0 for 
   assert.equal(speedLevel(7, 5, 64), 63);
   assert.equal(speedLevel(-1, 5, 64), 0);
   assert.equal(speedLevel(NaN, 5, 64), 0);
+});
+
+test("vertical velocities map from -scale (level 0) through rest (the middle) to +scale", () => {
+  assert.equal(verticalVelocityLevel(-5, 5, 64), 0);
+  assert.equal(verticalVelocityLevel(0, 5, 64), 32);
+  assert.equal(verticalVelocityLevel(4.99, 5, 64), 63);
+  assert.equal(verticalVelocityLevel(-9, 5, 64), 0, "faster down saturates");
+  assert.equal(verticalVelocityLevel(9, 5, 64), 63, "faster up saturates");
+  assert.equal(verticalVelocityLevel(NaN, 5, 64), 32, "not a velocity: at rest");
+  const [down, rest, up] = [diverging(0), diverging(0.5), diverging(1)];
+  assert.ok(down[2] > down[0] && up[0] > up[2], "blue down, red up");
+  assert.ok(Math.max(...rest) - Math.min(...rest) < 10, "grey at rest");
 });
 
 test("porosity runs from empty gas (dark) to the floor (light), gas speed the other way", () => {
