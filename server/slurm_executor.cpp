@@ -134,6 +134,8 @@ void SlurmExecutor::start(const Case& c, RunOptions options, Ended ended) {
   fs::create_directories(directory);
   std::string job = trimmed(read_text_file(directory / "slurm-job").value_or(""));
   const std::string state = job.empty() ? "" : queue_->next_state(job);
+  // Followed again by its watch below, or, ended, replaced by a new job.
+  if (!job.empty()) queue_->forget(job);
   // No job followed, or one that ended with no word of how (its exit-code file) : a new job.
   if (job.empty() || (!is_live_job_state(state) && !exit_code_in(directory))) {
     const bool resume = options.resume && fs::exists(directory / "checkpoint.bin");
