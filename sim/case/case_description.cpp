@@ -40,6 +40,12 @@ constexpr NumberRule duration_rule(std::string_view description) {
   return {.min = 0.0, .max = 1e6, .min_exclusive = true, .unit = "s", .description = description};
 }
 
+// A member that may change while a run goes on (docs/case-file.md, "Steering").
+constexpr NumberRule steerable(NumberRule rule) {
+  rule.steerable = true;
+  return rule;
+}
+
 constexpr std::array kSideChoices = {
     Choice{"left", "x = 0"},
     Choice{"right", "x = domain width"},
@@ -132,7 +138,7 @@ void describe_boundary(FieldVisitor& v, Boundary& boundary) {
       Alternative{"velocity_inlet", "prescribed gas inflow (needs a gas)",
                   [&boundary](FieldVisitor& w) {
                     w.optional_number("inflow_velocity_m_s", boundary.inflow_velocity_m_s,
-                                      inflow_rule("uniform superficial inflow velocity"));
+                                      steerable(inflow_rule("uniform superficial inflow velocity")));
                     w.object_list(
                         "inflow_profile",
                         spec::object_list_of(boundary.inflow_profile, describe_profile_point),
@@ -140,7 +146,8 @@ void describe_boundary(FieldVisitor& v, Boundary& boundary) {
                                  .max_items = 10000,
                                  .description = "piecewise-linear inflow profile, "
                                                 "positions strictly increasing; "
-                                                "constant beyond its ends"},
+                                                "constant beyond its ends",
+                                 .steerable = true},
                         Need::optional);
                     constexpr std::array<std::string_view, 2> one_of = {"inflow_velocity_m_s",
                                                                         "inflow_profile"};
@@ -541,7 +548,8 @@ void describe_feed(FieldVisitor& v, Feed& feed) {
                                .max = 1e8,
                                .min_exclusive = true,
                                .unit = "1/s",
-                               .description = "particles fed per second"});
+                               .description = "particles fed per second",
+                               .steerable = true});
   v.optional_number(
       "mass_rate_kg_s_per_m", feed.mass_rate_kg_s_per_m,
       NumberRule{.min = 0.0,
@@ -551,13 +559,15 @@ void describe_feed(FieldVisitor& v, Feed& feed) {
                  .description = "solids mass fed per second per metre of the feed opening, "
                                 "counting each simulated particle as a full sphere: the 2D "
                                 "domain is a slab one mean particle diameter deep (paper eq 21), "
-                                "so the 3D solids flux is this divided by that diameter"});
+                                "so the 3D solids flux is this divided by that diameter",
+                 .steerable = true});
   constexpr std::array<std::string_view, 2> one_of = {"particles_per_s", "mass_rate_kg_s_per_m"};
   v.exactly_one_of(one_of);
   v.fractions("number_fractions", feed.number_fractions,
               "number fraction of each species fed, summing to 1 (may be omitted with one "
               "species)");
-  v.vec2("velocity_m_s", feed.velocity_m_s, velocity_rule("entry velocity"), Need::optional);
+  v.vec2("velocity_m_s", feed.velocity_m_s, steerable(velocity_rule("entry velocity")),
+         Need::optional);
   v.number("velocity_disturbance_m_s", feed.velocity_disturbance_m_s,
            disturbance_rule("amplitude of the uniform disturbance added to each entry velocity "
                             "component"),
@@ -572,8 +582,10 @@ void describe_feed(FieldVisitor& v, Feed& feed) {
 
 void describe_solids_return(FieldVisitor& v, SolidsReturn& back) {
   v.number("delay_s", back.delay_s,
-           duration_rule("residence time of the return leg: a particle that leaves through an "
-                         "outlet at t comes back through the return opening at t + delay_s"),
+           steerable(duration_rule(
+               "residence time of the return leg: a particle that leaves through an outlet at t "
+               "comes back through the return opening at t + delay_s (steered: for particles "
+               "that leave from then on)")),
            Need::required);
   spec::enumeration(v, "side", back.side, kSideChoices,
                     "side of the return opening (a wall or the inlet)");
@@ -603,13 +615,14 @@ void describe_time(FieldVisitor& v, Time& time) {
                       .description = "time step of the gas solver and of the particle forces; "
                                      "collisions are resolved exactly within it"},
            Need::optional);
-  v.number("end_s", time.end_s, duration_rule("simulated time at which the run ends"),
+  v.number("end_s", time.end_s, steerable(duration_rule("simulated time at which the run ends")),
            Need::required);
 }
 
 void describe_output(FieldVisitor& v, Output& output) {
   v.number("snapshot_interval_s", output.snapshot_interval_s,
-           duration_rule("simulated time between snapshots (at least time.dt_s)"), Need::optional);
+           steerable(duration_rule("simulated time between snapshots (at least time.dt_s)")),
+           Need::optional);
   std::vector<int> fields;
   for (const GasField field : output.gas_fields)
     fields.push_back(spec::choice_index(field));
@@ -622,15 +635,17 @@ void describe_output(FieldVisitor& v, Output& output) {
   v.boolean("particles", output.particles,
             "write particle id, position, velocity, spin, diameter and species to each snapshot");
   v.number("checkpoint_interval_s", output.checkpoint_interval_s,
-           duration_rule("simulated time between restart checkpoints (at least time.dt_s)"),
+           steerable(
+               duration_rule("simulated time between restart checkpoints (at least time.dt_s)")),
            Need::optional);
 }
 
 void describe_diagnostics(FieldVisitor& v, Diagnostics& d) {
   v.optional_number("interval_s", d.interval_s,
-                    duration_rule("simulated time between records of the diagnostic series, at "
-                                  "least time.dt_s (default: 0.001 s, at least one step and "
-                                  "at most 1e5 records)"));
+                    steerable(duration_rule(
+                        "simulated time between records of the diagnostic series, at least "
+                        "time.dt_s (default: 0.001 s, at least one step and at most 1e5 "
+                        "records)")));
   v.number("cluster_solids_fraction", d.cluster_solids_fraction,
            NumberRule{.min = 0.0,
                       .max = 0.9069,

@@ -27,6 +27,7 @@ struct NumberRule {
   bool max_exclusive = false;
   std::string_view unit;  // SI unit, or "1" for a dimensionless number
   std::string_view description;
+  bool steerable = false;  // may change while a run goes on (schema: x-steerable)
 };
 
 struct IntegerRule {
@@ -45,6 +46,7 @@ struct ListRule {
   std::size_t min_items = 0;
   std::size_t max_items = std::numeric_limits<std::size_t>::max();
   std::string_view description;
+  bool steerable = false;  // the whole list may change while a run goes on (x-steerable)
 };
 
 struct Choice {

@@ -25,6 +25,7 @@ Json number_schema(const NumberRule& rule) {
   }
   schema["description"] = described(rule.description, rule.unit);
   if (!rule.unit.empty()) schema["x-unit"] = rule.unit;
+  if (rule.steerable) schema["x-steerable"] = true;
   return schema;
 }
 
@@ -56,6 +57,7 @@ Json choice_schema(std::span<const Choice> choices, std::string_view description
 
 Json list_schema(Json items, const ListRule& rule) {
   Json schema = {{"type", "array"}, {"items", std::move(items)}};
+  if (rule.steerable) schema["x-steerable"] = true;
   if (rule.min_items > 0) schema["minItems"] = rule.min_items;
   if (rule.max_items != std::numeric_limits<std::size_t>::max()) {
     schema["maxItems"] = rule.max_items;
@@ -217,7 +219,8 @@ void SchemaWriter::choice_list(std::string_view key, std::vector<int>& indices,
   add(key, std::move(schema), Need::optional);
 }
 void SchemaWriter::vec2(std::string_view key, Vec2& value, const NumberRule& rule, Need need) {
-  Json schema = list_schema(number_schema(rule), ListRule{.min_items = 2, .max_items = 2});
+  Json schema = list_schema(number_schema(rule),
+                            ListRule{.min_items = 2, .max_items = 2, .steerable = rule.steerable});
   schema["description"] = described(rule.description, rule.unit);
   // An annotation (draft 2020-12 collects unknown keywords as such): the components' names.
   schema["x-components"] = Json::array({"x", "y"});
