@@ -12,6 +12,11 @@ ParticleScene::ParticleScene(const Case& c, int threads)
   tally_.returned.assign(c.species.size(), 0);
 }
 
+void ParticleScene::steer(const Case& next, double time_s) {
+  feed_.steer(next, time_s);
+  return_leg_.steer(next);
+}
+
 ParticleScene::Entries ParticleScene::begin_step() {
   if (store_.size() >= kSortFrom && steps_ % kSortInterval == 0) sequence_.sort_by_cell(store_);
   sequence_.begin_step(store_);

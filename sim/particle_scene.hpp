@@ -46,6 +46,8 @@ class ParticleScene {
   // Places the initial particles; throws SimulationError when a bed cannot be placed.
   // `threads`: those the collision sequence may use (CollisionSequence).
   explicit ParticleScene(const Case& c, int threads = 1);
+  // The feed's and the return leg's steerable members of `next`, from `time_s` on.
+  void steer(const Case& next, double time_s);
   // The collision sequence refers to the model, so a scene stays where it was built.
   ParticleScene(const ParticleScene&) = delete;
   ParticleScene& operator=(const ParticleScene&) = delete;

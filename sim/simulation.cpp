@@ -41,6 +41,12 @@ bool Simulation::finished() const {
   return steps() >= total_steps();
 }
 
+void Simulation::steer(const Case& next) {
+  case_ = next;
+  scene_.steer(next, time());
+  if (gas_) gas_->steer(next.boundaries);
+}
+
 void Simulation::update_porosity(StepReport& report) {
   if (case_.coupling.mode == CouplingMode::none) {
     porosity_ = gas_->grid().cell_field(1.0);

@@ -67,6 +67,12 @@ class Simulation {
   // True once the simulated time has reached time.end_s (to within half a step).
   bool finished() const;
 
+  // Takes the steerable members of `next` from the next step on (case_steering.hpp): the gas
+  // inflow of the inlets, the feed's rate and entry velocity (the particles due so far stay
+  // due), the return leg's delay (for particles that leave from now on) and the end time.
+  // `next` must differ from spec() in steerable members only (unsteerable_changes is empty).
+  void steer(const Case& next);
+
   const Case& spec() const { return case_; }
   double time() const { return scene_.time(); }
   std::int64_t steps() const { return scene_.steps(); }

@@ -135,26 +135,26 @@ void describe_boundary(FieldVisitor& v, Boundary& boundary) {
                                            "direction of increasing x or y (a moving lid)"),
                              Need::optional);
                   }},
-      Alternative{"velocity_inlet", "prescribed gas inflow (needs a gas)",
-                  [&boundary](FieldVisitor& w) {
-                    w.optional_number("inflow_velocity_m_s", boundary.inflow_velocity_m_s,
-                                      steerable(inflow_rule("uniform superficial inflow velocity")));
-                    w.object_list(
-                        "inflow_profile",
-                        spec::object_list_of(boundary.inflow_profile, describe_profile_point),
-                        ListRule{.min_items = 2,
-                                 .max_items = 10000,
-                                 .description = "piecewise-linear inflow profile, "
-                                                "positions strictly increasing; "
-                                                "constant beyond its ends",
-                                 .steerable = true},
-                        Need::optional);
-                    constexpr std::array<std::string_view, 2> one_of = {"inflow_velocity_m_s",
-                                                                        "inflow_profile"};
-                    w.exactly_one_of(one_of);
-                    spec::enumeration(w, "particles", boundary.inlet_particles, kExitChoices,
-                                      "what the inlet does to particles (a distributor reflects)");
-                  }},
+      Alternative{
+          "velocity_inlet", "prescribed gas inflow (needs a gas)",
+          [&boundary](FieldVisitor& w) {
+            w.optional_number("inflow_velocity_m_s", boundary.inflow_velocity_m_s,
+                              steerable(inflow_rule("uniform superficial inflow velocity")));
+            w.object_list("inflow_profile",
+                          spec::object_list_of(boundary.inflow_profile, describe_profile_point),
+                          ListRule{.min_items = 2,
+                                   .max_items = 10000,
+                                   .description = "piecewise-linear inflow profile, "
+                                                  "positions strictly increasing; "
+                                                  "constant beyond its ends",
+                                   .steerable = true},
+                          Need::optional);
+            constexpr std::array<std::string_view, 2> one_of = {"inflow_velocity_m_s",
+                                                                "inflow_profile"};
+            w.exactly_one_of(one_of);
+            spec::enumeration(w, "particles", boundary.inlet_particles, kExitChoices,
+                              "what the inlet does to particles (a distributor reflects)");
+          }},
       Alternative{"outlet", "zero normal gradient for the gas, outflow corrected to balance mass",
                   [&boundary](FieldVisitor& w) {
                     spec::enumeration(w, "particles", boundary.outlet_particles, kExitChoices,
@@ -634,18 +634,17 @@ void describe_output(FieldVisitor& v, Output& output) {
     output.gas_fields.push_back(static_cast<GasField>(field));
   v.boolean("particles", output.particles,
             "write particle id, position, velocity, spin, diameter and species to each snapshot");
-  v.number("checkpoint_interval_s", output.checkpoint_interval_s,
-           steerable(
-               duration_rule("simulated time between restart checkpoints (at least time.dt_s)")),
-           Need::optional);
+  v.number(
+      "checkpoint_interval_s", output.checkpoint_interval_s,
+      steerable(duration_rule("simulated time between restart checkpoints (at least time.dt_s)")),
+      Need::optional);
 }
 
 void describe_diagnostics(FieldVisitor& v, Diagnostics& d) {
   v.optional_number("interval_s", d.interval_s,
-                    steerable(duration_rule(
-                        "simulated time between records of the diagnostic series, at least "
-                        "time.dt_s (default: 0.001 s, at least one step and at most 1e5 "
-                        "records)")));
+                    duration_rule("simulated time between records of the diagnostic series, at "
+                                  "least time.dt_s (default: 0.001 s, at least one step and "
+                                  "at most 1e5 records)"));
   v.number("cluster_solids_fraction", d.cluster_solids_fraction,
            NumberRule{.min = 0.0,
                       .max = 0.9069,

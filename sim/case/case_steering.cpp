@@ -17,7 +17,7 @@ using Json = nlohmann::json;
 void collect_steerable(const Json& node, const std::string& pointer,
                        std::vector<std::string>& found) {
   if (!node.is_object()) return;
-  if (node.value("x-steerable", false)) {
+  if (const auto mark = node.find("x-steerable"); mark != node.end() && *mark == true) {
     if (std::find(found.begin(), found.end(), pointer) == found.end()) found.push_back(pointer);
     return;
   }

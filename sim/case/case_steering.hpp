@@ -3,7 +3,7 @@
 // Which members of a case may change while a run goes on, and whether a change keeps to them
 // (docs/case-file.md, "Steering"). The schema marks them x-steerable: the gas inflow velocity or
 // profile of an inlet, the feed's rate and entry velocity, the return leg's delay, the end time
-// and the output and diagnostic intervals. Everything else is fixed once a run starts.
+// and the snapshot and checkpoint intervals. Everything else is fixed once a run starts.
 
 #include <string>
 #include <string_view>

@@ -68,6 +68,16 @@ GasSolver::GasSolver(const Case& c, int threads)
   impose_boundary_velocities(c.time.dt_s);
 }
 
+void GasSolver::steer(const Boundaries& next) {
+  for (const Side side : kAllSides) {
+    Boundary& mine = case_.boundaries[side];
+    if (mine.kind != BoundaryKind::velocity_inlet) continue;
+    mine.inflow_velocity_m_s = next[side].inflow_velocity_m_s;
+    mine.inflow_profile = next[side].inflow_profile;
+  }
+  u_ref_ = reference_speed(case_);
+}
+
 double GasSolver::net_inflow() const {
   double inflow = 0.0;
   for_each_boundary_face(grid_, case_.boundaries, state_.eps, state_.u, state_.v,

@@ -61,6 +61,10 @@ class GasSolver {
   void save(BinaryWriter& out) const;
   void restore(BinaryReader& in);
 
+  // The inflow velocities and profiles of `next`'s inlets from the next step on; the kinds of
+  // the sides stay as they are (case_steering.hpp).
+  void steer(const Boundaries& next);
+
   // Net volume inflow through the sides, per metre of depth (m^2/s); negative for net outflow.
   double net_inflow() const;
 

@@ -21,6 +21,10 @@ ReturnLeg::ReturnLeg(const Case& c)
       Opening::on(solids_return_->side, solids_return_->from_m, solids_return_->to_m, c.domain);
 }
 
+void ReturnLeg::steer(const Case& next) {
+  if (solids_return_ && next.solids_return) solids_return_->delay_s = next.solids_return->delay_s;
+}
+
 bool ReturnLeg::returns_through(Side side) const {
   return solids_return_ && outlet_sides_[static_cast<std::size_t>(side)] != 0;
 }

@@ -34,6 +34,10 @@ class ReturnLeg {
 
   bool closed_loop() const { return solids_return_.has_value(); }
 
+  // The delay of next.solids_return for the particles that leave from now on; those in transit
+  // keep the time they are due.
+  void steer(const Case& next);
+
   // Inserts the particles due by run_time (the start of the step); call between begin_step and
   // run of the collision sequence. Throws SimulationError for a blocked particle when
   // when_blocked is fail.

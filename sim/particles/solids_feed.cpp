@@ -25,9 +25,28 @@ SolidsFeed::SolidsFeed(const Case& c)
     cumulative_fractions_.push_back(running);
     mean_mass += fraction * sphere_mass(s.diameter_m, s.density_kg_m3);
   }
-  rate_ = feed_->particles_per_s ? *feed_->particles_per_s
-                                 : feed_particles_per_s(feed_->mass_rate_kg_s_per_m.value_or(0.0),
-                                                        opening_.to_m - opening_.from_m, mean_mass);
+  mean_mass_ = mean_mass;
+  rate_ = rate_of(*feed_);
+  anchor_s_ = feed_->start_s;
+}
+
+double SolidsFeed::rate_of(const Feed& feed) const {
+  return feed.particles_per_s ? *feed.particles_per_s
+                              : feed_particles_per_s(feed.mass_rate_kg_s_per_m.value_or(0.0),
+                                                     opening_.to_m - opening_.from_m, mean_mass_);
+}
+
+void SolidsFeed::steer(const Case& next, double time_s) {
+  if (!feed_ || !next.feed) return;
+  const double active = std::min(time_s, feed_->end_s.value_or(time_s));
+  if (active > anchor_s_) {
+    anchor_due_ += rate_ * (active - anchor_s_);
+    anchor_s_ = active;
+  }
+  feed_->particles_per_s = next.feed->particles_per_s;
+  feed_->mass_rate_kg_s_per_m = next.feed->mass_rate_kg_s_per_m;
+  feed_->velocity_m_s = next.feed->velocity_m_s;
+  rate_ = rate_of(*feed_);
 }
 
 FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store, double run_time,
@@ -38,7 +57,7 @@ FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store,
   // Particles due since the feed started, from the absolute time so that no round-off
   // accumulates; 1e-9 of a particle absorbs the rounding of t = steps x dt.
   const double active_end = std::min(run_time + dt, feed_->end_s.value_or(run_time + dt));
-  const double due = rate_ * std::max(0.0, active_end - feed_->start_s);
+  const double due = anchor_due_ + rate_ * std::max(0.0, active_end - anchor_s_);
   const auto due_so_far = static_cast<std::int64_t>(std::floor(due + 1e-9));
   const std::int64_t count = due_so_far - released_ + backlog_;
   released_ = due_so_far;
@@ -97,12 +116,16 @@ FeedReport SolidsFeed::insert(CollisionSequence& sequence, ParticleStore& store,
 }
 
 void SolidsFeed::save(BinaryWriter& out) const {
+  out.value(anchor_s_);
+  out.value(anchor_due_);
   out.value(released_);
   out.value(backlog_);
   out.value(rng_.state());
 }
 
 void SolidsFeed::restore(BinaryReader& in) {
+  in.value(anchor_s_);
+  in.value(anchor_due_);
   in.value(released_);
   in.value(backlog_);
   rng_.set_state(in.value<std::array<std::uint64_t, 4>>());

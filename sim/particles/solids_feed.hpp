@@ -32,6 +32,10 @@ class SolidsFeed {
 
   double particles_per_s() const { return rate_; }
 
+  // The rate and entry velocity of next.feed from `time_s` on; the particles due until then
+  // stay due (the count due is piecewise linear in time, kept from the last change).
+  void steer(const Case& next, double time_s);
+
   // Inserts the particles due in [run_time, run_time + dt]; call between begin_step and run of
   // the collision sequence. Throws SimulationError for a blocked particle when when_blocked is
   // fail.
@@ -45,11 +49,19 @@ class SolidsFeed {
   void restore(BinaryReader& in);
 
  private:
+  // Particles per second of a feed through this feed's opening.
+  double rate_of(const Feed& feed) const;
+
   std::optional<Feed> feed_;
   std::vector<Species> species_;
   std::vector<double> cumulative_fractions_;  // by species index
   Opening opening_{};
+  double mean_mass_ = 0.0;  // of a fed particle, by the number fractions (kg)
   double rate_ = 0.0;
+  // The count due is anchor_due_ + rate_ (t - anchor_s_) for t after the anchor: the feed's
+  // start at first, the time of the last change after steering.
+  double anchor_s_ = 0.0;
+  double anchor_due_ = 0.0;
   std::int64_t released_ = 0;  // particles that have come due so far
   std::int64_t backlog_ = 0;
   Rng rng_;

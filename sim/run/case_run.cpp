@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "sim/case/case_json.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "sim/core/stage_timer.hpp"
+#include "sim/core/text_file.hpp"
 #include "sim/output/atomic_file.hpp"
 #include "sim/output/results.hpp"
 #include "sim/output/xdmf_index.hpp"
@@ -27,6 +29,19 @@ namespace fs = std::filesystem;
 
 std::int64_t steps_per(double interval_s, double dt) {
   return std::max<std::int64_t>(1, std::llround(interval_s / dt));
+}
+
+// One line of steering.jsonl: the step and time a change took effect at, its patch and origin.
+void append_steering_line(const fs::path& file, std::int64_t step, double time_s,
+                          std::string_view patch, std::string_view origin) {
+  const nlohmann::json line = {{"step", step},
+                               {"time_s", time_s},
+                               {"patch", nlohmann::json::parse(patch)},
+                               {"origin", origin}};
+  std::ofstream out(file, std::ios::app);
+  out << line.dump() << "\n";
+  out.flush();
+  if (!out) throw output::OutputError(file, "", "cannot append a steering record");
 }
 
 // series.csv (series_csv.hpp): the scalar columns, one line per record, flushed as each record is
@@ -108,6 +123,8 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
     results.matrices.push_back(
         {m.name, m.unit, m.description, m.axis_name, m.axis_unit, m.axis, m.values});
   results.snapshots = snapshots;
+  if (const std::optional<std::string> log = read_text_file(run_dir / "steering.jsonl"))
+    results.text_attributes.emplace_back("steering", *log);
   add_steady_state(outcome.steady, diagnostics.residences(), results);
   add_time_means(sim, diagnostics, outcome.steady, run_dir, results);
   return results;
@@ -166,6 +183,8 @@ class RunDriver {
                               elapsed(), start_steps, &diagnostics_.series()});
       }
       if (options_.on_frame && options_.frame_due && options_.frame_due()) publish_frame();
+      if (options_.take_steering)
+        if (std::optional<SteeringChange> change = options_.take_steering()) steer(*change);
       if (options_.should_stop && options_.should_stop() && !sim_.finished()) {
         outcome.status = RunStatus::stopped;
         break;
@@ -204,6 +223,18 @@ class RunDriver {
 
  private:
   fs::path checkpoint_path() const { return options_.directory / "checkpoint.bin"; }
+
+  void steer(const SteeringChange& change) {
+    sim_.steer(change.next);
+    case_json_ = write_case_json(change.next);
+    snapshot_every_ = steps_per(change.next.output.snapshot_interval_s, change.next.time.dt_s);
+    checkpoint_every_ = steps_per(change.next.output.checkpoint_interval_s, change.next.time.dt_s);
+    append_steering_line(options_.directory / "steering.jsonl", sim_.steps(), sim_.time(),
+                         change.patch, change.origin);
+    // The checkpoint holds the case the run goes on with, so that a resume continues it.
+    write_checkpoint(checkpoint_path(), case_json_, contents());
+    if (options_.on_steered) options_.on_steered(sim_.steps(), sim_.time());
+  }
   CheckpointContents contents() { return {sim_, diagnostics_, snapshots_, wall_s_}; }
 
   void publish_frame() {

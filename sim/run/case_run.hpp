@@ -8,12 +8,14 @@
 //   checkpoint.bin             the complete state at the last checkpoint
 //   results.h5                 (or --out) series, snapshot list and the resolved case, at the end
 //   results.json               what a browser shows of results.h5 (sim/run/results_summary.hpp)
+//   steering.jsonl             the changes steered into the run, a JSON line each, in order
 // The CLI and the daemon drive it the same way; control (stop requests) takes effect at step
 // boundaries, progress is reported through a callback.
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +37,13 @@ struct RunProgress {
   const SeriesTable* series = nullptr;  // the recorded series; valid during the callback only
 };
 
+// A change steered into a running case (case_steering.hpp).
+struct SteeringChange {
+  Case next;           // the run's case from the change on
+  std::string patch;   // the RFC 7396 merge patch it was made from, as JSON text
+  std::string origin;  // who asked for it, for the log
+};
+
 struct RunOptions {
   std::filesystem::path directory;
   std::filesystem::path results_file;  // empty: <directory>/results.h5
@@ -46,6 +55,10 @@ struct RunOptions {
   // of the state; on_frame also gets the last state when the run ends or stops.
   std::function<bool()> frame_due;
   std::function<void(Frame)> on_frame;
+  // Steering: asked after every step; a change it gives is taken from the next step on, logged
+  // in steering.jsonl, and on_steered then hears the step and the time it took effect at.
+  std::function<std::optional<SteeringChange>()> take_steering;
+  std::function<void(std::int64_t step, double time_s)> on_steered;
 };
 
 enum class RunStatus { succeeded, failed, stopped };

@@ -15,7 +15,7 @@ namespace riser {
 namespace {
 
 constexpr std::uint64_t kMagic = 0x31544e5043534952ULL;  // "RISCPNT1"
-constexpr std::uint32_t kLayoutVersion = 8;
+constexpr std::uint32_t kLayoutVersion = 9;
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 
+#include "sim/case/case_steering.hpp"
 #include "tests/support/scene.hpp"
 
 namespace riser {
@@ -83,6 +84,84 @@ TEST(Simulation, CheckpointContinuesBitForBit) {
   EXPECT_TRUE(same_bits(straight.gas().state().v.values(), resumed.gas().state().v.values()));
   EXPECT_TRUE(same_bits(straight.gas().state().p.values(), resumed.gas().state().p.values()));
   EXPECT_TRUE(same_bits(straight.porosity().values(), resumed.porosity().values()));
+  EXPECT_EQ(straight.tally().fed, resumed.tally().fed);
+}
+
+// The superficial volume inflow through the bottom side, per metre of depth: the sum over its
+// faces of eps v dx (m^2/s).
+double bottom_inflow(const Simulation& sim) {
+  const StaggeredGrid& grid = sim.gas().grid();
+  const GasState& gas = sim.gas().state();
+  double inflow = 0.0;
+  for (std::int32_t i = 0; i < grid.nx(); ++i)
+    inflow += gas.eps[grid.cell(i, 0)] * gas.v[grid.south(i, 0)] * grid.dx();
+  return inflow;
+}
+
+TEST(Simulation, ASteeredInletCarriesItsNewInflowFromTheNextStep) {
+  // The paper's inlet, 6.5 m/s into a riser 0.07 m wide, turned up to 8 m/s after 20 steps: the
+  // next step's bottom faces carry 8 m/s x 0.07 m of superficial flux (eq 17's boundary
+  // condition), to round-off.
+  const Case c = short_reference_case();
+  Simulation sim(c);
+  for (int k = 0; k < 20; ++k)
+    sim.step();
+  EXPECT_NEAR(bottom_inflow(sim), 6.5 * 0.07, 1e-12);
+  const Case steered = test::preset_case("inelastic", R"({"time": {"end_s": 0.01},
+                                         "boundaries": {"bottom": {"inflow_velocity_m_s": 8.0}}})");
+  ASSERT_TRUE(unsteerable_changes(write_case_json(c), write_case_json(steered)).empty());
+  sim.steer(steered);
+  EXPECT_EQ(sim.spec().boundaries.bottom.inflow_velocity_m_s, 8.0);
+  sim.step();
+  EXPECT_NEAR(bottom_inflow(sim), 8.0 * 0.07, 1e-12);
+}
+
+TEST(Simulation, ASteeredFeedKeepsWhatWasDueAndFeedsAtItsNewRateFromThen) {
+  // 5500 particles a second for 100 steps of 5e-5 s (27.5 due), then 20 000 a second for 100
+  // more (100 more due): 127 fed in all, the fraction carried over the change.
+  const Case c = test::preset_case("inelastic", R"({"time": {"end_s": 0.02}})");
+  Simulation sim(c);
+  for (int k = 0; k < 100; ++k)
+    sim.step();
+  EXPECT_EQ(sim.tally().fed.at(0), 27);
+  sim.steer(test::preset_case("inelastic", R"({"time": {"end_s": 0.02},
+                                                "feed": {"particles_per_s": 20000}})"));
+  for (int k = 0; k < 100; ++k)
+    sim.step();
+  EXPECT_EQ(sim.tally().fed.at(0), 127);
+}
+
+TEST(Simulation, SteeringTheEndTimeMovesTheEnd) {
+  Simulation sim(short_reference_case());
+  EXPECT_EQ(sim.total_steps(), 200);
+  sim.steer(test::preset_case("inelastic", R"({"time": {"end_s": 0.002}})"));
+  EXPECT_EQ(sim.total_steps(), 40);
+  for (int k = 0; k < 40; ++k)
+    sim.step();
+  EXPECT_TRUE(sim.finished());
+}
+
+TEST(Simulation, ASteeredRunResumesFromItsCheckpointBitForBit) {
+  // The feed's count due is in the checkpoint, so a steered feed continues exactly.
+  const Case c = short_reference_case();
+  const Case steered = test::preset_case(
+      "inelastic", R"({"time": {"end_s": 0.01}, "feed": {"particles_per_s": 12345}})");
+  Simulation straight(c);
+  for (int k = 0; k < 25; ++k)
+    straight.step();
+  straight.steer(steered);
+  for (int k = 0; k < 10; ++k)
+    straight.step();
+  BinaryWriter image;
+  straight.save(image);
+  for (int k = 0; k < 25; ++k)
+    straight.step();
+  Simulation resumed(steered);
+  BinaryReader reader(image.bytes());
+  resumed.restore(reader);
+  for (int k = 0; k < 25; ++k)
+    resumed.step();
+  EXPECT_TRUE(same_bits(straight.particles().position, resumed.particles().position));
   EXPECT_EQ(straight.tally().fed, resumed.tally().fed);
 }
 

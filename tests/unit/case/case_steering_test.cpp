@@ -28,10 +28,13 @@ std::set<std::string> pointers_of(const std::vector<CaseError>& errors) {
 }
 
 TEST(CaseSteering, TheSteerableMembersAreTheDocumentedOnes) {
-  std::set<std::string> expected = {"/feed/particles_per_s",      "/feed/mass_rate_kg_s_per_m",
-                                    "/feed/velocity_m_s",         "/solids_return/delay_s",
-                                    "/time/end_s",                "/output/snapshot_interval_s",
-                                    "/output/checkpoint_interval_s", "/diagnostics/interval_s"};
+  std::set<std::string> expected = {"/feed/particles_per_s",
+                                    "/feed/mass_rate_kg_s_per_m",
+                                    "/feed/velocity_m_s",
+                                    "/solids_return/delay_s",
+                                    "/time/end_s",
+                                    "/output/snapshot_interval_s",
+                                    "/output/checkpoint_interval_s"};
   for (const char* side : {"left", "right", "bottom", "top"}) {
     expected.insert(std::string("/boundaries/") + side + "/inflow_velocity_m_s");
     expected.insert(std::string("/boundaries/") + side + "/inflow_profile");
@@ -54,9 +57,9 @@ TEST(CaseSteering, WithinASteerableMemberIsSteerableAndAPrefixOfANameIsNot) {
 
 TEST(CaseSteering, TheGasTheFeedAndTheEndTimeMayChange) {
   const std::string current = resolved("inelastic");
-  const std::string next = resolved(
-      "inelastic",
-      R"({"boundaries": {"bottom": {"inflow_velocity_m_s": 4.0}}, "time": {"end_s": 2.5},
+  const std::string next =
+      resolved("inelastic",
+               R"({"boundaries": {"bottom": {"inflow_velocity_m_s": 4.0}}, "time": {"end_s": 2.5},
           "feed": {"particles_per_s": null, "mass_rate_kg_s_per_m": 0.5,
                    "velocity_m_s": [0.0, 1.5]},
           "output": {"snapshot_interval_s": 0.05}})");
@@ -66,8 +69,8 @@ TEST(CaseSteering, TheGasTheFeedAndTheEndTimeMayChange) {
 
 TEST(CaseSteering, EveryOtherChangeIsNamedByItsPointer) {
   const std::string current = resolved("inelastic");
-  const std::string next = resolved(
-      "inelastic", R"({"collisions": {"particle_particle": {"restitution": 0.5}},
+  const std::string next =
+      resolved("inelastic", R"({"collisions": {"particle_particle": {"restitution": 0.5}},
                        "gas": {"grid": {"nx": 11}}, "time": {"end_s": 2.5}, "seed": 7})");
   const std::set<std::string> refused = pointers_of(unsteerable_changes(current, next));
   EXPECT_TRUE(refused.contains("/collisions/particle_particle/restitution"));
@@ -84,9 +87,9 @@ TEST(CaseSteering, AFeedOrAReturnLegCannotBeAddedOrTakenAway) {
       pointers_of(unsteerable_changes(open, resolved("inelastic", R"({"feed": null})")));
   EXPECT_EQ(no_feed, std::set<std::string>{"/feed"});
   const std::string closed = resolved("closed_loop");
-  EXPECT_TRUE(unsteerable_changes(
-                  closed, resolved("closed_loop", R"({"solids_return": {"delay_s": 0.2}})"))
-                  .empty());
+  EXPECT_TRUE(
+      unsteerable_changes(closed, resolved("closed_loop", R"({"solids_return": {"delay_s": 0.2}})"))
+          .empty());
   EXPECT_THROW(unsteerable_changes(closed, "{"), std::invalid_argument);
 }
 

@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/core/text_file.hpp"
+#include "sim/output/results.hpp"
 #include "sim/output/snapshot.hpp"
+#include "sim/run/run_directory.hpp"
 #include "tests/support/scene.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -66,6 +68,59 @@ TEST(CaseRun, StoppedAndResumedEqualsUninterrupted) {
   ASSERT_EQ(a.fields.size(), b.fields.size());
   for (std::size_t f = 0; f < a.fields.size(); ++f)
     EXPECT_TRUE(same_bits(a.fields[f].values, b.fields[f].values)) << a.fields[f].name;
+}
+
+// Runs short_case() into `directory`, taking `change` when the run has made `at_step` steps.
+RunOutcome run_steered_at(const fs::path& directory, const SteeringChange& change,
+                          std::int64_t at_step,
+                          std::vector<std::pair<std::int64_t, double>>& heard) {
+  RunOptions options;
+  options.directory = directory;
+  std::int64_t steps = 0;
+  bool given = false;
+  options.on_progress = [&steps](const RunProgress& p) { steps = p.steps; };
+  options.take_steering = [&]() -> std::optional<SteeringChange> {
+    if (given || steps != at_step) return std::nullopt;
+    given = true;
+    return change;
+  };
+  options.on_steered = [&heard](std::int64_t step, double time_s) {
+    heard.emplace_back(step, time_s);
+  };
+  return run_case(short_case(), options);
+}
+
+TEST(CaseRun, ASteeredChangeIsTakenAtAStepBoundaryLoggedAndRepeatsExactly) {
+  const std::string patch = R"({"boundaries": {"bottom": {"inflow_velocity_m_s": 7.5}}})";
+  const SteeringChange change{.next = test::preset_case("inelastic", R"({"time": {"end_s": 0.003},
+          "output": {"snapshot_interval_s": 0.001, "checkpoint_interval_s": 0.001},
+          "boundaries": {"bottom": {"inflow_velocity_m_s": 7.5}}})"),
+                              .patch = patch,
+                              .origin = "test"};
+  std::vector<std::pair<std::int64_t, double>> heard;
+  const fs::path first = fresh_directory("steered_a");
+  ASSERT_EQ(run_steered_at(first, change, 25, heard).status, RunStatus::succeeded);
+  ASSERT_EQ(heard.size(), 1u);
+  EXPECT_EQ(heard[0].first, 25);
+  EXPECT_NEAR(heard[0].second, 25 * 5e-5, 1e-15);
+  const nlohmann::json line =
+      nlohmann::json::parse(read_text_file(first / "steering.jsonl").value_or("null"));
+  EXPECT_EQ(line["step"], 25);
+  EXPECT_EQ(line["patch"], nlohmann::json::parse(patch));
+  EXPECT_EQ(line["origin"], "test");
+  EXPECT_EQ(output::read_results_attribute(first / "results.h5", "steering"),
+            read_text_file(first / "steering.jsonl"));
+
+  // The same change at the same step gives the same run, bit for bit; at another step, another.
+  const fs::path again = fresh_directory("steered_b");
+  ASSERT_EQ(run_steered_at(again, change, 25, heard).status, RunStatus::succeeded);
+  const auto last_velocities = [](const fs::path& directory) {
+    return output::read_snapshot(directory / "snapshots" / snapshot_name(3)).particles.vy;
+  };
+  EXPECT_TRUE(same_bits(last_velocities(first), last_velocities(again)));
+  const fs::path later = fresh_directory("steered_c");
+  ASSERT_EQ(run_steered_at(later, change, 40, heard).status, RunStatus::succeeded);
+  EXPECT_FALSE(same_bits(last_velocities(first), last_velocities(later)));
 }
 
 TEST(CaseRun, CheckpointOfAnotherCaseIsRefused) {
