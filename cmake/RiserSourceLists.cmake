@@ -31,6 +31,7 @@ set(RISER_CASE_SOURCES
   sim/case/case_description.cpp
   sim/case/case_error.cpp
   sim/case/case_json.cpp
+  sim/case/case_schedule.cpp
   sim/case/case_steering.cpp
   sim/case/case_validation.cpp
   sim/case/check_domain.cpp

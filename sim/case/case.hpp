@@ -299,6 +299,34 @@ struct Diagnostics {
   std::optional<double> time_mean_from_s;
 };
 
+// One change of the steerable members at a step boundary (docs/case-file.md, "Schedules"): what a
+// PATCH of a running run records, and what a replay of it takes.
+struct ScheduledChange {
+  std::int64_t step = 0;         // taken after this many steps
+  std::optional<double> time_s;  // the simulated time it was taken at, for the reader
+  std::string patch_json;        // an RFC 7396 merge patch of the case's steerable members
+  std::string origin;            // who asked for it
+};
+
+struct RampPoint {
+  double time_s = 0.0;
+  double value = 0.0;
+};
+
+// A steerable number as a piecewise-linear function of simulated time, sampled every every_s
+// from its first point and at its last; before the first point the case's own value holds, after
+// the last the last value.
+struct Ramp {
+  std::string member;  // JSON pointer of a steerable number, e.g. "/feed/particles_per_s"
+  double every_s = 0.01;
+  std::vector<RampPoint> points;
+};
+
+struct Schedule {
+  std::vector<ScheduledChange> changes;  // in step order
+  std::vector<Ramp> ramps;
+};
+
 struct Case {
   std::int64_t schema_version = kCaseSchemaVersion;
   std::string name;
@@ -317,6 +345,7 @@ struct Case {
   Time time{};
   Output output{};
   Diagnostics diagnostics{};
+  Schedule schedule{};
 };
 
 }  // namespace riser

@@ -688,6 +688,65 @@ void describe_diagnostics(FieldVisitor& v, Diagnostics& d) {
                                               "of the start-up transient that MSER-5 finds)"});
 }
 
+void describe_scheduled_change(FieldVisitor& v, ScheduledChange& change) {
+  v.integer("step", change.step,
+            IntegerRule{.min = 0, .description = "the change is taken after this many steps"},
+            Need::required);
+  v.optional_number("time_s", change.time_s,
+                    NumberRule{.min = 0.0,
+                               .max = 1e6,
+                               .unit = "s",
+                               .description = "the simulated time of that step, for the reader "
+                                              "(the step decides)"});
+  v.json_object("patch", change.patch_json,
+                "an RFC 7396 merge patch of the case that changes x-steerable members only",
+                Need::required);
+  v.text("origin", change.origin,
+         TextRule{.max_length = 200, .description = "who asked for the change"}, Need::optional);
+}
+
+void describe_ramp_point(FieldVisitor& v, RampPoint& point) {
+  v.number("time_s", point.time_s,
+           NumberRule{.min = 0.0, .max = 1e6, .unit = "s", .description = "simulated time"},
+           Need::required);
+  v.number("value", point.value,
+           NumberRule{.description = "the member's value at that time, in the member's unit and "
+                                     "within its range"},
+           Need::required);
+}
+
+void describe_ramp(FieldVisitor& v, Ramp& ramp) {
+  v.text("member", ramp.member,
+         TextRule{.max_length = 200,
+                  .description = "JSON pointer of an x-steerable number of the case, e.g. "
+                                 "/boundaries/bottom/inflow_velocity_m_s"},
+         Need::required);
+  v.number("every_s", ramp.every_s,
+           duration_rule("the ramp's value is taken this often from its first point, and at its "
+                         "last (at least time.dt_s)"),
+           Need::optional);
+  v.object_list(
+      "points", spec::object_list_of(ramp.points, describe_ramp_point),
+      ListRule{.min_items = 1,
+               .max_items = 1000,
+               .description = "(time, value) points at increasing times, joined by straight lines"},
+      Need::required);
+}
+
+void describe_schedule(FieldVisitor& v, Schedule& schedule) {
+  v.object_list("changes", spec::object_list_of(schedule.changes, describe_scheduled_change),
+                ListRule{.max_items = 1000,
+                         .description = "changes at step boundaries, in step order: a steered "
+                                        "run's log, which a new run of this case repeats"},
+                Need::optional);
+  v.object_list(
+      "ramps", spec::object_list_of(schedule.ramps, describe_ramp),
+      ListRule{.max_items = 16,
+               .description = "steerable numbers as piecewise-linear functions of simulated "
+                              "time; a ramped member is neither patched nor changed otherwise"},
+      Need::optional);
+}
+
 }  // namespace
 
 void describe_case(spec::FieldVisitor& v, Case& c) {
@@ -766,6 +825,9 @@ void describe_case(spec::FieldVisitor& v, Case& c) {
   v.object(
       "diagnostics", "time series recorded over the run",
       [&c](FieldVisitor& w) { describe_diagnostics(w, c.diagnostics); }, Need::optional);
+  v.object(
+      "schedule", "changes of the x-steerable members over the run",
+      [&c](FieldVisitor& w) { describe_schedule(w, c.schedule); }, Need::optional);
 }
 
 }  // namespace riser

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sim/case/case_description.hpp"
+#include "sim/case/case_schedule.hpp"
 #include "sim/case/case_validation.hpp"
 #include "sim/case/json_reader.hpp"
 #include "sim/case/json_writer.hpp"
@@ -137,6 +138,7 @@ CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits)
   if (!result.errors.empty()) return result;
   resolve_dependent_defaults(c, document->contains(Json::json_pointer("/coupling/mode")));
   result.errors = validate_case(c, limits);
+  if (result.errors.empty()) result.errors = schedule_errors(c, limits);
   if (result.errors.empty()) result.value = std::move(c);
   return result;
 }

@@ -98,6 +98,9 @@ class FieldVisitor {
                          std::string_view description) = 0;
   virtual void object(std::string_view key, std::string_view description, const Fields& fields,
                       Need need) = 0;
+  // A JSON object of any members, kept as its compact text (a merge patch in a schedule).
+  virtual void json_object(std::string_view key, std::string& json_text,
+                           std::string_view description, Need need) = 0;
   // An object that may be absent or null (`present` false).
   virtual void nullable_object(std::string_view key, bool& present, std::string_view description,
                                const Fields& fields, Need need) = 0;

@@ -374,6 +374,13 @@ void JsonReader::object(std::string_view key, std::string_view, const Fields& fi
   child.finish();
 }
 
+void JsonReader::json_object(std::string_view key, std::string& json_text, std::string_view,
+                             Need need) {
+  const Json* found = member(key, need, "an object");
+  if (found == nullptr || !expect_object(*found, child_pointer(key))) return;
+  json_text = found->dump();
+}
+
 void JsonReader::nullable_object(std::string_view key, bool& present, std::string_view,
                                  const Fields& fields, Need need) {
   const Json* found = member(key, need, "an object, or null or \"none\"");

@@ -125,6 +125,9 @@ void JsonWriter::object(std::string_view key, std::string_view, const Fields& fi
   fields(writer);
   object_[std::string(key)] = std::move(child);
 }
+void JsonWriter::json_object(std::string_view key, std::string& json_text, std::string_view, Need) {
+  object_[std::string(key)] = json_text.empty() ? Json::object() : Json::parse(json_text);
+}
 void JsonWriter::nullable_object(std::string_view key, bool& present, std::string_view description,
                                  const Fields& fields, Need need) {
   if (present) {
@@ -242,6 +245,10 @@ void SchemaWriter::object(std::string_view key, std::string_view description, co
   SchemaWriter writer(schema);
   fields(writer);
   add(key, std::move(schema), need);
+}
+void SchemaWriter::json_object(std::string_view key, std::string&, std::string_view description,
+                               Need need) {
+  add(key, {{"type", "object"}, {"description", description}}, need);
 }
 void SchemaWriter::nullable_object(std::string_view key, bool&, std::string_view description,
                                    const Fields& fields, Need need) {

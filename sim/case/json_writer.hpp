@@ -33,6 +33,8 @@ class JsonWriter final : public FieldVisitor {
                  std::string_view description) override;
   void object(std::string_view key, std::string_view description, const Fields& fields,
               Need need) override;
+  void json_object(std::string_view key, std::string& json_text, std::string_view description,
+                   Need need) override;
   void nullable_object(std::string_view key, bool& present, std::string_view description,
                        const Fields& fields, Need need) override;
   void object_list(std::string_view key, const ObjectList& list, const ListRule& rule,
@@ -71,6 +73,8 @@ class SchemaWriter final : public FieldVisitor {
                  std::string_view description) override;
   void object(std::string_view key, std::string_view description, const Fields& fields,
               Need need) override;
+  void json_object(std::string_view key, std::string& json_text, std::string_view description,
+                   Need need) override;
   void nullable_object(std::string_view key, bool& present, std::string_view description,
                        const Fields& fields, Need need) override;
   void object_list(std::string_view key, const ObjectList& list, const ListRule& rule,

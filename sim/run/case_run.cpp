@@ -8,9 +8,10 @@
 #include <optional>
 
 #include "sim/case/case_json.hpp"
+#include "sim/case/case_schedule.hpp"
+#include "sim/case/case_steering.hpp"
 #include "sim/core/simulation_error.hpp"
 #include "sim/core/stage_timer.hpp"
-#include "sim/core/text_file.hpp"
 #include "sim/output/atomic_file.hpp"
 #include "sim/output/results.hpp"
 #include "sim/output/xdmf_index.hpp"
@@ -31,17 +32,35 @@ std::int64_t steps_per(double interval_s, double dt) {
   return std::max<std::int64_t>(1, std::llround(interval_s / dt));
 }
 
-// One line of steering.jsonl: the step and time a change took effect at, its patch and origin.
-void append_steering_line(const fs::path& file, std::int64_t step, double time_s,
-                          std::string_view patch, std::string_view origin) {
-  const nlohmann::json line = {{"step", step},
-                               {"time_s", time_s},
-                               {"patch", nlohmann::json::parse(patch)},
-                               {"origin", origin}};
-  std::ofstream out(file, std::ios::app);
-  out << line.dump() << "\n";
-  out.flush();
-  if (!out) throw output::OutputError(file, "", "cannot append a steering record");
+// steering.jsonl: the changes taken so far, a line each (step, time, patch, origin).
+std::string steering_log(const Case& c, std::size_t taken) {
+  std::string log;
+  for (std::size_t k = 0; k < taken && k < c.schedule.changes.size(); ++k) {
+    const ScheduledChange& change = c.schedule.changes[k];
+    nlohmann::json line = {{"step", change.step},
+                           {"patch", nlohmann::json::parse(change.patch_json)},
+                           {"origin", change.origin}};
+    line["time_s"] = change.time_s ? nlohmann::json(*change.time_s) : nlohmann::json(nullptr);
+    log += line.dump() + "\n";
+  }
+  return log;
+}
+
+// The state a run starts from: the case in force at the checkpoint's step when it resumes (the
+// given case must continue the checkpoint's), else the case without any of its schedule, which
+// the first step boundary then takes as it takes every later one.
+struct StartingPoint {
+  Case in_force;
+  std::size_t changes_taken = 0;
+};
+
+StartingPoint starting_point(const Case& c, const fs::path& checkpoint, bool resume) {
+  if (!resume || !fs::exists(checkpoint)) return {case_in_force(c, 0, -1), 0};
+  const CheckpointHead head = read_checkpoint_head(checkpoint);
+  if (!continues_case(head.case_json, write_case_json(c)))
+    throw std::runtime_error("checkpoint " + checkpoint.string() +
+                             ": it belongs to another case (the resolved cases differ)");
+  return {case_in_force(c, head.changes_taken, head.step), head.changes_taken};
 }
 
 // series.csv (series_csv.hpp): the scalar columns, one line per record, flushed as each record is
@@ -84,8 +103,8 @@ class SeriesCsvFile {
 
 output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& diagnostics,
                            const std::vector<output::SnapshotEntry>& snapshots,
-                           const std::string& case_json, const RunOutcome& outcome,
-                           const fs::path& run_dir) {
+                           const std::string& case_json, const std::string& log,
+                           const RunOutcome& outcome, const fs::path& run_dir) {
   output::Results results;
   results.resolved_case_json = case_json;
   results.text_attributes = {{"status", std::string(status_name(outcome.status))},
@@ -123,8 +142,7 @@ output::Results results_of(const Simulation& sim, const DiagnosticsRecorder& dia
     results.matrices.push_back(
         {m.name, m.unit, m.description, m.axis_name, m.axis_unit, m.axis, m.values});
   results.snapshots = snapshots;
-  if (const std::optional<std::string> log = read_text_file(run_dir / "steering.jsonl"))
-    results.text_attributes.emplace_back("steering", *log);
+  if (!log.empty()) results.text_attributes.emplace_back("steering", log);
   add_steady_state(outcome.steady, diagnostics.residences(), results);
   add_time_means(sim, diagnostics, outcome.steady, run_dir, results);
   return results;
@@ -134,14 +152,16 @@ class RunDriver {
  public:
   RunDriver(const Case& c, const RunOptions& options)
       : options_(options),
+        case_(c),
         case_json_(write_case_json(c)),
-        sim_(c, options.threads),
-        diagnostics_(sim_),
-        snapshot_every_(steps_per(c.output.snapshot_interval_s, c.time.dt_s)),
-        checkpoint_every_(steps_per(c.output.checkpoint_interval_s, c.time.dt_s)) {
+        start_(starting_point(c, checkpoint_path(), options.resume)),
+        taken_(start_.changes_taken),
+        sim_(start_.in_force, options.threads),
+        diagnostics_(sim_) {
+    set_intervals();
     fs::create_directories(options_.directory / "snapshots");
     if (options_.resume && fs::exists(checkpoint_path())) {
-      read_checkpoint(checkpoint_path(), case_json_, contents());
+      read_checkpoint(checkpoint_path(), contents());
       if (!snapshots_.empty())
         output::write_xdmf_indexes(options_.directory, snapshots_, snapshot_of(sim_));
     }
@@ -157,6 +177,7 @@ class RunDriver {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     RunOutcome outcome;
+    steer_if_due();
     while (!sim_.finished()) {
       StepReport report;
       try {
@@ -173,9 +194,8 @@ class RunDriver {
         series_->append_new(diagnostics_.series());
         if (sim_.steps() % snapshot_every_ == 0) write_snapshot();
         wall_s_ = wall_before + elapsed();
-        if (sim_.steps() % checkpoint_every_ == 0) {
-          write_checkpoint(checkpoint_path(), case_json_, contents());
-        }
+        if (sim_.steps() % checkpoint_every_ == 0)
+          write_checkpoint(checkpoint_path(), head(), contents());
       }
       diagnostics_.add_observers_time(observers_s);
       if (options_.on_progress) {
@@ -183,8 +203,7 @@ class RunDriver {
                               elapsed(), start_steps, &diagnostics_.series()});
       }
       if (options_.on_frame && options_.frame_due && options_.frame_due()) publish_frame();
-      if (options_.take_steering)
-        if (std::optional<SteeringChange> change = options_.take_steering()) steer(*change);
+      steer_if_due();
       if (options_.should_stop && options_.should_stop() && !sim_.finished()) {
         outcome.status = RunStatus::stopped;
         break;
@@ -192,7 +211,7 @@ class RunDriver {
     }
     wall_s_ = wall_before + elapsed();
     if (outcome.status == RunStatus::stopped) {
-      write_checkpoint(checkpoint_path(), case_json_, contents());
+      write_checkpoint(checkpoint_path(), head(), contents());
     } else {
       // A failed step may have left values that are not finite: its state is not a snapshot.
       if (outcome.status == RunStatus::succeeded && snapshots_.back().step != sim_.steps()) {
@@ -213,7 +232,8 @@ class RunDriver {
     if (outcome.status != RunStatus::stopped) {
       outcome.steady = analyse_steady_state(diagnostics_.series(), diagnostics_.residences());
       const output::Results results =
-          results_of(sim_, diagnostics_, snapshots_, case_json_, outcome, options_.directory);
+          results_of(sim_, diagnostics_, snapshots_, case_json_, steering_log(case_, taken_),
+                     outcome, options_.directory);
       output::write_results(outcome.results_file, results);
       output::write_text_atomically(options_.directory / "results.json",
                                     results_summary_json(results));
@@ -224,17 +244,77 @@ class RunDriver {
  private:
   fs::path checkpoint_path() const { return options_.directory / "checkpoint.bin"; }
 
-  void steer(const SteeringChange& change) {
-    sim_.steer(change.next);
-    case_json_ = write_case_json(change.next);
-    snapshot_every_ = steps_per(change.next.output.snapshot_interval_s, change.next.time.dt_s);
-    checkpoint_every_ = steps_per(change.next.output.checkpoint_interval_s, change.next.time.dt_s);
-    append_steering_line(options_.directory / "steering.jsonl", sim_.steps(), sim_.time(),
-                         change.patch, change.origin);
-    // The checkpoint holds the case the run goes on with, so that a resume continues it.
-    write_checkpoint(checkpoint_path(), case_json_, contents());
-    if (options_.on_steered) options_.on_steered(sim_.steps(), sim_.time());
+  CheckpointHead head() const { return {case_json_, taken_, sim_.steps()}; }
+
+  void set_intervals() {
+    const Case& c = sim_.spec();
+    snapshot_every_ = steps_per(c.output.snapshot_interval_s, c.time.dt_s);
+    checkpoint_every_ = steps_per(c.output.checkpoint_interval_s, c.time.dt_s);
   }
+
+  // At a step boundary: takes the schedule's changes due (late ones, of a run resumed past their
+  // step, at this step, saying so), a live change if there is one, and the ramps' new values.
+  void steer_if_due() {
+    const std::int64_t step = sim_.steps();
+    std::vector<ScheduledChange>& changes = case_.schedule.changes;
+    bool taken_any = false;
+    std::optional<SteeringTaken> late;
+    for (; taken_ < changes.size() && changes[taken_].step <= step; ++taken_) {
+      taken_any = true;
+      if (changes[taken_].step == step) continue;
+      changes[taken_].step = step;
+      changes[taken_].time_s = sim_.time();
+      late = SteeringTaken{.live = false, .step = step, .time_s = sim_.time()};
+    }
+    std::optional<SteeringTaken> live = take_live_change(step);
+    if (live && live->error.empty()) taken_any = true;
+    if (taken_any || ramp_sample_due(case_, step)) {
+      sim_.steer(case_in_force(case_, taken_, step));
+      set_intervals();
+    }
+    if (taken_any) {
+      case_json_ = write_case_json(case_);
+      output::write_text_atomically(options_.directory / "steering.jsonl",
+                                    steering_log(case_, taken_));
+    }
+    for (std::optional<SteeringTaken>* taken : {&late, &live}) {
+      if (!*taken) continue;
+      if ((*taken)->error.empty()) (*taken)->case_json = case_json_;
+      if (options_.on_steered) options_.on_steered(**taken);
+    }
+    // The checkpoint holds what was steered in, so that a resume continues with it.
+    if (late || (live && live->error.empty()))
+      write_checkpoint(checkpoint_path(), head(), contents());
+  }
+
+  // The change take_steering gives, if any, put into the schedule before the changes still to
+  // come when the case in force with it is valid and differs from the one before in steerable
+  // members only.
+  std::optional<SteeringTaken> take_live_change(std::int64_t step) {
+    if (!options_.take_steering) return std::nullopt;
+    std::optional<SteeringChange> change = options_.take_steering();
+    if (!change) return std::nullopt;
+    SteeringTaken taken{.live = true, .step = step, .time_s = sim_.time()};
+    Case next = case_;
+    next.schedule.changes.insert(
+        next.schedule.changes.begin() + static_cast<std::ptrdiff_t>(taken_),
+        ScheduledChange{step, sim_.time(), change->patch, change->origin});
+    try {
+      Case before = case_in_force(case_, taken_, step);
+      Case after = case_in_force(next, taken_ + 1, step);
+      before.schedule = after.schedule = {};
+      const std::vector<CaseError> fixed =
+          unsteerable_changes(write_case_json(before), write_case_json(after));
+      if (!fixed.empty()) throw std::invalid_argument(fixed.front().to_string());
+    } catch (const std::invalid_argument& error) {
+      taken.error = error.what();
+      return taken;
+    }
+    case_ = std::move(next);
+    ++taken_;
+    return taken;
+  }
+
   CheckpointContents contents() { return {sim_, diagnostics_, snapshots_, wall_s_}; }
 
   void publish_frame() {
@@ -259,13 +339,16 @@ class RunDriver {
   }
 
   RunOptions options_;
+  Case case_;  // the run's case, its schedule grown by the changes steered in
   std::string case_json_;
+  StartingPoint start_;
+  std::size_t taken_;  // of case_.schedule.changes
   Simulation sim_;
   DiagnosticsRecorder diagnostics_;
   std::optional<SeriesCsvFile> series_;
   std::vector<output::SnapshotEntry> snapshots_;
-  std::int64_t snapshot_every_;
-  std::int64_t checkpoint_every_;
+  std::int64_t snapshot_every_ = 1;
+  std::int64_t checkpoint_every_ = 1;
   double wall_s_ = 0.0;
 };
 

@@ -8,7 +8,8 @@
 //   checkpoint.bin             the complete state at the last checkpoint
 //   results.h5                 (or --out) series, snapshot list and the resolved case, at the end
 //   results.json               what a browser shows of results.h5 (sim/run/results_summary.hpp)
-//   steering.jsonl             the changes steered into the run, a JSON line each, in order
+//   steering.jsonl             the changes the run has taken (steered or scheduled), a JSON line
+//                              each, in order (sim/case/case_schedule.hpp)
 // The CLI and the daemon drive it the same way; control (stop requests) takes effect at step
 // boundaries, progress is reported through a callback.
 
@@ -37,11 +38,23 @@ struct RunProgress {
   const SeriesTable* series = nullptr;  // the recorded series; valid during the callback only
 };
 
-// A change steered into a running case (case_steering.hpp).
+// A change steered into a running case (case_steering.hpp): a merge patch of its steerable
+// members, which the run takes at a step boundary and records in its case's schedule.
 struct SteeringChange {
-  Case next;           // the run's case from the change on
-  std::string patch;   // the RFC 7396 merge patch it was made from, as JSON text
+  std::string patch;   // the RFC 7396 merge patch, as JSON text
   std::string origin;  // who asked for it, for the log
+};
+
+// What became of a change: taken at a step, with the run's case (its schedule grown by the
+// change) as write_case_json gives it; or refused, saying why. A scheduled change that a run
+// resumed after its step could only take late is reported too (live false), with its step moved
+// to the step it was taken at.
+struct SteeringTaken {
+  bool live = true;   // a change of take_steering's, rather than one of the schedule
+  std::string error;  // empty when taken
+  std::int64_t step = 0;
+  double time_s = 0.0;
+  std::string case_json;
 };
 
 struct RunOptions {
@@ -55,10 +68,11 @@ struct RunOptions {
   // of the state; on_frame also gets the last state when the run ends or stops.
   std::function<bool()> frame_due;
   std::function<void(Frame)> on_frame;
-  // Steering: asked after every step; a change it gives is taken from the next step on, logged
-  // in steering.jsonl, and on_steered then hears the step and the time it took effect at.
+  // Steering: asked before the first step and after every step; a change it gives is taken from
+  // the next step on, and on_steered hears of it (before the checkpoint that holds it is written,
+  // so that whoever keeps the run's case has it first).
   std::function<std::optional<SteeringChange>()> take_steering;
-  std::function<void(std::int64_t step, double time_s)> on_steered;
+  std::function<void(const SteeringTaken&)> on_steered;
 };
 
 enum class RunStatus { succeeded, failed, stopped };

@@ -15,18 +15,37 @@ namespace riser {
 namespace {
 
 constexpr std::uint64_t kMagic = 0x31544e5043534952ULL;  // "RISCPNT1"
-constexpr std::uint32_t kLayoutVersion = 9;
+constexpr std::uint32_t kLayoutVersion = 10;
+
+std::vector<char> file_bytes(const std::filesystem::path& file) {
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) throw std::runtime_error("cannot open the checkpoint " + file.string());
+  return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+}
+
+CheckpointHead read_head(BinaryReader& in) {
+  if (in.value<std::uint64_t>() != kMagic) throw std::runtime_error("it is not a riser checkpoint");
+  if (in.value<std::uint32_t>() != kLayoutVersion)
+    throw std::runtime_error("it was written by another version of riser");
+  CheckpointHead head;
+  in.text(head.case_json);
+  head.changes_taken = static_cast<std::size_t>(in.value<std::uint64_t>());
+  in.value(head.step);
+  return head;
+}
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& file, const std::string& case_json,
+void write_checkpoint(const std::filesystem::path& file, const CheckpointHead& head,
                       const CheckpointContents& contents) {
   output::publish_atomically(file, [&](const std::filesystem::path& part) {
     std::ofstream stream(part, std::ios::binary | std::ios::trunc);
     BinaryWriter out(stream);
     out.value(kMagic);
     out.value(kLayoutVersion);
-    out.text(case_json);
+    out.text(head.case_json);
+    out.value(static_cast<std::uint64_t>(head.changes_taken));
+    out.value(head.step);
     contents.simulation.save(out);
     contents.diagnostics.save(out);
     out.value(static_cast<std::uint64_t>(contents.snapshots.size()));
@@ -42,22 +61,21 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& case
   });
 }
 
-void read_checkpoint(const std::filesystem::path& file, const std::string& case_json,
-                     const CheckpointContents& contents) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) throw std::runtime_error("cannot open the checkpoint " + file.string());
-  const std::vector<char> raw((std::istreambuf_iterator<char>(stream)),
-                              std::istreambuf_iterator<char>());
+CheckpointHead read_checkpoint_head(const std::filesystem::path& file) {
+  const std::vector<char> raw = file_bytes(file);
   BinaryReader in(std::as_bytes(std::span(raw)));
   try {
-    if (in.value<std::uint64_t>() != kMagic)
-      throw std::runtime_error("it is not a riser checkpoint");
-    if (in.value<std::uint32_t>() != kLayoutVersion)
-      throw std::runtime_error("it was written by another version of riser");
-    std::string saved_case;
-    in.text(saved_case);
-    if (saved_case != case_json)
-      throw std::runtime_error("it belongs to another case (the resolved cases differ)");
+    return read_head(in);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error("checkpoint " + file.string() + ": " + error.what());
+  }
+}
+
+void read_checkpoint(const std::filesystem::path& file, const CheckpointContents& contents) {
+  const std::vector<char> raw = file_bytes(file);
+  BinaryReader in(std::as_bytes(std::span(raw)));
+  try {
+    read_head(in);
     contents.simulation.restore(in);
     contents.diagnostics.restore(in);
     contents.snapshots.resize(static_cast<std::size_t>(in.value<std::uint64_t>()));

@@ -1,8 +1,11 @@
 #pragma once
 
-// checkpoint.bin: a header (magic, layout version, the resolved case), then the binary image of
-// the simulation, its diagnostics and the run's snapshot list. Written atomically.
+// checkpoint.bin: a header (magic, layout version, the run's case with its schedule, how many of
+// the schedule's changes the run had taken and at which step), then the binary image of the
+// simulation, its diagnostics and the run's snapshot list. Written atomically.
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,12 +26,22 @@ struct CheckpointContents {
   double& wall_s;
 };
 
-void write_checkpoint(const std::filesystem::path& file, const std::string& case_json,
+struct CheckpointHead {
+  std::string case_json;  // write_case_json of the run's case, with its schedule
+  std::size_t changes_taken = 0;
+  std::int64_t step = 0;
+};
+
+void write_checkpoint(const std::filesystem::path& file, const CheckpointHead& head,
                       const CheckpointContents& contents);
 
+// The header alone: what a run needs to set up the case in force before it restores the rest.
+// Throws std::runtime_error naming the file when it is not a checkpoint or was written by
+// another layout version.
+CheckpointHead read_checkpoint_head(const std::filesystem::path& file);
+
 // Restores what write_checkpoint saved; throws std::runtime_error naming the file when it is
-// not a checkpoint, was written by another layout version, or belongs to another case.
-void read_checkpoint(const std::filesystem::path& file, const std::string& case_json,
-                     const CheckpointContents& contents);
+// not a checkpoint or was written by another layout version.
+void read_checkpoint(const std::filesystem::path& file, const CheckpointContents& contents);
 
 }  // namespace riser

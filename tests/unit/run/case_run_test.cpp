@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/case/case_json.hpp"
+#include "sim/case/case_schedule.hpp"
 #include "sim/core/text_file.hpp"
 #include "sim/output/results.hpp"
 #include "sim/output/snapshot.hpp"
@@ -70,10 +72,10 @@ TEST(CaseRun, StoppedAndResumedEqualsUninterrupted) {
     EXPECT_TRUE(same_bits(a.fields[f].values, b.fields[f].values)) << a.fields[f].name;
 }
 
-// Runs short_case() into `directory`, taking `change` when the run has made `at_step` steps.
-RunOutcome run_steered_at(const fs::path& directory, const SteeringChange& change,
-                          std::int64_t at_step,
-                          std::vector<std::pair<std::int64_t, double>>& heard) {
+// Runs `c` into `directory`, giving `change` to take_steering once the run has made `at_step`
+// steps; what on_steered hears goes to `heard`.
+RunOutcome run_steered_at(const Case& c, const fs::path& directory, const SteeringChange& change,
+                          std::int64_t at_step, std::vector<SteeringTaken>& heard) {
   RunOptions options;
   options.directory = directory;
   std::int64_t steps = 0;
@@ -84,43 +86,132 @@ RunOutcome run_steered_at(const fs::path& directory, const SteeringChange& chang
     given = true;
     return change;
   };
-  options.on_steered = [&heard](std::int64_t step, double time_s) {
-    heard.emplace_back(step, time_s);
-  };
-  return run_case(short_case(), options);
+  options.on_steered = [&heard](const SteeringTaken& taken) { heard.push_back(taken); };
+  return run_case(c, options);
 }
 
+std::vector<double> last_velocities(const fs::path& directory) {
+  return output::read_snapshot(directory / "snapshots" / snapshot_name(3)).particles.vy;
+}
+
+Case parsed_case(const std::string& json) {
+  CaseParseResult parsed = parse_case(json);
+  EXPECT_TRUE(parsed.ok()) << (parsed.ok() ? "" : parsed.errors.front().to_string());
+  return parsed.ok() ? std::move(*parsed.value) : Case{};
+}
+
+const SteeringChange kFasterGas{R"({"boundaries": {"bottom": {"inflow_velocity_m_s": 7.5}}})",
+                                "test"};
+
 TEST(CaseRun, ASteeredChangeIsTakenAtAStepBoundaryLoggedAndRepeatsExactly) {
-  const std::string patch = R"({"boundaries": {"bottom": {"inflow_velocity_m_s": 7.5}}})";
-  const SteeringChange change{.next = test::preset_case("inelastic", R"({"time": {"end_s": 0.003},
-          "output": {"snapshot_interval_s": 0.001, "checkpoint_interval_s": 0.001},
-          "boundaries": {"bottom": {"inflow_velocity_m_s": 7.5}}})"),
-                              .patch = patch,
-                              .origin = "test"};
-  std::vector<std::pair<std::int64_t, double>> heard;
+  std::vector<SteeringTaken> heard;
   const fs::path first = fresh_directory("steered_a");
-  ASSERT_EQ(run_steered_at(first, change, 25, heard).status, RunStatus::succeeded);
+  ASSERT_EQ(run_steered_at(short_case(), first, kFasterGas, 25, heard).status,
+            RunStatus::succeeded);
   ASSERT_EQ(heard.size(), 1u);
-  EXPECT_EQ(heard[0].first, 25);
-  EXPECT_NEAR(heard[0].second, 25 * 5e-5, 1e-15);
+  EXPECT_TRUE(heard[0].live);
+  EXPECT_EQ(heard[0].error, "");
+  EXPECT_EQ(heard[0].step, 25);
+  EXPECT_NEAR(heard[0].time_s, 25 * 5e-5, 1e-15);
   const nlohmann::json line =
       nlohmann::json::parse(read_text_file(first / "steering.jsonl").value_or("null"));
   EXPECT_EQ(line["step"], 25);
-  EXPECT_EQ(line["patch"], nlohmann::json::parse(patch));
+  EXPECT_EQ(line["patch"], nlohmann::json::parse(kFasterGas.patch));
   EXPECT_EQ(line["origin"], "test");
   EXPECT_EQ(output::read_results_attribute(first / "results.h5", "steering"),
             read_text_file(first / "steering.jsonl"));
+  // The case on_steered hears is the run's case with the change in its schedule.
+  const Case steered = parsed_case(heard[0].case_json);
+  ASSERT_EQ(steered.schedule.changes.size(), 1u);
+  EXPECT_EQ(steered.schedule.changes[0].step, 25);
 
   // The same change at the same step gives the same run, bit for bit; at another step, another.
   const fs::path again = fresh_directory("steered_b");
-  ASSERT_EQ(run_steered_at(again, change, 25, heard).status, RunStatus::succeeded);
-  const auto last_velocities = [](const fs::path& directory) {
-    return output::read_snapshot(directory / "snapshots" / snapshot_name(3)).particles.vy;
-  };
+  ASSERT_EQ(run_steered_at(short_case(), again, kFasterGas, 25, heard).status,
+            RunStatus::succeeded);
   EXPECT_TRUE(same_bits(last_velocities(first), last_velocities(again)));
   const fs::path later = fresh_directory("steered_c");
-  ASSERT_EQ(run_steered_at(later, change, 40, heard).status, RunStatus::succeeded);
+  ASSERT_EQ(run_steered_at(short_case(), later, kFasterGas, 40, heard).status,
+            RunStatus::succeeded);
   EXPECT_FALSE(same_bits(last_velocities(first), last_velocities(later)));
+}
+
+TEST(CaseRun, TheCaseOfASteeredRunsResultsReplaysItBitForBit) {
+  std::vector<SteeringTaken> heard;
+  const fs::path steered = fresh_directory("replay_steered");
+  ASSERT_EQ(run_steered_at(short_case(), steered, kFasterGas, 25, heard).status,
+            RunStatus::succeeded);
+  const std::optional<std::string> case_json =
+      output::read_results_attribute(steered / "results.h5", "case");
+  ASSERT_TRUE(case_json);
+  RunOptions replay;
+  replay.directory = fresh_directory("replay");
+  ASSERT_EQ(run_case(parsed_case(*case_json), replay).status, RunStatus::succeeded);
+  EXPECT_TRUE(same_bits(last_velocities(steered), last_velocities(replay.directory)));
+  EXPECT_EQ(read_text_file(steered / "steering.jsonl"),
+            read_text_file(replay.directory / "steering.jsonl"));
+}
+
+TEST(CaseRun, AChangeOfAMemberThatIsNotSteerableIsRefusedAndTheRunGoesOnUnchanged) {
+  std::vector<SteeringTaken> heard;
+  const fs::path refused = fresh_directory("steer_refused");
+  ASSERT_EQ(run_steered_at(short_case(), refused, {R"({"seed": 7})", "test"}, 10, heard).status,
+            RunStatus::succeeded);
+  ASSERT_EQ(heard.size(), 1u);
+  EXPECT_NE(heard[0].error.find("/seed"), std::string::npos) << heard[0].error;
+  EXPECT_FALSE(fs::exists(refused / "steering.jsonl"));
+  RunOptions plain;
+  plain.directory = fresh_directory("steer_refused_plain");
+  ASSERT_EQ(run_case(short_case(), plain).status, RunStatus::succeeded);
+  EXPECT_TRUE(same_bits(last_velocities(refused), last_velocities(plain.directory)));
+}
+
+// A change given to a paused run goes into its case's schedule at the step it paused at; the
+// resumed run takes it there, as the same change steered into a running run at that step.
+TEST(CaseRun, AChangeAddedToAPausedRunsCaseIsTakenWhereItResumes) {
+  RunOptions paused;
+  paused.directory = fresh_directory("paused_then_changed");
+  int steps = 0;
+  paused.should_stop = [&steps] { return ++steps == 25; };
+  ASSERT_EQ(run_case(short_case(), paused).status, RunStatus::stopped);
+  Case changed = short_case();
+  changed.schedule.changes.push_back({25, std::nullopt, kFasterGas.patch, "test"});
+  paused.should_stop = nullptr;
+  paused.resume = true;
+  ASSERT_EQ(run_case(changed, paused).status, RunStatus::succeeded);
+
+  std::vector<SteeringTaken> heard;
+  const fs::path live = fresh_directory("changed_while_running");
+  ASSERT_EQ(run_steered_at(short_case(), live, kFasterGas, 25, heard).status, RunStatus::succeeded);
+  EXPECT_TRUE(same_bits(last_velocities(live), last_velocities(paused.directory)));
+}
+
+// Ramps are sampled at step boundaries: a ramp gives the run that the same values given as
+// changes at the same steps give, bit for bit (docs/case-file.md, "Schedules").
+TEST(CaseRun, ARampEqualsTheSameValuesGivenAsChangesAtItsSamples) {
+  Case ramped = short_case();
+  ramped.schedule.ramps.push_back(
+      {"/boundaries/bottom/inflow_velocity_m_s", 0.0005, {{0.0005, 6.5}, {0.0025, 8.5}}});
+  Case stepped = short_case();
+  for (int k = 0; k <= 4; ++k) {
+    const double t = 0.0005 + 0.0005 * k;
+    const double value = ramp_value(ramped.schedule.ramps[0], t);
+    stepped.schedule.changes.push_back(
+        {step_of_time(t, 5e-5), std::nullopt,
+         nlohmann::json{{"boundaries", {{"bottom", {{"inflow_velocity_m_s", value}}}}}}.dump(),
+         "test"});
+  }
+  RunOptions a;
+  a.directory = fresh_directory("ramped");
+  ASSERT_EQ(run_case(parsed_case(write_case_json(ramped)), a).status, RunStatus::succeeded);
+  RunOptions b;
+  b.directory = fresh_directory("stepped");
+  ASSERT_EQ(run_case(parsed_case(write_case_json(stepped)), b).status, RunStatus::succeeded);
+  EXPECT_TRUE(same_bits(last_velocities(a.directory), last_velocities(b.directory)));
+  RunOptions plain;
+  plain.directory = fresh_directory("unramped");
+  ASSERT_EQ(run_case(short_case(), plain).status, RunStatus::succeeded);
+  EXPECT_FALSE(same_bits(last_velocities(a.directory), last_velocities(plain.directory)));
 }
 
 TEST(CaseRun, CheckpointOfAnotherCaseIsRefused) {
