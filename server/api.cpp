@@ -29,6 +29,8 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
   router_.add("GET", run_path, [this](const Request&, const PathParams& p) { return get(p); });
   router_.add("DELETE", run_path,
               [this](const Request&, const PathParams& p) { return remove(p); });
+  router_.add("PATCH", run_path,
+              [this](const Request& r, const PathParams& p) { return steer(r, p); });
   for (const char* action : {"pause", "resume", "cancel"}) {
     router_.add("POST", run_path + "/" + action,
                 [this, action](const Request&, const PathParams& p) { return control(p, action); });

@@ -61,6 +61,7 @@ class Api {
   Response list(const Request& request) const;
   Response get(const PathParams& params) const;
   Response control(const PathParams& params, const std::string& action);
+  Response steer(const Request& request, const PathParams& params);
   Response remove(const PathParams& params);
   Response submit_study(const Request& request);
   Response list_studies() const;

@@ -110,6 +110,7 @@ Json run_document(const RunRecord& run, bool with_case) {
             {"created", iso_time(run.created_s)},
             {"progress", progress_document(run.progress)}};
   json["reason"] = run.reason.empty() ? Json(nullptr) : Json(run.reason);
+  json["steering_etag"] = run.steering_etag;
   json["study"] = run.study_id.empty() ? Json(nullptr) : Json(run.study_id);
   Json diagnostics = Json::object();
   for (const SeriesValue& latest : run.latest)
@@ -323,7 +324,84 @@ Response Api::get(const PathParams& params) const {
   if (!run) return not_found;
   Response response;
   response.body = run_json(*run, true);
+  response.with_header("ETag", run->steering_etag);
   return response;
+}
+
+Response Api::steer(const Request& request, const PathParams& params) {
+  const std::string& id = params.at("id");
+  const std::string type = media_type(request.header("content-type").value_or(""));
+  if (type != "application/merge-patch+json" && type != "application/json") {
+    return problem(415, "unsupported-media-type", "Unsupported media type",
+                   "a change of a run is an RFC 7396 merge patch: send \"Content-Type: "
+                   "application/merge-patch+json\"",
+                   {{FieldProblem::Where::header, "content-type",
+                     "expected application/merge-patch+json, got \"" + type + "\""}});
+  }
+  Json patch;
+  if (const std::size_t depth = json_nesting_depth(request.body); depth > kMaxJsonNesting) {
+    return problem(422, "too-deep", "The body nests too deeply",
+                   "the patch nests " + std::to_string(depth) + " levels; allowed: at most " +
+                       std::to_string(kMaxJsonNesting),
+                   {{FieldProblem::Where::body, "", "nested too deeply"}});
+  }
+  try {
+    patch = Json::parse(request.body);
+  } catch (const Json::exception& error) {
+    return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
+                   {{FieldProblem::Where::body, "", error.what()}});
+  }
+  if (!patch.is_object()) {
+    return problem(422, "invalid-patch", "The change is not valid",
+                   "a merge patch of a case is a JSON object",
+                   {{FieldProblem::Where::body, "", "expected an object"}});
+  }
+  constexpr std::size_t kMaxOrigin = 80;
+  std::string origin = "PATCH";
+  if (const std::optional<std::string> agent = request.header("user-agent"))
+    origin += " from " + agent->substr(0, kMaxOrigin);
+  SteerResult result;
+  try {
+    result = runs_.steer(id, {patch.dump(), origin, request.header("if-match")});
+  } catch (const RegistryError& error) {
+    return registry_unavailable("Cannot record the change", error.what(), config_.retry_after_s);
+  }
+  const auto with_etag = [&result](Response response) {
+    if (!result.etag.empty()) response.with_header("ETag", result.etag);
+    return response;
+  };
+  switch (result.outcome) {
+    case Steer::not_found:
+      return problem(404, "run-not-found", "No such run", "there is no run " + id);
+    case Steer::conflict:
+      return with_etag(problem(409, "state-conflict", "Not possible in this state", result.detail));
+    case Steer::precondition_failed:
+      return with_etag(
+          problem(412, "precondition-failed", "The run was changed since", result.detail,
+                  {{FieldProblem::Where::header, "if-match", "not the current ETag"}}));
+    case Steer::busy:
+      return with_etag(problem(409, "steering-busy", "Another change is on its way", result.detail)
+                           .with_header("Retry-After", "1"));
+    case Steer::not_reached:
+      return with_etag(problem(503, "steering-not-taken", "The change was not taken", result.detail)
+                           .with_header("Retry-After", "1"));
+    case Steer::invalid: {
+      std::vector<FieldProblem> errors;
+      for (const CaseError& error : result.errors)
+        errors.push_back({FieldProblem::Where::body, error.pointer, error.message});
+      return with_etag(problem(422, "invalid-patch", "The change is not valid",
+                               std::to_string(errors.size()) + " problem(s); nothing was changed",
+                               errors));
+    }
+    case Steer::taken:
+      break;
+  }
+  Response not_found;
+  const std::optional<RunRecord> run = find(id, not_found);
+  if (!run) return not_found;
+  Json body = run_document(*run, false);
+  body["steered"] = {{"step", result.step}, {"time_s", result.time_s}};
+  return with_etag(json_response(200, body));
 }
 
 Response Api::control(const PathParams& params, const std::string& action) {

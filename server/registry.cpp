@@ -143,6 +143,16 @@ void Registry::set_state(const std::string& id, const std::string& state, const 
     throw RegistryError("registry " + file_.string() + ": no run " + id);
 }
 
+void Registry::set_case(const std::string& id, const std::string& case_json) {
+  const Statement statement = prepare("UPDATE runs SET case_json = ?2 WHERE id = ?1");
+  sqlite3_stmt* raw = statement.get();
+  bind(raw, 1, id);
+  bind(raw, 2, case_json);
+  if (sqlite3_step(raw) != SQLITE_DONE) fail("cannot update the case of run " + id);
+  if (sqlite3_changes(db_) != 1)
+    throw RegistryError("registry " + file_.string() + ": no run " + id);
+}
+
 void Registry::remove(const std::string& id) {
   const Statement statement = prepare("DELETE FROM runs WHERE id = ?1");
   sqlite3_stmt* raw = statement.get();

@@ -60,6 +60,8 @@ class Registry {
   void put(const RegistryRecord& record);
   void set_state(const std::string& id, const std::string& state, const std::string& reason,
                  const std::string& progress_json);
+  // The run's case as it goes on: its schedule grown by the changes steered into it.
+  void set_case(const std::string& id, const std::string& case_json);
   void remove(const std::string& id);
   // Every run, in id order.
   std::vector<RegistryRecord> all() const;

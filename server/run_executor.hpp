@@ -34,6 +34,9 @@ class RunExecutor {
   // poll, left to go on, and is found again when started for the same directory after the next
   // start.
   virtual bool outlives_daemon() const { return false; }
+  // Whether a run that computes takes RunOptions::take_steering's changes (in this process);
+  // when not, runs are steered only while queued or paused.
+  virtual bool steers_running_runs() const { return true; }
   virtual void detach() {}
 };
 

@@ -62,6 +62,21 @@ void remove_orphan(const fs::path& orphan) {
                orphan.string().c_str());
 }
 
+// A run's steering state changes with each change in its case's schedule, and only so.
+std::string steering_etag(const Case& c) {
+  return "\"steer-" + std::to_string(c.schedule.changes.size()) + "\"";
+}
+
+// The pointer of a problem within the patch of the schedule's change `index`; other pointers as
+// they are.
+std::string pointer_in_patch(const std::string& pointer, std::size_t index) {
+  const std::string prefix = "/schedule/changes/" + std::to_string(index) + "/patch";
+  if (pointer.starts_with(prefix) &&
+      (pointer.size() == prefix.size() || pointer[prefix.size()] == '/'))
+    return pointer.substr(prefix.size());
+  return pointer;
+}
+
 RunManager::Config with_executor(RunManager::Config config) {
   if (!config.executor) throw std::invalid_argument("RunManager::Config::executor is required");
   return config;
@@ -128,6 +143,7 @@ void RunManager::recover() {
       CaseParseResult parsed = parse_case(record.case_json, config_.limits);
       if (parsed.ok()) {
         run->spec = std::move(*parsed.value);
+        run->status.steering_etag = steering_etag(run->spec);
         run->resume = fs::exists(run->status.directory / "checkpoint.bin");
         apply(*run, RunEvent::restarted);
       } else {
@@ -252,6 +268,7 @@ std::pair<std::unique_ptr<RunManager::Run>, RegistryRecord> RunManager::make_run
   run->progress.end_s = c.time.end_s;
   run->progress.total_steps = step_count(c.time);
   run->spec = c;
+  run->status.steering_etag = steering_etag(c);
   run->frames = std::make_shared<FrameSlot>(config_.viewers_per_run);
   run->idempotency_key = request.idempotency_key;
   run->request_digest = request.request_digest;
@@ -397,6 +414,138 @@ Control RunManager::cancel(const std::string& id) {
   return control(id, RunEvent::cancel);
 }
 
+std::variant<Case, std::vector<CaseError>> RunManager::steered_case(const Run& run,
+                                                                    const SteerRequest& request,
+                                                                    std::int64_t step) const {
+  Case next = run.spec;
+  std::vector<ScheduledChange>& changes = next.schedule.changes;
+  const auto at = std::upper_bound(
+      changes.begin(), changes.end(), step,
+      [](std::int64_t s, const ScheduledChange& change) { return s < change.step; });
+  const auto index = static_cast<std::size_t>(at - changes.begin());
+  changes.insert(at, ScheduledChange{step, std::nullopt, request.patch, request.origin});
+  CaseParseResult parsed = parse_case(write_case_json(next), config_.limits);
+  if (parsed.ok()) return next;
+  for (CaseError& error : parsed.errors)
+    error.pointer = pointer_in_patch(error.pointer, index);
+  return std::move(parsed.errors);
+}
+
+SteerResult RunManager::steer(const std::string& id, const SteerRequest& request,
+                              std::chrono::milliseconds wait) {
+  std::unique_lock lock(mutex_);
+  Run* found = find(id);
+  if (found == nullptr) return {.outcome = Steer::not_found};
+  Run& run = *found;
+  SteerResult result{.etag = run.status.steering_etag};
+  if (is_terminal(run.status.state)) {
+    result.outcome = Steer::conflict;
+    result.detail = "run " + id + " is " + std::string(state_name(run.status.state)) +
+                    "; only a queued, running or paused run can be steered";
+    return result;
+  }
+  const bool running = run.status.state == RunState::running;
+  if (running && !config_.executor->steers_running_runs()) {
+    result.outcome = Steer::conflict;
+    result.detail = "run " + id +
+                    " computes as a Slurm job, which takes changes only while it is queued or "
+                    "paused: pause it, change it, resume it";
+    return result;
+  }
+  if (request.if_match && *request.if_match != "*" && *request.if_match != result.etag) {
+    result.outcome = Steer::precondition_failed;
+    result.detail = "If-Match is " + *request.if_match + "; the run's steering ETag is " +
+                    result.etag + " (another change came first)";
+    return result;
+  }
+  if (run.steering_busy) {
+    result.outcome = Steer::busy;
+    result.detail = "another change is on its way into run " + id;
+    return result;
+  }
+  RunProgressView progress;
+  {
+    const std::lock_guard guard(run.progress_mutex);
+    progress = run.progress;
+  }
+  std::variant<Case, std::vector<CaseError>> checked = steered_case(run, request, progress.steps);
+  if (auto* errors = std::get_if<std::vector<CaseError>>(&checked)) {
+    result.outcome = Steer::invalid;
+    result.errors = std::move(*errors);
+    return result;
+  }
+  if (!running) {
+    const Case& next = std::get<Case>(checked);
+    const std::string case_json = write_case_json(next);
+    write_registry([&] { registry_.set_case(id, case_json); });
+    run.spec = next;
+    run.status.case_json = case_json;
+    run.status.steering_etag = steering_etag(next);
+    run.frames->publish_status(status_of(run));
+    return {.outcome = Steer::taken,
+            .etag = run.status.steering_etag,
+            .step = progress.steps,
+            .time_s = progress.time_s};
+  }
+  run.steering_busy = true;
+  std::unique_lock steering(run.steering_mutex);
+  run.live_result.reset();
+  run.live_missed = false;
+  run.live_change = SteeringChange{request.patch, request.origin};
+  lock.unlock();
+  const auto heard = [&run] { return run.live_result.has_value(); };
+  if (!run.steering_heard.wait_for(steering, wait, heard) && run.live_change) {
+    run.live_change.reset();
+    steering.unlock();
+    lock.lock();
+    run.steering_busy = false;
+    result.outcome = Steer::not_reached;
+    result.detail = "run " + id + " reached no step boundary within " +
+                    std::to_string(wait.count()) + " ms; nothing was changed";
+    return result;
+  }
+  run.steering_heard.wait(steering, heard);
+  const SteeringTaken taken = *run.live_result;
+  const bool missed = run.live_missed;
+  steering.unlock();
+  lock.lock();
+  run.steering_busy = false;
+  result.etag = run.status.steering_etag;
+  if (missed) {
+    result.outcome = Steer::not_reached;
+    result.detail = taken.error;
+    return result;
+  }
+  if (!taken.error.empty()) {
+    result.outcome = Steer::invalid;
+    result.errors = {{"", taken.error}};
+    return result;
+  }
+  result.outcome = Steer::taken;
+  result.step = taken.step;
+  result.time_s = taken.time_s;
+  return result;
+}
+
+void RunManager::adopt_case(Run& run, const std::string& case_json) {
+  CaseParseResult parsed = parse_case(case_json);
+  if (!parsed.ok()) {
+    std::fprintf(stderr, "riserd: %s reported a case that does not read back: %s\n",
+                 run.status.id.c_str(), parsed.errors.front().to_string().c_str());
+    return;
+  }
+  run.spec = std::move(*parsed.value);
+  run.status.case_json = case_json;
+  run.status.steering_etag = steering_etag(run.spec);
+  try {
+    write_registry([&] { registry_.set_case(run.status.id, case_json); });
+  } catch (const RegistryError& error) {
+    // The run's checkpoint holds the case too, and a resume takes the longer of the two.
+    std::fprintf(stderr, "riserd: %s\n", error.what());
+  }
+  run.frames->publish_status(status_of(run));
+}
+
 Control RunManager::remove(const std::string& id) {
   std::unique_ptr<Run> removed;
   {
@@ -540,6 +689,20 @@ void RunManager::work() {
     options.should_stop = [this, &run, stop_with_daemon] {
       return run.pause_requested || run.cancel_requested || (stop_with_daemon && stopping_);
     };
+    options.take_steering = [&run]() -> std::optional<SteeringChange> {
+      const std::lock_guard guard(run.steering_mutex);
+      return std::exchange(run.live_change, std::nullopt);
+    };
+    options.on_steered = [this, &run](const SteeringTaken& taken) {
+      if (taken.error.empty()) {
+        const std::lock_guard guard(mutex_);
+        adopt_case(run, taken.case_json);
+      }
+      if (!taken.live) return;
+      const std::lock_guard guard(run.steering_mutex);
+      run.live_result = taken;
+      run.steering_heard.notify_all();
+    };
     const std::shared_ptr<FrameSlot> frames = run.frames;
     options.frame_due = [frames] { return frames->due(FrameSlot::Clock::now()); };
     options.on_frame = [frames](Frame frame) { frames->publish(std::move(frame)); };
@@ -564,6 +727,17 @@ void RunManager::work() {
 }
 
 void RunManager::finish(Run& run, const RunOutcome& outcome) {
+  {
+    const std::lock_guard guard(run.steering_mutex);
+    if (run.live_change) {
+      run.live_change.reset();
+      run.live_result = SteeringTaken{.error =
+                                          "the run stopped before a step boundary took the "
+                                          "change; nothing was changed"};
+      run.live_missed = true;
+      run.steering_heard.notify_all();
+    }
+  }
   run.status.reason = outcome.reason;
   {
     const std::lock_guard guard(run.progress_mutex);

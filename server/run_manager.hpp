@@ -26,6 +26,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "server/frame_slot.hpp"
@@ -59,6 +60,32 @@ struct SubmitRequest {
 struct SubmitResult {
   Submit outcome = Submit::accepted;
   std::string id;
+};
+
+// A change of a run's steerable members (docs/api.md, "Steering a run").
+struct SteerRequest {
+  std::string patch;                    // an RFC 7396 merge patch, as JSON text
+  std::string origin;                   // who asks, for the run's log
+  std::optional<std::string> if_match;  // the ETag the client saw; none: any
+};
+
+enum class Steer {
+  taken,  // the run took it at `step`
+  not_found,
+  conflict,             // the run has ended, or cannot be steered while it computes
+  precondition_failed,  // If-Match is not the run's steering ETag
+  invalid,              // `errors` name the members of the patch
+  busy,                 // another change is on its way into the run
+  not_reached,          // the running run reached no step boundary in time; nothing changed
+};
+
+struct SteerResult {
+  Steer outcome = Steer::taken;
+  std::string etag;  // of the run's steering state now
+  std::vector<CaseError> errors;
+  std::string detail;
+  std::int64_t step = 0;  // where the change took effect, or takes effect once the run resumes
+  double time_s = 0.0;
 };
 
 class RunManager {
@@ -119,6 +146,13 @@ class RunManager {
   Control pause(const std::string& id);
   Control resume(const std::string& id);
   Control cancel(const std::string& id);
+  // A change of the run's steerable members, checked as a submission is (with the schedule's
+  // checks, sim/case/case_schedule.hpp): a queued or paused run has it in its case at once, from
+  // the step it stands at; a running run takes it at its next step boundary, and this waits for
+  // that (at most `wait`). The change is in the registry's copy of the case before this returns.
+  // Throws RegistryError when the registry cannot record it, and then nothing changed.
+  SteerResult steer(const std::string& id, const SteerRequest& request,
+                    std::chrono::milliseconds wait = std::chrono::seconds(10));
   // Removes a run that has ended, with its directory; for an id with no run, a directory of that
   // name left under runs/ (an interrupted delete) is removed instead. Throws RegistryError when
   // the registry cannot record it, and then the run stays as it was.
@@ -161,6 +195,14 @@ class RunManager {
     bool resume = false;  // continue from the checkpoint when next started
     std::atomic<bool> pause_requested = false;
     std::atomic<bool> cancel_requested = false;
+    // Steering a running run: the change on its way (taken at the next step boundary) and what
+    // the run made of it, under steering_mutex, which the simulation thread takes each step.
+    bool steering_busy = false;  // under the manager's mutex
+    std::mutex steering_mutex;
+    std::condition_variable steering_heard;
+    std::optional<SteeringChange> live_change;
+    std::optional<SteeringTaken> live_result;
+    bool live_missed = false;  // the run stopped with the change not taken
     std::string idempotency_key, request_digest;
     double wall_before_s = 0.0;  // of the parts before the current one
     // The simulation thread writes progress every step under its own lock, not the manager's.
@@ -210,6 +252,14 @@ class RunManager {
   }
   void work();
   void finish(Run& run, const RunOutcome& outcome);
+  // Takes a case the run reports (its schedule grown) as the run's, into the registry too; a
+  // registry failure is logged, the run going on with it (the caller holds mutex_).
+  void adopt_case(Run& run, const std::string& case_json);
+  // The change checked against the run's case as if taken at `step`: the case with it in its
+  // schedule, or the problems, by their pointers in the patch.
+  std::variant<Case, std::vector<CaseError>> steered_case(const Run& run,
+                                                          const SteerRequest& request,
+                                                          std::int64_t step) const;
 
   Config config_;
   Registry registry_;

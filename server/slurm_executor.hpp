@@ -42,6 +42,8 @@ class SlurmExecutor final : public RunExecutor {
   void start(const Case& c, RunOptions options, Ended ended) override;
   std::optional<Frame> last_frame(const std::filesystem::path& directory) override;
   bool outlives_daemon() const override { return true; }
+  // A job's riser run has no channel from the daemon but its stop signal.
+  bool steers_running_runs() const override { return false; }
   void detach() override { detached_ = true; }
 
  private:

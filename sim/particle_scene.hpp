@@ -75,6 +75,7 @@ class ParticleScene {
   const ParticleModel& model() const { return model_; }
   const ParticleTally& tally() const { return tally_; }
   const ReturnLeg& return_leg() const { return return_leg_; }
+  const SolidsFeed& feed() const { return feed_; }
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double dt() const { return dt_; }

@@ -82,6 +82,7 @@ class Simulation {
   const ParticleStore& particles() const { return scene_.particles(); }
   const ParticleTally& tally() const { return scene_.tally(); }
   const ReturnLeg& return_leg() const { return scene_.return_leg(); }
+  const SolidsFeed& feed() const { return scene_.feed(); }
   const ParticleModel& model() const { return scene_.model(); }
   bool has_gas() const { return gas_.has_value(); }
   const GasSolver& gas() const { return *gas_; }  // only when has_gas()

@@ -130,7 +130,7 @@ target_compile_definitions(riser_daemon_client PRIVATE RISERD_PATH="$<TARGET_FIL
 set_source_files_properties(support/daemon_client.cpp integration/hostile_test.cpp
                             integration/hostile_second_round_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
-foreach(name riserd stream crash hostile hostile_second_round)
+foreach(name riserd stream crash steering hostile hostile_second_round)
   riser_gtest(${name}_test integration integration/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE riser_daemon_client riser_run riser_output_internals)
   add_dependencies(${name}_test riserd)

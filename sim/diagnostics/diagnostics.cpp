@@ -74,6 +74,10 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
     }
   }
   dropped_ = t.add_column("feed_dropped", "1", "fed particles dropped for want of room");
+  if (c.feed)
+    feed_rate_ = t.add_column("feed_rate", "1/s",
+                              "particles per second the feed is set to (steerable: a change "
+                              "shows here at the step it is taken)");
   solids_mass_ =
       t.add_column("solids_mass", "kg", "mass of the particles in the domain (full spheres)");
   outflow_rate_ = t.add_column("solids_outflow_rate", "kg/s",
@@ -116,6 +120,9 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
         "convention of the feed)");
   }
   if (closed_loop_) {
+    return_delay_ = t.add_column("return_delay", "s",
+                                 "delay of the return leg for the particles that leave now "
+                                 "(steerable)");
     in_return_leg_ = t.add_column("particles_in_return_leg", "1",
                                   "particles in the return leg, the backlog among them");
     returned_ = t.add_column("returned", "1",
@@ -159,6 +166,10 @@ DiagnosticsRecorder::DiagnosticsRecorder(const Simulation& sim) {
   if (sim.has_gas()) {
     pressure_drop_ = t.add_column("pressure_drop", "Pa",
                                   "mean gas pressure of the bottom cell row minus the top row");
+    inlet_flux_ = t.add_column("gas_inlet_flux", "m^2/s",
+                               "gas volume flux in through the velocity inlets per metre of "
+                               "depth: the superficial inflow velocity times the inlet width "
+                               "(steerable)");
     slip_velocity_ = t.add_column("mean_slip_velocity", "m/s",
                                   "mean over the particles of the vertical gas velocity each "
                                   "saw in the last step (the undisturbed one with "
@@ -325,7 +336,9 @@ void DiagnosticsRecorder::record(const Simulation& sim) {
                                                            interval_s, outlet_length_m_)
                                  : 0.0);
   }
+  if (sim.spec().feed) t.set(feed_rate_, sim.feed().particles_per_s());
   if (closed_loop_) {
+    t.set(return_delay_, sim.spec().solids_return->delay_s);
     const std::int64_t in_leg = sim.return_leg().size();
     t.set(in_return_leg_, static_cast<double>(in_leg));
     t.set(returned_, static_cast<double>(returned_total));
@@ -381,6 +394,7 @@ void DiagnosticsRecorder::record_gas(const Simulation& sim) {
     top += gas.state().p[grid.cell(i, grid.ny() - 1)];
   }
   t.set(pressure_drop_, (bottom - top) / grid.nx());
+  t.set(inlet_flux_, gas.inlet_inflow());
   const DragLedger& ledger = sim.drag_ledger();
   double slip = 0.0;
   for (std::size_t k = 0; k < ledger.size(); ++k) {

@@ -103,6 +103,7 @@ class DiagnosticsRecorder {
   std::size_t circulation_rate_ = 0;  // when outlet_length_m_ > 0
   bool closed_loop_ = false;          // solids_return: the columns below exist
   std::size_t in_return_leg_ = 0, returned_ = 0, return_backlog_ = 0, return_dropped_ = 0;
+  std::size_t feed_rate_ = 0, return_delay_ = 0, inlet_flux_ = 0;
   std::size_t return_rate_ = 0, inventory_ = 0, inventory_error_ = 0;
   std::int64_t last_backlog_ = 0;
   Residences residence_;

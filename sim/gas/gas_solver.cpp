@@ -87,6 +87,16 @@ double GasSolver::net_inflow() const {
   return inflow;
 }
 
+double GasSolver::inlet_inflow() const {
+  double inflow = 0.0;
+  for_each_boundary_face(grid_, case_.boundaries, state_.eps, state_.u, state_.v,
+                         [&inflow](const BoundaryFace& f, double velocity, double) {
+                           if (f.side.kind == BoundaryKind::velocity_inlet)
+                             inflow += f.inward * f.eps * velocity * f.length_m;
+                         });
+  return inflow;
+}
+
 void GasSolver::apply_boundary_velocities() {
   // Normal velocity on a side: walls 0, inlets their superficial inflow over eps, outlets zero
   // gradient (balanced afterwards).

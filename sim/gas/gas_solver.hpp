@@ -67,6 +67,8 @@ class GasSolver {
 
   // Net volume inflow through the sides, per metre of depth (m^2/s); negative for net outflow.
   double net_inflow() const;
+  // Volume inflow through the velocity inlets alone, per metre of depth (m^2/s).
+  double inlet_inflow() const;
 
   // Largest cell imbalance of continuity (eq 17 with d(eps)/dt over dt) with the present
   // velocities, over U_ref dx.

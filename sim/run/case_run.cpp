@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <utility>
 
 #include "sim/case/case_json.hpp"
 #include "sim/case/case_schedule.hpp"
@@ -46,21 +47,30 @@ std::string steering_log(const Case& c, std::size_t taken) {
   return log;
 }
 
-// The state a run starts from: the case in force at the checkpoint's step when it resumes (the
-// given case must continue the checkpoint's), else the case without any of its schedule, which
-// the first step boundary then takes as it takes every later one.
+// The state a run starts from: the case in force at the checkpoint's step when it resumes, else
+// the case without any of its schedule, which the first step boundary then takes as it takes
+// every later one. The given case must continue the checkpoint's, or the checkpoint's continue
+// the given one (changes whose record in the caller's copy of the case failed): then the run
+// goes on with the checkpoint's, and says so at its first step boundary.
 struct StartingPoint {
+  Case run_case;
   Case in_force;
   std::size_t changes_taken = 0;
+  bool case_from_checkpoint = false;
 };
 
 StartingPoint starting_point(const Case& c, const fs::path& checkpoint, bool resume) {
-  if (!resume || !fs::exists(checkpoint)) return {case_in_force(c, 0, -1), 0};
+  if (!resume || !fs::exists(checkpoint)) return {c, case_in_force(c, 0, -1)};
   const CheckpointHead head = read_checkpoint_head(checkpoint);
-  if (!continues_case(head.case_json, write_case_json(c)))
+  const std::string given = write_case_json(c);
+  if (continues_case(head.case_json, given))
+    return {c, case_in_force(c, head.changes_taken, head.step), head.changes_taken};
+  CaseParseResult saved = parse_case(head.case_json);
+  if (!saved.ok() || !continues_case(given, head.case_json))
     throw std::runtime_error("checkpoint " + checkpoint.string() +
                              ": it belongs to another case (the resolved cases differ)");
-  return {case_in_force(c, head.changes_taken, head.step), head.changes_taken};
+  Case in_force = case_in_force(*saved.value, head.changes_taken, head.step);
+  return {std::move(*saved.value), std::move(in_force), head.changes_taken, true};
 }
 
 // series.csv (series_csv.hpp): the scalar columns, one line per record, flushed as each record is
@@ -152,9 +162,9 @@ class RunDriver {
  public:
   RunDriver(const Case& c, const RunOptions& options)
       : options_(options),
-        case_(c),
-        case_json_(write_case_json(c)),
         start_(starting_point(c, checkpoint_path(), options.resume)),
+        case_(start_.run_case),
+        case_json_(write_case_json(case_)),
         taken_(start_.changes_taken),
         sim_(start_.in_force, options.threads),
         diagnostics_(sim_) {
@@ -259,6 +269,8 @@ class RunDriver {
     std::vector<ScheduledChange>& changes = case_.schedule.changes;
     bool taken_any = false;
     std::optional<SteeringTaken> late;
+    if (std::exchange(start_.case_from_checkpoint, false))
+      late = SteeringTaken{.live = false, .step = step, .time_s = sim_.time()};
     for (; taken_ < changes.size() && changes[taken_].step <= step; ++taken_) {
       taken_any = true;
       if (changes[taken_].step == step) continue;
@@ -272,7 +284,7 @@ class RunDriver {
       sim_.steer(case_in_force(case_, taken_, step));
       set_intervals();
     }
-    if (taken_any) {
+    if (taken_any || late) {
       case_json_ = write_case_json(case_);
       output::write_text_atomically(options_.directory / "steering.jsonl",
                                     steering_log(case_, taken_));
@@ -339,9 +351,9 @@ class RunDriver {
   }
 
   RunOptions options_;
+  StartingPoint start_;
   Case case_;  // the run's case, its schedule grown by the changes steered in
   std::string case_json_;
-  StartingPoint start_;
   std::size_t taken_;  // of case_.schedule.changes
   Simulation sim_;
   DiagnosticsRecorder diagnostics_;

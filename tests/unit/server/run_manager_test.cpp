@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "server/in_process_executor.hpp"
+#include "sim/case/case_json.hpp"
 #include "sim/output/snapshot.hpp"
 #include "tests/support/scene.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -145,6 +146,43 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
                              restarted.status(interrupted)->directory / last));
   const std::string next = restarted.submit(riser_case(0.001)).id;
   EXPECT_GT(next, waiting);  // ids are not reused
+}
+
+TEST(RunManager, AChangeIsTakenByARunningOrPausedRunAndRefusedWhenStaleInvalidOrTooLate) {
+  RunManager manager(one_worker(fresh_directory("steer")));
+  const std::string id = manager.submit(riser_case(0.03)).id;
+  EXPECT_EQ(manager.status(id)->steering_etag, "\"steer-0\"");
+  const SteerRequest faster{R"({"boundaries":{"bottom":{"inflow_velocity_m_s":8.0}}})", "test",
+                            "\"steer-0\""};
+  ASSERT_TRUE(reaches(manager, id, RunState::running));
+  while (manager.status(id)->progress.steps < 10)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const SteerResult taken = manager.steer(id, faster);
+  ASSERT_EQ(taken.outcome, Steer::taken) << taken.detail;
+  EXPECT_GE(taken.step, 10);
+  EXPECT_EQ(taken.etag, "\"steer-1\"");
+  const CaseParseResult recorded = parse_case(manager.status(id)->case_json);
+  ASSERT_TRUE(recorded.ok());
+  ASSERT_EQ(recorded.value->schedule.changes.size(), 1u);
+  EXPECT_EQ(recorded.value->schedule.changes[0].step, taken.step);
+  EXPECT_EQ(manager.steer(id, faster).outcome, Steer::precondition_failed);
+  const SteerResult invalid = manager.steer(id, {R"({"gravity_m_s2":[0,-1]})", "test", {}});
+  ASSERT_EQ(invalid.outcome, Steer::invalid);
+  EXPECT_TRUE(invalid.errors.front().pointer.starts_with("/gravity_m_s2"))
+      << invalid.errors.front().pointer;
+  EXPECT_EQ(manager.status(id)->steering_etag, "\"steer-1\"");
+
+  EXPECT_EQ(manager.pause(id), Control::ok);
+  ASSERT_TRUE(reaches(manager, id, RunState::paused));
+  const std::int64_t paused_at = manager.status(id)->progress.steps;
+  const SteerResult later = manager.steer(id, {R"({"time":{"end_s":0.0325}})", "test", {}});
+  ASSERT_EQ(later.outcome, Steer::taken) << later.detail;
+  EXPECT_EQ(later.step, paused_at);
+  EXPECT_EQ(manager.resume(id), Control::ok);
+  ASSERT_TRUE(reaches(manager, id, RunState::succeeded));
+  EXPECT_EQ(manager.status(id)->progress.steps, 650);
+  EXPECT_EQ(manager.steer(id, faster).outcome, Steer::conflict);
+  EXPECT_EQ(manager.steer("run-none", faster).outcome, Steer::not_found);
 }
 
 TEST(RunManager, ARunThatCannotBeResumedIsMarkedFailedWithTheReason) {
