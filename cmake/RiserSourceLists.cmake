@@ -13,6 +13,7 @@ set(RISER_PRESET_FILES
   paper/binary_size_density.json
   paper/binary_high_velocity.json
   operation/closed_loop.json
+  operation/gas_ramp.json
   verify/settling_sand.json
   verify/settling_alumina.json
   verify/oblique_wall_impact.json

@@ -186,7 +186,7 @@ if(RISER_BUILD_WEB)
                    ${CMAKE_CURRENT_BINARY_DIR}/browser)
   set_tests_properties(browser.viewer PROPERTIES LABELS browser TIMEOUT 600 COST 150)
   # The viewer's pure modules under Node's test runner (label unit).
-  foreach(name frame json_patch case_schema colour ui study_stats histogram)
+  foreach(name frame json_patch case_schema colour ui study_stats histogram steering_panel)
     add_test(NAME web.${name} COMMAND ${RISER_NODE} --test
              ${CMAKE_CURRENT_SOURCE_DIR}/unit/web/${name}_test.mjs)
     set_tests_properties(web.${name} PROPERTIES LABELS unit TIMEOUT 60)

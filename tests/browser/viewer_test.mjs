@@ -151,9 +151,9 @@ await check("the plots update while the run goes on", async () => {
   await page.waitForFunction((n) => Number(document.querySelector("[data-testid=plots]").dataset.points) > n,
                              first, { timeout: 30000 });
   assert.ok((await points()) > first);
-  // Six plots: counts, cluster measure, solids circulation, vertical distribution, two
-  // histograms.
-  assert.equal(await page.locator(".plots .uplot").count(), 6);
+  // Seven plots: counts, cluster measure, solids circulation, gas inflow and feed, vertical
+  // distribution, two histograms.
+  assert.equal(await page.locator(".plots .uplot").count(), 7);
   // The vertical distribution counts every particle of the frame's diagnostic record once: its
   // total is the particle count of the frame it came with, within the particles fed or lost
   // since that record (at most 1 ms earlier: 5.5 fed per ms at the preset's 5500 per s). The
@@ -181,10 +181,35 @@ await check("the plots update while the run goes on", async () => {
   }
   const titles = await page.locator(".plots .u-title").allTextContents();
   assert.deepEqual(titles, ["Particles in the riser, fed and left", "Cluster measure",
-                            "Solids circulation",
+                            "Solids circulation", "Gas inflow and feed",
                             "Vertical distribution of each species", "Vertical particle velocity",
                             "Particle kinetic energy"]);
   await page.screenshot({ path: path.join(artifactDir, "viewer_live.png") });
+});
+
+await check("the control panel steers the live run and the change is marked on the plots", async () => {
+  await page.screenshot({ path: path.join(artifactDir, "viewer_before_steering.png") });
+  const inflow = page.locator('[data-testid=steering] input[data-pointer="/boundaries/bottom/inflow_velocity_m_s"]');
+  await inflow.waitFor({ timeout: 30000 });
+  assert.equal(await inflow.inputValue(), "6.5");
+  await inflow.fill("8");
+  await page.getByTestId("steering").getByRole("button", { name: "Apply" }).click();
+  await page.waitForFunction(() => document.querySelector("[data-testid=steer-status]").dataset.step,
+                             null, { timeout: 30000 });
+  const step = Number(await page.getByTestId("steer-status").getAttribute("data-step"));
+  const run = (await api("GET", `/runs/${liveRun}`)).body;
+  assert.equal(run.steering_etag, '"steer-1"');
+  assert.equal(run.case.schedule.changes[0].step, step, "the change the panel sent, at its step");
+  assert.deepEqual(run.case.schedule.changes[0].patch, { boundaries: { bottom: { inflow_velocity_m_s: 8 } } });
+  // Every time plot marks the change, and the gas inflow in the series rises to 8 m/s x 7 cm.
+  await page.waitForFunction(() => [...document.querySelectorAll(".plot[data-marks]")]
+                                     .filter((p) => p.dataset.marks === "1").length === 4,
+                             null, { timeout: 30000 });
+  const series = async () => (await api("GET", `/runs/${liveRun}/series?columns=gas_inlet_flux`)).body.columns[1].values;
+  const deadline = Date.now() + 30000;
+  while (Math.abs((await series()).at(-1) - 0.56) > 1e-9 && Date.now() < deadline) await new Promise((r) => setTimeout(r, 200));
+  assert.ok(Math.abs((await series()).at(-1) - 0.56) < 1e-9, "the inlet flux is 8 m/s x 0.07 m");
+  await page.screenshot({ path: path.join(artifactDir, "viewer_after_steering.png") });
 });
 
 await check("the viewer reconnects after the daemon restarts", async () => {

@@ -11,10 +11,10 @@ export class ApiError extends Error {
   }
 }
 
-async function request(method, path, body) {
-  const init = { method, headers: {} };
+async function request(method, path, body, headers = {}) {
+  const init = { method, headers: { ...headers } };
   if (body !== undefined) {
-    init.headers["Content-Type"] = "application/json";
+    init.headers["Content-Type"] ??= "application/json";
     init.body = JSON.stringify(body);
   }
   const response = await fetch(apiBase + path, init);
@@ -47,6 +47,10 @@ export async function allRuns() {
 export const getRun = (id) => request("GET", `/runs/${encodeURIComponent(id)}`);
 export const controlRun = (id, action) =>
   request("POST", `/runs/${encodeURIComponent(id)}/${action}`);
+// A merge patch of a run's steerable members, against the steering ETag the caller saw.
+export const steerRun = (id, patch, etag) =>
+  request("PATCH", `/runs/${encodeURIComponent(id)}`, patch,
+          { "Content-Type": "application/merge-patch+json", ...(etag ? { "If-Match": etag } : {}) });
 export const deleteRun = (id) => request("DELETE", `/runs/${encodeURIComponent(id)}`);
 export const submitRun = (submission) => request("POST", "/runs", submission);
 export const listPresets = () => request("GET", "/presets");

@@ -37,6 +37,23 @@ class FittedPlot {
   }
 }
 
+function drawMarks(u, times) {
+  const ctx = u.ctx;
+  ctx.save();
+  ctx.strokeStyle = "#444";
+  ctx.setLineDash([4, 3]);
+  ctx.lineWidth = 1;
+  for (const t of times) {
+    const x = Math.round(u.valToPos(t, "x", true));
+    if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
+    ctx.beginPath();
+    ctx.moveTo(x, u.bbox.top);
+    ctx.lineTo(x, u.bbox.top + u.bbox.height);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
 // Lines over simulated time. lines: [{label, colour, column | sum, scale?}]; a line on scale
 // "y2" is drawn against a second axis at the right. yRange fixes the left axis (e.g. [0, 1] for
 // a fraction, so that noise does not look like a trend); y2Whole keeps the right axis' ticks
@@ -56,14 +73,27 @@ export class TimePlot extends FittedPlot {
     const scales = { x: { time: false } };
     if (yRange) scales.y = { range: () => yRange };
     if (y2Whole) scales.y2 = { range: (_plot, low, high) => [0, Math.max(1, Math.ceil(high))] };
+    const marks = [];
     super({
       title, scales, axes,
+      // The times the run was steered at, as dashed vertical lines.
+      hooks: { draw: [(u) => drawMarks(u, marks)] },
       series: [{ label: "t (s)" },
                ...lines.map((line) => ({ label: line.label, stroke: line.colour, width: 1.5,
                                          scale: line.scale ?? "y" }))],
     }, data, container, height);
     this.lines = lines;
     this.data = data;
+    this.marks = marks;
+    this.container = container;
+  }
+
+  // The simulated times of the changes steered into the run.
+  setMarks(times) {
+    if (times.length === this.marks.length && times.every((t, k) => t === this.marks[k])) return;
+    this.marks.splice(0, this.marks.length, ...times);
+    this.container.dataset.marks = String(times.length);
+    this.plot.redraw(false);
   }
 
   // Appends the records of a series answer ({name: {values}}, with time_s) that are later than

@@ -8,6 +8,7 @@ import { diverging, drawColourBar, formatNumber, simulationRateText, underlaySha
          viridis } from "./colour.js";
 import { matrixRows } from "./frame.js";
 import { HistogramPlot, ProfilePlot, TimePlot, plotColour, speciesColour } from "./plots.js";
+import { SteeringPanel } from "./steering_panel.js";
 import { RiserCanvas } from "./riser_canvas.js";
 import { RunStream } from "./stream.js";
 import { SteadyView } from "./steady_view.js";
@@ -62,7 +63,10 @@ export class RunView {
     this.canvas = element("canvas", { class: "riser", "data-testid": "riser-canvas" });
     this.canvasBox = element("div", { class: "canvas-box" }, [this.canvas]);
     this.legend = element("div", { class: "legend", "data-testid": "legend" });
-    riserPanel.append(this.viewControls(), this.readout, this.canvasBox, this.legend);
+    this.steeringBox = element("div", { class: "steering-box" });
+    // The control panel below the riser, so that the riser keeps the window's height.
+    riserPanel.append(this.viewControls(), this.readout, this.canvasBox, this.legend,
+                      this.steeringBox);
     this.plots = element("section", { class: "plots", "data-testid": "plots" });
     this.root.append(this.header, this.message,
                      element("div", { class: "run-body" }, [riserPanel, this.plots]));
@@ -191,6 +195,16 @@ export class RunView {
           scale: "y2" },
       ],
     }));
+    // What was steered: the gas let in and the feed's rate, with the changes marked.
+    this.steeredPlot = this.keep(new TimePlot(box(), {
+      title: "Gas inflow and feed",
+      yLabel: "gas inflow (m^2/s)",
+      y2Label: "feed (1/s)",
+      lines: [
+        { label: "gas through the inlets", column: "gas_inlet_flux", colour: plotColour(7) },
+        { label: "feed rate", column: "feed_rate", colour: plotColour(1), scale: "y2" },
+      ],
+    }));
     this.profileBoxes = [box()];
     this.profileBoxes[0].append(element("p", { class: "placeholder" },
                                         `${profileTitles[0]}: shown from the run's first diagnostic record on.`));
@@ -315,6 +329,7 @@ export class RunView {
       const hadCase = Boolean(this.run?.case);
       this.showRun(run);
       if (!hadCase) this.applyCase();
+      await this.showSteering();
       await this.pollSeries();
       await this.loadSteadyState();
       if (this.message.dataset.kind === "unreachable") this.setMessage("", "");
@@ -330,6 +345,23 @@ export class RunView {
     }
     return !(this.run && api.terminalStates.has(this.run.state) && this.seriesDone &&
              this.steadyLoaded);
+  }
+
+  // The control panel once the run's case is in, and the changes steered so far marked on the
+  // time plots.
+  async showSteering() {
+    const run = this.run;
+    if (!run?.case) return;
+    if (!this.steering && !api.terminalStates.has(run.state)) {
+      this.schema ??= await api.getSchema();
+      this.steering = new SteeringPanel(this.steeringBox, this.schema, run, () => this.poller.now());
+    }
+    this.steering?.update(run);
+    const dt = run.case.time?.dt_s ?? 0;
+    const times = (run.case.schedule?.changes ?? []).map((c) => c.time_s ?? c.step * dt);
+    for (const plot of [this.countPlot, this.clusterPlot, this.circulationPlot, this.steeredPlot]) {
+      plot?.setMarks(times);
+    }
   }
 
   // Once the run has ended and its last series records are in: its steady state, from
@@ -375,6 +407,7 @@ export class RunView {
       this.countPlot.append(columns);
       this.clusterPlot.append(columns);
       this.circulationPlot.append(columns);
+      this.steeredPlot.append(columns);
       this.plots.dataset.points = String(this.countPlot.points());
     }
     this.seriesDone = endedBeforeFetch;

@@ -46,7 +46,7 @@ test("the case is an object of the documented sections", () => {
   assert.deepEqual(root.members.map((m) => m.key).filter((k) => !k.startsWith("$")),
                    ["schema_version", "name", "description", "seed", "domain", "boundaries", "gas",
                     "gravity_m_s2", "species", "collisions", "coupling", "initial_particles", "feed",
-                    "solids_return", "time", "output", "diagnostics"]);
+                    "solids_return", "time", "output", "diagnostics", "schedule"]);
   assert.ok(root.members.find((m) => m.key === "time").required);
   assert.ok(!root.members.find((m) => m.key === "seed").required);
 });
