@@ -154,6 +154,30 @@ std::string digest(std::string_view text) {
   return hex;
 }
 
+namespace {
+
+// The body parsed into `body`, or why it cannot be: too deep to parse safely, or not JSON.
+std::optional<Response> refuse_unparsable(const Request& request, ApiJson& body) {
+  if (const std::size_t depth = json_nesting_depth(request.body); depth > kMaxJsonNesting) {
+    return problem(422, "too-deep", "The body nests too deeply",
+                   "the request body nests " + std::to_string(depth) +
+                       " levels of arrays and objects; allowed: at most " +
+                       std::to_string(kMaxJsonNesting),
+                   {{FieldProblem::Where::body, "", "nested too deeply"}});
+  }
+  try {
+    body = ApiJson::parse(request.body);
+  } catch (const ApiJson::exception& error) {
+    // nlohmann's message names the line and column; NaN and Infinity are not JSON either, and
+    // a number beyond the range of a double (1e400) is refused here too.
+    return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
+                   {{FieldProblem::Where::body, "", error.what()}});
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<Response> refuse_submission(const Request& request, bool draining, int retry_after_s,
                                           ApiJson& body) {
   constexpr std::size_t kMaxIdempotencyKey = 255;
@@ -174,22 +198,7 @@ std::optional<Response> refuse_submission(const Request& request, bool draining,
                    {{FieldProblem::Where::header, "idempotency-key",
                      "length " + std::to_string(key->size()) + " is outside [1, 255]"}});
   }
-  if (const std::size_t depth = json_nesting_depth(request.body); depth > kMaxJsonNesting) {
-    return problem(422, "too-deep", "The body nests too deeply",
-                   "the request body nests " + std::to_string(depth) +
-                       " levels of arrays and objects; allowed: at most " +
-                       std::to_string(kMaxJsonNesting),
-                   {{FieldProblem::Where::body, "", "nested too deeply"}});
-  }
-  try {
-    body = ApiJson::parse(request.body);
-  } catch (const ApiJson::exception& error) {
-    // nlohmann's message names the line and column; NaN and Infinity are not JSON either, and
-    // a number beyond the range of a double (1e400) is refused here too.
-    return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
-                   {{FieldProblem::Where::body, "", error.what()}});
-  }
-  return std::nullopt;
+  return refuse_unparsable(request, body);
 }
 
 std::optional<Response> submission_not_accepted(Submit outcome, const std::string& what,
@@ -339,18 +348,7 @@ Response Api::steer(const Request& request, const PathParams& params) {
                      "expected application/merge-patch+json, got \"" + type + "\""}});
   }
   Json patch;
-  if (const std::size_t depth = json_nesting_depth(request.body); depth > kMaxJsonNesting) {
-    return problem(422, "too-deep", "The body nests too deeply",
-                   "the patch nests " + std::to_string(depth) + " levels; allowed: at most " +
-                       std::to_string(kMaxJsonNesting),
-                   {{FieldProblem::Where::body, "", "nested too deeply"}});
-  }
-  try {
-    patch = Json::parse(request.body);
-  } catch (const Json::exception& error) {
-    return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON",
-                   {{FieldProblem::Where::body, "", error.what()}});
-  }
+  if (std::optional<Response> refused = refuse_unparsable(request, patch)) return *refused;
   if (!patch.is_object()) {
     return problem(422, "invalid-patch", "The change is not valid",
                    "a merge patch of a case is a JSON object",

@@ -36,7 +36,8 @@ constexpr std::string_view kUsage = R"(usage: riserd [options]
                          (repeatable)
   --slurm-poll S         how often the jobs are looked at, in seconds (default 0.5): one
                          squeue call for all the jobs followed; raise it on a busy cluster
-  --token T              bearer token every POST and DELETE must carry (default: $RISER_TOKEN)
+  --token T              bearer token every POST, PATCH and DELETE must carry (default:
+                         $RISER_TOKEN)
   --allow-host NAME      a DNS name the Host header may give besides IP addresses and
                          localhost (repeatable); requests for other names are refused (403),
                          as are changes and streams asked for by another site's page

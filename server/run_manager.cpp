@@ -10,6 +10,7 @@
 
 #include "server/unix_time.hpp"
 #include "sim/case/case_json.hpp"
+#include "sim/case/case_schedule.hpp"
 #include "sim/case/step_count.hpp"
 
 namespace riser::server {
@@ -65,16 +66,6 @@ void remove_orphan(const fs::path& orphan) {
 // A run's steering state changes with each change in its case's schedule, and only so.
 std::string steering_etag(const Case& c) {
   return "\"steer-" + std::to_string(c.schedule.changes.size()) + "\"";
-}
-
-// The pointer of a problem within the patch of the schedule's change `index`; other pointers as
-// they are.
-std::string pointer_in_patch(const std::string& pointer, std::size_t index) {
-  const std::string prefix = "/schedule/changes/" + std::to_string(index) + "/patch";
-  if (pointer.starts_with(prefix) &&
-      (pointer.size() == prefix.size() || pointer[prefix.size()] == '/'))
-    return pointer.substr(prefix.size());
-  return pointer;
 }
 
 RunManager::Config with_executor(RunManager::Config config) {
@@ -414,21 +405,33 @@ Control RunManager::cancel(const std::string& id) {
   return control(id, RunEvent::cancel);
 }
 
-std::variant<Case, std::vector<CaseError>> RunManager::steered_case(const Run& run,
+std::variant<Case, std::vector<CaseError>> RunManager::steered_case(Run& run,
                                                                     const SteerRequest& request,
                                                                     std::int64_t step) const {
+  const std::vector<ScheduledChange>& made = run.spec.schedule.changes;
+  const bool extends = run.changed_patches.size() <= made.size() &&
+                       std::equal(run.changed_patches.begin(), run.changed_patches.end(),
+                                  made.begin(), [](const std::string& patch, const auto& change) {
+                                    return patch == change.patch_json;
+                                  });
+  if (!extends || run.changed_json.empty()) {
+    run.changed_json = changed_case_json(run.spec, 0);
+    run.changed_patches.clear();
+  }
+  for (std::size_t k = run.changed_patches.size(); k < made.size(); ++k) {
+    run.changed_json = merge_patch(run.changed_json, made[k].patch_json);
+    run.changed_patches.push_back(made[k].patch_json);
+  }
+  std::vector<CaseError> problems =
+      change_errors(run.changed_json, run.spec, request.patch, config_.limits);
+  if (!problems.empty()) return problems;
   Case next = run.spec;
   std::vector<ScheduledChange>& changes = next.schedule.changes;
   const auto at = std::upper_bound(
       changes.begin(), changes.end(), step,
       [](std::int64_t s, const ScheduledChange& change) { return s < change.step; });
-  const auto index = static_cast<std::size_t>(at - changes.begin());
   changes.insert(at, ScheduledChange{step, std::nullopt, request.patch, request.origin});
-  CaseParseResult parsed = parse_case(write_case_json(next), config_.limits);
-  if (parsed.ok()) return next;
-  for (CaseError& error : parsed.errors)
-    error.pointer = pointer_in_patch(error.pointer, index);
-  return std::move(parsed.errors);
+  return next;
 }
 
 SteerResult RunManager::steer(const std::string& id, const SteerRequest& request,
@@ -528,7 +531,8 @@ SteerResult RunManager::steer(const std::string& id, const SteerRequest& request
 }
 
 void RunManager::adopt_case(Run& run, const std::string& case_json) {
-  CaseParseResult parsed = parse_case(case_json);
+  // The run checked each change as it took it.
+  CaseParseResult parsed = parse_case(case_json, {}, ScheduleChecks::ramps_only);
   if (!parsed.ok()) {
     std::fprintf(stderr, "riserd: %s reported a case that does not read back: %s\n",
                  run.status.id.c_str(), parsed.errors.front().to_string().c_str());

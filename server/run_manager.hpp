@@ -203,6 +203,10 @@ class RunManager {
     std::optional<SteeringChange> live_change;
     std::optional<SteeringTaken> live_result;
     bool live_missed = false;  // the run stopped with the change not taken
+    // changed_case_json of spec with the first `changed_patches.size()` of its changes, whose
+    // patches these are: a change is checked on top of it (the caller holds the manager's mutex).
+    std::string changed_json;
+    std::vector<std::string> changed_patches;
     std::string idempotency_key, request_digest;
     double wall_before_s = 0.0;  // of the parts before the current one
     // The simulation thread writes progress every step under its own lock, not the manager's.
@@ -255,10 +259,10 @@ class RunManager {
   // Takes a case the run reports (its schedule grown) as the run's, into the registry too; a
   // registry failure is logged, the run going on with it (the caller holds mutex_).
   void adopt_case(Run& run, const std::string& case_json);
-  // The change checked against the run's case as if taken at `step`: the case with it in its
-  // schedule, or the problems, by their pointers in the patch.
-  std::variant<Case, std::vector<CaseError>> steered_case(const Run& run,
-                                                          const SteerRequest& request,
+  // The change checked against the run's case with all its changes (change_errors): the case
+  // with it in its schedule as if taken at `step`, or the problems, by their pointers in the
+  // patch (the caller holds mutex_).
+  std::variant<Case, std::vector<CaseError>> steered_case(Run& run, const SteerRequest& request,
                                                           std::int64_t step) const;
 
   Config config_;

@@ -121,7 +121,8 @@ std::optional<Json> parse_json(std::string_view text, std::vector<CaseError>& er
 
 }  // namespace
 
-CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits) {
+CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits,
+                           ScheduleChecks schedule_checks) {
   CaseParseResult result;
   const std::optional<Json> document = parse_json(json_text, result.errors);
   if (!document) return result;
@@ -138,7 +139,7 @@ CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits)
   if (!result.errors.empty()) return result;
   resolve_dependent_defaults(c, document->contains(Json::json_pointer("/coupling/mode")));
   result.errors = validate_case(c, limits);
-  if (result.errors.empty()) result.errors = schedule_errors(c, limits);
+  if (result.errors.empty()) result.errors = schedule_errors(c, limits, schedule_checks);
   if (result.errors.empty()) result.value = std::move(c);
   return result;
 }

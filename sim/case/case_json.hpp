@@ -21,8 +21,14 @@ struct CaseParseResult {
   bool ok() const { return value.has_value(); }
 };
 
+// Whether parse_case checks the changes of the case's schedule (a parse per change, see
+// case_schedule.hpp): always for a case from outside; a case whose changes were checked one by
+// one as they were made (a steered run's, read back) may skip them.
+enum class ScheduleChecks { all, ramps_only };
+
 // Parses, resolves defaults and validates; returns every error found, not only the first.
-CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits = {});
+CaseParseResult parse_case(std::string_view json_text, const CaseLimits& limits = {},
+                           ScheduleChecks schedule_checks = ScheduleChecks::all);
 
 // The resolved case as pretty-printed JSON; parse_case of it gives the same case.
 std::string write_case_json(const Case& c);

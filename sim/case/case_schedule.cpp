@@ -99,13 +99,15 @@ bool ramp_sample_due(const Case& c, std::int64_t step) {
   return false;
 }
 
-Case case_in_force(const Case& c, std::size_t taken, std::int64_t step) {
-  if (taken == 0 && c.schedule.ramps.empty()) return c;
-  Json document = unscheduled_json(c);
-  std::string text = document.dump();
+std::string changed_case_json(const Case& c, std::size_t taken) {
+  std::string text = unscheduled_json(c).dump();
   for (std::size_t k = 0; k < taken && k < c.schedule.changes.size(); ++k)
-    text = merge_patch(text, c.schedule.changes[k].patch_json);
-  document = Json::parse(text);
+    text = Json::parse(merge_patch(text, c.schedule.changes[k].patch_json)).dump();
+  return text;
+}
+
+Case case_in_force_from(const std::string& changed, const Case& c, std::int64_t step) {
+  Json document = Json::parse(changed);
   for (const Ramp& ramp : c.schedule.ramps) {
     if (const std::optional<std::int64_t> sample = last_sample(ramp, step, c.time.dt_s))
       document[Json::json_pointer(ramp.member)] = ramp_value(ramp, sample_time(ramp, *sample));
@@ -118,7 +120,40 @@ Case case_in_force(const Case& c, std::size_t taken, std::int64_t step) {
   return std::move(*parsed.value);
 }
 
-std::vector<CaseError> schedule_errors(const Case& c, const CaseLimits& limits) {
+Case case_in_force(const Case& c, std::size_t taken, std::int64_t step) {
+  if (taken == 0 && c.schedule.ramps.empty()) return c;
+  return case_in_force_from(changed_case_json(c, taken), c, step);
+}
+
+std::vector<CaseError> change_errors(const std::string& changed, const Case& c,
+                                     const std::string& patch, const CaseLimits& limits) {
+  std::vector<CaseError> errors;
+  std::string next;
+  try {
+    next = merge_patch(changed, patch);
+  } catch (const std::invalid_argument& error) {
+    return {{"", error.what()}};
+  }
+  errors = unsteerable_changes(changed, next);
+  const Json before = Json::parse(changed);
+  const Json after = Json::parse(next);
+  for (const Ramp& ramp : c.schedule.ramps) {
+    const std::optional<Json::json_pointer> member = pointer_of(ramp.member);
+    if (member && before.contains(*member) && after.contains(*member) &&
+        before[*member] != after[*member])
+      errors.push_back({ramp.member,
+                        "has a ramp in the case's schedule; a ramped member is not "
+                        "patched"});
+  }
+  if (!errors.empty()) return errors;
+  const CaseParseResult parsed = parse_case(next, limits);
+  for (const CaseError& error : parsed.errors)
+    errors.push_back({error.pointer, "with this change, " + error.message});
+  return errors;
+}
+
+std::vector<CaseError> schedule_errors(const Case& c, const CaseLimits& limits,
+                                       ScheduleChecks checks) {
   std::vector<CaseError> errors;
   if (c.schedule.changes.empty() && c.schedule.ramps.empty()) return errors;
   const Json base = unscheduled_json(c);
@@ -152,36 +187,17 @@ std::vector<CaseError> schedule_errors(const Case& c, const CaseLimits& limits) 
                                                 error.to_string()});
     }
   }
+  if (checks == ScheduleChecks::ramps_only) return errors;
   std::string current = base.dump();
   for (std::size_t k = 0; k < c.schedule.changes.size(); ++k) {
     const ScheduledChange& change = c.schedule.changes[k];
     const std::string at = change_pointer(k);
     if (k > 0 && change.step < c.schedule.changes[k - 1].step)
       errors.push_back({at + "/step", "is before the step of the change before"});
-    std::string next;
-    try {
-      next = merge_patch(current, change.patch_json);
-    } catch (const std::invalid_argument& error) {
-      errors.push_back({at + "/patch", error.what()});
-      continue;
-    }
-    bool keeps_to_steerable = true;
-    for (const CaseError& error : unsteerable_changes(current, next)) {
-      errors.push_back({at + "/patch" + error.pointer, error.message});
-      keeps_to_steerable = false;
-    }
-    for (const std::string& member : ramped)
-      if (Json::parse(current)[Json::json_pointer(member)] !=
-          Json::parse(next)[Json::json_pointer(member)]) {
-        errors.push_back({at + "/patch" + member, "has a ramp; a ramped member is not patched"});
-        keeps_to_steerable = false;
-      }
-    if (!keeps_to_steerable) continue;
-    const CaseParseResult parsed = parse_case(next, limits);
-    for (const CaseError& error : parsed.errors)
-      errors.push_back({at + "/patch" + error.pointer, "with this change, " + error.message});
-    if (!parsed.ok()) continue;
-    current = std::move(next);
+    const std::vector<CaseError> problems = change_errors(current, c, change.patch_json, limits);
+    for (const CaseError& problem : problems)
+      errors.push_back({at + "/patch" + problem.pointer, problem.message});
+    if (problems.empty()) current = Json::parse(merge_patch(current, change.patch_json)).dump();
   }
   return errors;
 }

@@ -166,6 +166,7 @@ class RunDriver {
         case_(start_.run_case),
         case_json_(write_case_json(case_)),
         taken_(start_.changes_taken),
+        changed_json_(changed_case_json(case_, taken_)),
         sim_(start_.in_force, options.threads),
         diagnostics_(sim_) {
     set_intervals();
@@ -273,6 +274,7 @@ class RunDriver {
       late = SteeringTaken{.live = false, .step = step, .time_s = sim_.time()};
     for (; taken_ < changes.size() && changes[taken_].step <= step; ++taken_) {
       taken_any = true;
+      changed_json_ = merge_patch(changed_json_, changes[taken_].patch_json);
       if (changes[taken_].step == step) continue;
       changes[taken_].step = step;
       changes[taken_].time_s = sim_.time();
@@ -281,7 +283,7 @@ class RunDriver {
     std::optional<SteeringTaken> live = take_live_change(step);
     if (live && live->error.empty()) taken_any = true;
     if (taken_any || ramp_sample_due(case_, step)) {
-      sim_.steer(case_in_force(case_, taken_, step));
+      sim_.steer(case_in_force_from(changed_json_, case_, step));
       set_intervals();
     }
     if (taken_any || late) {
@@ -300,29 +302,21 @@ class RunDriver {
   }
 
   // The change take_steering gives, if any, put into the schedule before the changes still to
-  // come when the case in force with it is valid and differs from the one before in steerable
-  // members only.
+  // come when change_errors finds nothing against the changes taken so far.
   std::optional<SteeringTaken> take_live_change(std::int64_t step) {
     if (!options_.take_steering) return std::nullopt;
     std::optional<SteeringChange> change = options_.take_steering();
     if (!change) return std::nullopt;
     SteeringTaken taken{.live = true, .step = step, .time_s = sim_.time()};
-    Case next = case_;
-    next.schedule.changes.insert(
-        next.schedule.changes.begin() + static_cast<std::ptrdiff_t>(taken_),
-        ScheduledChange{step, sim_.time(), change->patch, change->origin});
-    try {
-      Case before = case_in_force(case_, taken_, step);
-      Case after = case_in_force(next, taken_ + 1, step);
-      before.schedule = after.schedule = {};
-      const std::vector<CaseError> fixed =
-          unsteerable_changes(write_case_json(before), write_case_json(after));
-      if (!fixed.empty()) throw std::invalid_argument(fixed.front().to_string());
-    } catch (const std::invalid_argument& error) {
-      taken.error = error.what();
+    const std::vector<CaseError> problems = change_errors(changed_json_, case_, change->patch, {});
+    if (!problems.empty()) {
+      taken.error = problems.front().to_string();
       return taken;
     }
-    case_ = std::move(next);
+    case_.schedule.changes.insert(
+        case_.schedule.changes.begin() + static_cast<std::ptrdiff_t>(taken_),
+        ScheduledChange{step, sim_.time(), change->patch, change->origin});
+    changed_json_ = merge_patch(changed_json_, change->patch);
     ++taken_;
     return taken;
   }
@@ -354,7 +348,8 @@ class RunDriver {
   StartingPoint start_;
   Case case_;  // the run's case, its schedule grown by the changes steered in
   std::string case_json_;
-  std::size_t taken_;  // of case_.schedule.changes
+  std::size_t taken_;         // of case_.schedule.changes
+  std::string changed_json_;  // changed_case_json(case_, taken_), kept as changes are taken
   Simulation sim_;
   DiagnosticsRecorder diagnostics_;
   std::optional<SeriesCsvFile> series_;

@@ -226,6 +226,13 @@ await check("the viewer reconnects after the daemon restarts", async () => {
 });
 
 await check("the run ends and its final frame stays on the canvas", async () => {
+  // Past the restart the run need not last: its end is steered to 20 ms from now.
+  const now = (await api("GET", `/runs/${liveRun}`)).body;
+  if (now.state === "running") {
+    const end = Number((now.progress.time_s + 0.02).toFixed(4));
+    const answer = await api("PATCH", `/runs/${liveRun}`, { time: { end_s: end } });
+    assert.ok(answer.status === 200 || answer.status === 409, `PATCH of the end: ${answer.status}`);
+  }
   await page.getByTestId("state").filter({ hasText: "succeeded" }).waitFor({ timeout: 240000 });
   await page.locator(".run-message").filter({ hasText: "final frame" }).waitFor({ timeout: 10000 });
   const run = (await api("GET", `/runs/${liveRun}`)).body;
