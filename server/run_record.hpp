@@ -49,10 +49,10 @@ struct RunRecord {
   // shares one copy.
   std::shared_ptr<const std::vector<SeriesMatrixInfo>> matrices;
   std::filesystem::path directory;
-  double created_s = 0.0;  // Unix time
-  std::string case_json;   // the resolved case, its schedule grown by the changes steered in
+  double created_s = 0.0;     // Unix time
+  std::string case_json;      // the resolved case, its schedule grown by the changes steered in
   std::string steering_etag;  // the ETag of its steering state (RunManager::steer)
-  std::string study_id;    // the study the run belongs to; empty for a run of its own
+  std::string study_id;       // the study the run belongs to; empty for a run of its own
 };
 
 }  // namespace riser::server
