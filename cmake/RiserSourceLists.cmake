@@ -83,5 +83,6 @@ set(RISER_STUDY_SOURCES
   sim/output/value_checks.cpp
   sim/study/study.cpp
   sim/study/study_aggregate.cpp
+  sim/study/study_description.cpp
   sim/study/study_summary.cpp
 )

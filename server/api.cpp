@@ -67,6 +67,8 @@ Api::Api(RunManager& runs, Metrics& metrics, ApiConfig config)
               [this](const Request&, const PathParams& p) { return preset(p); });
   router_.add("GET", "/api/v1/schema",
               [this](const Request&, const PathParams&) { return schema(); });
+  router_.add("GET", "/api/v1/study-schema",
+              [this](const Request&, const PathParams&) { return study_schema(); });
   router_.add("GET", "/api/v1/openapi.json",
               [this](const Request&, const PathParams&) { return openapi(); });
   router_.add("GET", "/healthz", [this](const Request&, const PathParams&) { return health(); });

@@ -81,6 +81,7 @@ class Api {
   Response presets() const;
   Response preset(const PathParams& params) const;
   Response schema() const;
+  Response study_schema() const;
   Response openapi() const;
   Response health() const;
   Response live() const;

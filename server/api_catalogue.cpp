@@ -6,6 +6,7 @@
 #include "server/problem.hpp"
 #include "sim/case/case_json.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/study/study_description.hpp"
 
 namespace riser::server {
 
@@ -43,6 +44,13 @@ Response Api::schema() const {
   Response response;
   response.content_type = "application/schema+json";
   response.body = case_json_schema();
+  return response;
+}
+
+Response Api::study_schema() const {
+  Response response;
+  response.content_type = "application/schema+json";
+  response.body = study_json_schema();
   return response;
 }
 

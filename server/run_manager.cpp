@@ -68,6 +68,23 @@ std::string steering_etag(const Case& c) {
   return "\"steer-" + std::to_string(c.schedule.changes.size()) + "\"";
 }
 
+// Whether an If-Match header (RFC 9110 section 13.1.1: "*" or a list of entity tags, compared
+// strongly, so a weak one never matches) lets a change of a run whose ETag is `etag` through.
+bool if_match_allows(std::string_view header, std::string_view etag) {
+  std::size_t start = 0;
+  while (start <= header.size()) {
+    const std::size_t comma = std::min(header.find(',', start), header.size());
+    std::string_view tag = header.substr(start, comma - start);
+    while (!tag.empty() && (tag.front() == ' ' || tag.front() == '\t'))
+      tag.remove_prefix(1);
+    while (!tag.empty() && (tag.back() == ' ' || tag.back() == '\t'))
+      tag.remove_suffix(1);
+    if (tag == "*" || tag == etag) return true;
+    start = comma + 1;
+  }
+  return false;
+}
+
 RunManager::Config with_executor(RunManager::Config config) {
   if (!config.executor) throw std::invalid_argument("RunManager::Config::executor is required");
   return config;
@@ -455,7 +472,7 @@ SteerResult RunManager::steer(const std::string& id, const SteerRequest& request
                     "paused: pause it, change it, resume it";
     return result;
   }
-  if (request.if_match && *request.if_match != "*" && *request.if_match != result.etag) {
+  if (request.if_match && !if_match_allows(*request.if_match, result.etag)) {
     result.outcome = Steer::precondition_failed;
     result.detail = "If-Match is " + *request.if_match + "; the run's steering ETag is " +
                     result.etag + " (another change came first)";
@@ -564,7 +581,9 @@ Control RunManager::remove(const std::string& id) {
       ++reconciliation_.orphans_removed_by_delete;
       return Control::ok;
     }
-    if (!next(found->second->status.state, RunEvent::remove)) return Control::conflict;
+    // A PATCH still waiting for the run's answer holds the run until it has one.
+    if (!next(found->second->status.state, RunEvent::remove) || found->second->steering_busy)
+      return Control::conflict;
     write_registry([&] { registry_.remove(id); });  // a throw changes nothing
     apply(*found->second, RunEvent::remove);
     if (!found->second->idempotency_key.empty()) by_key_.erase(found->second->idempotency_key);

@@ -37,6 +37,7 @@ struct IntegerRule {
 };
 
 struct TextRule {
+  std::size_t min_length = 0;
   std::size_t max_length = 200;
   bool identifier = false;  // lower-case letter, then lower-case letters, digits, '_'
   std::string_view description;
@@ -101,6 +102,9 @@ class FieldVisitor {
   // A JSON object of any members, kept as its compact text (a merge patch in a schedule).
   virtual void json_object(std::string_view key, std::string& json_text,
                            std::string_view description, Need need) = 0;
+  // A JSON array of values of any type, each kept as its compact text (a study axis' values).
+  virtual void json_values(std::string_view key, std::vector<std::string>& json_texts,
+                           const ListRule& rule, Need need) = 0;
   // An object that may be absent or null (`present` false).
   virtual void nullable_object(std::string_view key, bool& present, std::string_view description,
                                const Fields& fields, Need need) = 0;

@@ -168,7 +168,10 @@ std::optional<std::int64_t> JsonReader::read_integer(const Json& value, const st
     if (unsigned_value <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
       integer = static_cast<std::int64_t>(unsigned_value);
     } else {
-      error(pointer, value.dump() + " is out of range; allowed: " + expected);
+      error(pointer, value.dump() +
+                         " is beyond 2^63 - 1, the largest integer a case or study holds; "
+                         "allowed: " +
+                         expected);
       return std::nullopt;
     }
   } else if (value.is_number_integer()) {
@@ -230,6 +233,11 @@ std::optional<std::string> JsonReader::read_text(const Json& value, const std::s
     return std::nullopt;
   }
   const auto& text = value.get_ref<const std::string&>();
+  if (text.size() < rule.min_length) {
+    error(pointer, "is " + std::to_string(text.size()) + " characters long; allowed: at least " +
+                       std::to_string(rule.min_length));
+    return std::nullopt;
+  }
   if (text.size() > rule.max_length) {
     error(pointer, "is " + std::to_string(text.size()) + " characters long; allowed: at most " +
                        std::to_string(rule.max_length));
@@ -379,6 +387,15 @@ void JsonReader::json_object(std::string_view key, std::string& json_text, std::
   const Json* found = member(key, need, "an object");
   if (found == nullptr || !expect_object(*found, child_pointer(key))) return;
   json_text = found->dump();
+}
+
+void JsonReader::json_values(std::string_view key, std::vector<std::string>& json_texts,
+                             const ListRule& rule, Need need) {
+  const Json* found = array_member(key, rule, need);
+  if (found == nullptr) return;
+  json_texts.clear();
+  for (const Json& item : *found)
+    json_texts.push_back(item.dump());
 }
 
 void JsonReader::nullable_object(std::string_view key, bool& present, std::string_view,

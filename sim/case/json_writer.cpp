@@ -38,6 +38,7 @@ Json integer_schema(const IntegerRule& rule) {
 
 Json text_schema(const TextRule& rule) {
   Json schema = {{"type", "string"}, {"maxLength", rule.max_length}};
+  if (rule.min_length > 0) schema["minLength"] = rule.min_length;
   if (rule.identifier) schema["pattern"] = "^[a-z][a-z0-9_]*$";
   if (!rule.description.empty()) schema["description"] = std::string(rule.description);
   return schema;
@@ -127,6 +128,13 @@ void JsonWriter::object(std::string_view key, std::string_view, const Fields& fi
 }
 void JsonWriter::json_object(std::string_view key, std::string& json_text, std::string_view, Need) {
   object_[std::string(key)] = json_text.empty() ? Json::object() : Json::parse(json_text);
+}
+void JsonWriter::json_values(std::string_view key, std::vector<std::string>& json_texts,
+                             const ListRule&, Need) {
+  Json values = Json::array();
+  for (const std::string& text : json_texts)
+    values.push_back(Json::parse(text));
+  object_[std::string(key)] = std::move(values);
 }
 void JsonWriter::nullable_object(std::string_view key, bool& present, std::string_view description,
                                  const Fields& fields, Need need) {
@@ -249,6 +257,12 @@ void SchemaWriter::object(std::string_view key, std::string_view description, co
 void SchemaWriter::json_object(std::string_view key, std::string&, std::string_view description,
                                Need need) {
   add(key, {{"type", "object"}, {"description", description}}, need);
+}
+void SchemaWriter::json_values(std::string_view key, std::vector<std::string>&,
+                               const ListRule& rule, Need need) {
+  Json schema = list_schema(Json::object(), rule);
+  schema["description"] = rule.description;
+  add(key, std::move(schema), need);
 }
 void SchemaWriter::nullable_object(std::string_view key, bool&, std::string_view description,
                                    const Fields& fields, Need need) {

@@ -35,6 +35,8 @@ class JsonWriter final : public FieldVisitor {
               Need need) override;
   void json_object(std::string_view key, std::string& json_text, std::string_view description,
                    Need need) override;
+  void json_values(std::string_view key, std::vector<std::string>& json_texts, const ListRule& rule,
+                   Need need) override;
   void nullable_object(std::string_view key, bool& present, std::string_view description,
                        const Fields& fields, Need need) override;
   void object_list(std::string_view key, const ObjectList& list, const ListRule& rule,
@@ -74,6 +76,8 @@ class SchemaWriter final : public FieldVisitor {
   void object(std::string_view key, std::string_view description, const Fields& fields,
               Need need) override;
   void json_object(std::string_view key, std::string& json_text, std::string_view description,
+                   Need need) override;
+  void json_values(std::string_view key, std::vector<std::string>& json_texts, const ListRule& rule,
                    Need need) override;
   void nullable_object(std::string_view key, bool& present, std::string_view description,
                        const Fields& fields, Need need) override;

@@ -21,6 +21,7 @@
 #include "sim/core/simulation_error.hpp"
 #include "sim/core/text_file.hpp"
 #include "sim/run/case_run.hpp"
+#include "sim/study/study_description.hpp"
 
 namespace {
 
@@ -77,7 +78,8 @@ constexpr CommandUsage kCommands[] = {
                               succeeded and continues the others. Exit 0, 1 usage, 2 invalid
                               study, 3 a run failed, 4 stopped
 )"},
-    {"schema", R"(  schema                      print the JSON Schema of a case file
+    {"schema",
+     R"(  schema [study]              print the JSON Schema of a case file (of a study file)
 )"},
     {"presets", R"(  presets                     list the preset cases
 )"},
@@ -488,6 +490,10 @@ int main(int argc, char** argv) {
   if (command == "resolve") return resolve(rest);
   if (command == "schema" && rest.empty()) {
     std::cout << riser::case_json_schema();
+    return kExitOk;
+  }
+  if (command == "schema" && rest.size() == 1 && rest[0] == "study") {
+    std::cout << riser::study_json_schema();
     return kExitOk;
   }
   if (command == "presets" && rest.empty()) return list_presets();

@@ -3,6 +3,7 @@
 add_library(riser_study STATIC
   study.cpp
   study_aggregate.cpp
+  study_description.cpp
   study_summary.cpp
 )
 target_link_libraries(riser_study

@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "sim/case/case_json.hpp"
+#include "sim/case/json_reader.hpp"
 #include "sim/case/presets.hpp"
+#include "sim/study/study_description.hpp"
 
 namespace riser {
 namespace {
@@ -14,8 +16,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 using spec::format_number;
 using spec::in_quotes;
-
-constexpr std::size_t kMaxNameLength = 200;
 
 // Whether the document has the member `target` names. An array index too large for any array
 // (nlohmann throws on those) names no member.
@@ -46,21 +46,23 @@ class StudyReader {
       error("", "a study is a JSON object");
       return finish();
     }
-    for (const auto& [key, value] : document.items()) {
-      static const std::set<std::string> known = {"$schema", "name",       "description",
-                                                  "base",    "members",    "axes",
-                                                  "seeds",   "first_seed", "window"};
-      if (!known.contains(key))
-        error("/" + spec::pointer_token(key),
-              "unknown member; a study has name, description, base, members or axes, seeds, "
-              "first_seed and window");
-    }
-    read_header(document);
-    const std::optional<Json> base = read_base(document);
+    // The structure, by the description that gives the study's schema.
+    spec::JsonReader reader(document, "", errors_);
+    describe_study(reader, file_, limits_.max_seeds);
+    reader.finish();
+    if (document.contains("members") && document.contains("axes"))
+      error("", "give either \"members\" (named merge patches) or \"axes\" (pointers and values)");
+    check_first_seed(document);
+    const std::optional<Json> base = read_base();
     const std::vector<Variation> variations = read_variations(document);
-    read_seeds(document);
-    read_window(document);
+    if (file_.has_window && file_.window.to_s <= file_.window.from_s)
+      error("/window/to_s",
+            "must be later than from_s (" + format_number(file_.window.from_s) + " s)");
     if (!base || !errors_.empty()) return finish();
+    study_.name = file_.name;
+    study_.description = file_.description;
+    study_.seeds = static_cast<int>(file_.seeds);
+    study_.first_seed = file_.first_seed;
     for (const Variation& variation : variations)
       build_member(*base, variation);
     const auto runs = static_cast<std::int64_t>(variations.size()) * study_.seeds;
@@ -94,64 +96,34 @@ class StudyReader {
     return result;
   }
 
-  void read_header(const Json& document) {
-    const auto text = [&](const char* key, std::string& out, bool required) {
-      const auto found = document.find(key);
-      if (found == document.end()) {
-        if (required) error("/" + std::string(key), "required: a name for the study");
-        return;
-      }
-      if (!found->is_string() || found->get_ref<const std::string&>().empty() ||
-          found->get_ref<const std::string&>().size() > (required ? kMaxNameLength : 4000)) {
-        error("/" + std::string(key), required ? "expected a name of 1 to 200 characters"
-                                               : "expected a text of at most 4000 characters");
-        return;
-      }
-      out = found->get<std::string>();
-    };
-    text("name", study_.name, true);
-    text("description", study_.description, false);
+  // The last run's seed, first_seed + seeds - 1, is a case seed and must fit one.
+  void check_first_seed(const Json& document) {
+    const std::int64_t most = std::numeric_limits<std::int64_t>::max() - (file_.seeds - 1);
+    if (document.contains("first_seed") && file_.first_seed > most)
+      error("/first_seed", "expected an integer in [0, " + std::to_string(most) +
+                               "], so that the last of the " + std::to_string(file_.seeds) +
+                               " seeds is at most 2^63 - 1");
   }
 
   // The resolved base case: a preset with its overrides, or a full case.
-  std::optional<Json> read_base(const Json& document) {
-    const auto found = document.find("base");
-    if (found == document.end() || !found->is_object()) {
-      error("/base", "required: {\"preset\": NAME, \"overrides\": {...}} or {\"case\": {...}}");
-      return std::nullopt;
-    }
-    const Json& base = *found;
-    for (const auto& [key, value] : base.items()) {
-      if (key != "preset" && key != "overrides" && key != "case")
-        error("/base/" + spec::pointer_token(key),
-              "unknown member; expected preset, overrides or case");
-    }
-    if (base.contains("preset") == base.contains("case")) {
-      error("/base", "give exactly one of \"preset\" (a preset name) and \"case\" (a full case)");
-      return std::nullopt;
-    }
+  std::optional<Json> read_base() {
+    const StudyBaseFile& base = file_.base;
+    if (base.preset.empty() == base.case_json.empty()) return std::nullopt;  // the reader said
     std::string text;
     std::string prefix = "/base/case";
-    if (base.contains("case")) {
-      if (base.contains("overrides"))
+    if (!base.case_json.empty()) {
+      if (!base.overrides_json.empty())
         error("/base/overrides", "overrides apply to a preset; put the values in the case");
-      text = base["case"].dump();
+      text = base.case_json;
     } else {
-      const Json& name = base["preset"];
-      const Preset* preset = name.is_string() ? find_preset(name.get<std::string>()) : nullptr;
+      const Preset* preset = find_preset(base.preset);
       if (preset == nullptr) {
         error("/base/preset", "expected one of the preset names: " + preset_names());
         return std::nullopt;
       }
       text = std::string(preset->json);
       prefix = "/base/overrides";
-      if (base.contains("overrides")) {
-        if (!base["overrides"].is_object()) {
-          error("/base/overrides", "expected an object (a merge patch of the preset)");
-          return std::nullopt;
-        }
-        text = merge_patch(text, base["overrides"].dump());
-      }
+      if (!base.overrides_json.empty()) text = merge_patch(text, base.overrides_json);
     }
     const CaseParseResult parsed = parse_case(text, limits_.case_limits);
     if (!parsed.ok()) {
@@ -163,103 +135,56 @@ class StudyReader {
   }
 
   std::vector<Variation> read_variations(const Json& document) {
-    const bool has_members = document.contains("members");
-    const bool has_axes = document.contains("axes");
-    if (has_members && has_axes) {
-      error("", "give either \"members\" (named merge patches) or \"axes\" (pointers and values)");
-      return {};
-    }
     std::vector<Variation> variations =
-        has_members ? read_members(document["members"])
-        : has_axes  ? read_axes(document["axes"])
-                    : std::vector<Variation>{{"base", "", Json::object(), {}}};
+        document.contains("members") ? read_members()
+        : document.contains("axes")  ? read_axes()
+                                     : std::vector<Variation>{{"base", "", Json::object(), {}}};
     if (static_cast<int>(variations.size()) > limits_.max_members)
-      error(has_members ? "/members" : "/axes", std::to_string(variations.size()) +
-                                                    " members; allowed: at most " +
-                                                    std::to_string(limits_.max_members));
+      error(document.contains("members") ? "/members" : "/axes",
+            std::to_string(variations.size()) + " members; allowed: at most " +
+                std::to_string(limits_.max_members));
     return variations;
   }
 
-  std::vector<Variation> read_members(const Json& members) {
-    if (!members.is_array() || members.empty()) {
-      error("/members", "expected a non-empty array of {\"name\": ..., \"patch\": {...}}");
-      return {};
-    }
+  std::vector<Variation> read_members() {
     std::vector<Variation> variations;
     std::set<std::string> names;
-    for (std::size_t k = 0; k < members.size(); ++k) {
+    for (std::size_t k = 0; k < file_.members.size(); ++k) {
+      const StudyMemberFile& member = file_.members[k];
       const std::string pointer = "/members/" + std::to_string(k);
-      const Json& member = members[k];
-      if (!member.is_object()) {
-        error(pointer, "expected {\"name\": ..., \"patch\": {...}}");
-        continue;
-      }
-      for (const auto& [key, value] : member.items()) {
-        if (key != "name" && key != "patch")
-          error(pointer + "/" + spec::pointer_token(key),
-                "unknown member; expected name and patch");
-      }
-      const auto name = member.find("name");
-      if (name == member.end() || !name->is_string() ||
-          name->get_ref<const std::string&>().empty() ||
-          name->get_ref<const std::string&>().size() > kMaxNameLength) {
-        error(pointer + "/name", "expected a name of 1 to 200 characters");
-        continue;
-      }
-      if (!names.insert(name->get<std::string>()).second)
+      if (member.name.empty()) continue;  // the reader said
+      if (!names.insert(member.name).second)
         error(pointer + "/name",
-              "the name " + in_quotes(name->get<std::string>()) + " is taken by an earlier member");
-      const auto patch = member.find("patch");
-      if (patch == member.end() || !patch->is_object()) {
-        error(pointer + "/patch", "expected an object (a merge patch of the base case)");
-        continue;
-      }
-      variations.push_back({name->get<std::string>(), pointer, *patch, {}});
+              "the name " + in_quotes(member.name) + " is taken by an earlier member");
+      if (member.patch_json.empty()) continue;  // the reader said
+      variations.push_back({member.name, pointer, Json::parse(member.patch_json), {}});
     }
     return variations;
   }
 
-  std::vector<Variation> read_axes(const Json& axes) {
-    if (!axes.is_array() || axes.empty()) {
-      error("/axes", "expected a non-empty array of {\"pointer\": ..., \"values\": [...]}");
-      return {};
-    }
+  std::vector<Variation> read_axes() {
     struct Axis {
       std::string pointer;
       std::string label;
       std::vector<Json> values;
     };
     std::vector<Axis> read;
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-      const std::string where = "/axes/" + std::to_string(k);
-      const Json& axis = axes[k];
-      if (!axis.is_object()) {
-        error(where, "expected {\"pointer\": ..., \"values\": [...]}");
-        continue;
-      }
-      for (const auto& [key, value] : axis.items()) {
-        if (key != "pointer" && key != "values")
-          error(where + "/" + spec::pointer_token(key),
-                "unknown member; expected pointer and values");
-      }
-      const auto pointer = axis.find("pointer");
-      if (pointer == axis.end() || !pointer->is_string() ||
-          !pointer->get_ref<const std::string&>().starts_with("/")) {
-        error(where + "/pointer",
+    for (std::size_t k = 0; k < file_.axes.size(); ++k) {
+      const StudyAxisFile& axis = file_.axes[k];
+      if (axis.values_json.empty()) return {};  // the reader said
+      if (!axis.pointer.starts_with("/")) {
+        error("/axes/" + std::to_string(k) + "/pointer",
               "expected a JSON pointer (RFC 6901) into the case, such as "
               "\"/collisions/particle_particle/restitution\"");
         continue;
       }
-      const auto values = axis.find("values");
-      if (values == axis.end() || !values->is_array() || values->empty()) {
-        error(where + "/values", "expected a non-empty array of the values to take");
-        continue;
-      }
-      const std::string& text = pointer->get_ref<const std::string&>();
-      read.push_back({text, text.substr(text.rfind('/') + 1),
-                      std::vector<Json>(values->begin(), values->end())});
+      std::vector<Json> values;
+      for (const std::string& value : axis.values_json)
+        values.push_back(Json::parse(value));
+      read.push_back(
+          {axis.pointer, axis.pointer.substr(axis.pointer.rfind('/') + 1), std::move(values)});
     }
-    if (read.size() != axes.size()) return {};
+    if (read.size() != file_.axes.size()) return {};
     std::size_t product = 1;
     for (const Axis& axis : read) {
       product *= axis.values.size();
@@ -286,54 +211,6 @@ class StudyReader {
       variations.push_back(std::move(variation));
     }
     return variations;
-  }
-
-  void read_seeds(const Json& document) {
-    if (const auto seeds = document.find("seeds"); seeds != document.end()) {
-      if (!seeds->is_number_integer() || seeds->get<std::int64_t>() < 1 ||
-          seeds->get<std::int64_t>() > limits_.max_seeds) {
-        error("/seeds", "expected an integer in [1, " + std::to_string(limits_.max_seeds) + "]");
-      } else {
-        study_.seeds = seeds->get<int>();
-      }
-    }
-    if (const auto first = document.find("first_seed"); first != document.end()) {
-      // The last run's seed, first_seed + seeds - 1, is a case seed and must fit one.
-      const std::int64_t most = std::numeric_limits<std::int64_t>::max() - (study_.seeds - 1);
-      const bool fits =
-          first->is_number_integer() &&
-          (first->is_number_unsigned()
-               ? first->get<std::uint64_t>() <= static_cast<std::uint64_t>(most)
-               : first->get<std::int64_t>() >= 0 && first->get<std::int64_t>() <= most);
-      if (!fits) {
-        error("/first_seed", "expected an integer in [0, " + std::to_string(most) +
-                                 "], so that the last of the " + std::to_string(study_.seeds) +
-                                 " seeds is at most 2^63 - 1");
-      } else {
-        study_.first_seed = first->get<std::int64_t>();
-      }
-    }
-  }
-
-  void read_window(const Json& document) {
-    const auto window = document.find("window");
-    if (window == document.end()) return;
-    const auto member = [&](const char* key) -> std::optional<double> {
-      const auto found = window->find(key);
-      if (found == window->end() || !found->is_number() || found->get<double>() < 0.0) {
-        error(std::string("/window/") + key, "expected a time in seconds, >= 0");
-        return std::nullopt;
-      }
-      return found->get<double>();
-    };
-    if (!window->is_object()) {
-      error("/window", "expected {\"from_s\": ..., \"to_s\": ...}");
-      return;
-    }
-    window_from_s_ = member("from_s");
-    window_to_s_ = member("to_s");
-    if (window_from_s_ && window_to_s_ && *window_to_s_ <= *window_from_s_)
-      error("/window/to_s", "must be later than from_s (" + format_number(*window_from_s_) + " s)");
   }
 
   void build_member(const Json& base, const Variation& variation) {
@@ -368,8 +245,8 @@ class StudyReader {
       return;
     }
     const double end_s = parsed.value->time.end_s;
-    const double from = window_from_s_.value_or(end_s / 3.0);
-    const double to = window_to_s_.value_or(end_s);
+    const double from = file_.has_window ? file_.window.from_s : end_s / 3.0;
+    const double to = file_.has_window ? file_.window.to_s : end_s;
     if (to > end_s * (1.0 + 1e-12)) {
       error("/window/to_s", "member " + in_quotes(variation.name) + " ends at " +
                                 format_number(end_s) +
@@ -381,8 +258,8 @@ class StudyReader {
 
   const StudyLimits& limits_;
   std::vector<CaseError> errors_;
+  StudyFile file_;
   Study study_;
-  std::optional<double> window_from_s_, window_to_s_;
 };
 
 }  // namespace

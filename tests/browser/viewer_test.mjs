@@ -273,6 +273,18 @@ await check("colour by speed, velocity arrows and zoom redraw the canvas", async
   assert.match(await page.getByTestId("legend").textContent(), /vertical velocity: -5 .*5 m\/s, down to up/);
   await page.screenshot({ path: path.join(artifactDir, "viewer_vertical_velocity.png") });
   await page.locator('select[name="colour"]').selectOption("species");
+  // Filling the width, the riser (7 cm x 37.8 cm) is drawn at its share of the window's width
+  // (45% of 1500 px) and 5.4 times as tall: a 0.7 mm particle is some 6 pixels across.
+  await page.locator('select[name="zoom"]').selectOption("width");
+  const wide = await page.evaluate(() => {
+    const canvas = document.querySelector("canvas.riser");
+    return { width: canvas.clientWidth, height: canvas.clientHeight };
+  });
+  assert.ok(Math.abs(wide.width - 675) <= 2, `the riser is ${wide.width} px wide`);
+  assert.ok(Math.abs(wide.height / wide.width - 0.378 / 0.07) < 0.02, `${wide.height} px tall`);
+  await page.locator('.canvas-box').evaluate((box) => { box.scrollTop = box.scrollHeight; });
+  await page.locator(".canvas-box").screenshot({ path: path.join(artifactDir, "viewer_fill_width.png") });
+  await page.locator('select[name="zoom"]').selectOption("1");
 });
 
 await check("a failed run shows why", async () => {

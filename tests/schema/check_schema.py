@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Checks configs/case.schema.json with an independent validator (python3-jsonschema, draft
-2020-12): the schema is itself valid, every preset conforms to it, and documents that break its
-rules are rejected. The C++ reader is the authority on cases; this guards the schema that editors
+"""Checks configs/case.schema.json and configs/study.schema.json with an independent validator
+(python3-jsonschema, draft 2020-12): the schemas are themselves valid, every preset and every
+study of configs/ conforms, and documents that break their rules are rejected. The C++ reader is the authority on cases; this guards the schema that editors
 and API clients use against drifting from it."""
 
 import copy
@@ -53,7 +53,30 @@ for label, document in bad_documents.items():
     if validator.is_valid(document):
         failures.append(f"the schema accepts a bad document: {label}")
 
+# The study files of configs/studies/ against configs/study.schema.json.
+study_schema = json.loads((root / "configs" / "study.schema.json").read_text())
+jsonschema.Draft202012Validator.check_schema(study_schema)
+study_validator = jsonschema.Draft202012Validator(study_schema)
+studies = sorted((root / "configs" / "studies").glob("*.json"))
+if len(studies) < 6:
+    failures.append(f"expected at least 6 studies, found {len(studies)}")
+for path in studies:
+    for error in study_validator.iter_errors(json.loads(path.read_text())):
+        failures.append(f"{path.relative_to(root)}: {error.json_path}: {error.message}")
+study = json.loads(studies[0].read_text())
+bad_studies = {
+    "no base": {k: v for k, v in study.items() if k != "base"},
+    "a base of both kinds": {**study, "base": {"preset": "inelastic", "case": {}}},
+    "no seeds": {**study, "seeds": 0},
+    "an unknown member": {**study, "colour": "red"},
+    "an axis without values": {**study, "axes": [{"pointer": "/seed", "values": []}]},
+}
+for label, document in bad_studies.items():
+    if study_validator.is_valid(document):
+        failures.append(f"the study schema accepts a bad study: {label}")
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)
-print(f"schema valid; {len(presets)} presets conform; {len(bad_documents)} bad documents rejected")
+print(f"schema valid; {len(presets)} presets conform; {len(bad_documents)} bad documents rejected; "
+      f"{len(studies)} studies conform; {len(bad_studies)} bad studies rejected")

@@ -91,7 +91,8 @@ export class RunView {
       underlay,
       element("label", {}, ["speed scale 0 to ", this.speedMax, " m/s"]),
       this.speedError,
-      choose("zoom", "zoom", [["1", "whole riser"], ["2", "2×"], ["4", "4×"]], "1"),
+      choose("zoom", "zoom", [["1", "whole riser"], ["2", "2×"], ["4", "4×"],
+                              ["width", "fill the width"]], "1"),
     ]);
     this.viewForm.addEventListener("submit", (e) => e.preventDefault());
     return this.viewForm;
@@ -99,7 +100,7 @@ export class RunView {
 
   applyViewOptions() {
     const form = new FormData(this.viewForm);
-    const zoom = Number(form.get("zoom"));
+    const zoom = form.get("zoom");
     if (this.riser && zoom !== this.zoom) {
       this.zoom = zoom;
       this.fitCanvas();
@@ -138,14 +139,20 @@ export class RunView {
   }
 
   // The whole riser fits the window's height (and its share of the width); a zoom makes it
-  // taller inside a scrolling box.
+  // taller inside a scrolling box, and "width" as wide as its share of the window, where a tall
+  // riser's particles are several pixels across and its clusters show.
   fitCanvas() {
     if (!this.riser) return;
     const top = this.canvasBox.getBoundingClientRect().top + window.scrollY;
     const height = Math.max(240, window.innerHeight - top - 80);
     this.canvasBox.style.maxHeight = `${Math.round(height) + 2}px`;
     const width = Math.max(120, canvasWidthShare * window.innerWidth);
-    const zoom = this.zoom ?? 1;
+    if (this.zoom === "width") {
+      const aspect = this.riser.width_m / this.riser.height_m;
+      this.riser.resize(Math.round(width), Math.round(width / aspect));
+      return;
+    }
+    const zoom = Number(this.zoom ?? 1);
     this.riser.resize(Math.round(width * zoom), Math.round(height * zoom));
   }
 

@@ -166,11 +166,19 @@ TEST(RunManager, AChangeIsTakenByARunningOrPausedRunAndRefusedWhenStaleInvalidOr
   ASSERT_EQ(recorded.value->schedule.changes.size(), 1u);
   EXPECT_EQ(recorded.value->schedule.changes[0].step, taken.step);
   EXPECT_EQ(manager.steer(id, faster).outcome, Steer::precondition_failed);
+  // If-Match is a list of entity tags, compared strongly (RFC 9110 section 13.1.1).
+  SteerRequest listed = faster;
+  listed.patch = R"({"boundaries":{"bottom":{"inflow_velocity_m_s":8.5}}})";
+  listed.if_match = R"("steer-0", W/"steer-1")";
+  EXPECT_EQ(manager.steer(id, listed).outcome, Steer::precondition_failed);
+  listed.if_match = R"("steer-0", "steer-1")";
+  ASSERT_EQ(manager.steer(id, listed).outcome, Steer::taken);
+  EXPECT_EQ(manager.status(id)->steering_etag, "\"steer-2\"");
   const SteerResult invalid = manager.steer(id, {R"({"gravity_m_s2":[0,-1]})", "test", {}});
   ASSERT_EQ(invalid.outcome, Steer::invalid);
   EXPECT_TRUE(invalid.errors.front().pointer.starts_with("/gravity_m_s2"))
       << invalid.errors.front().pointer;
-  EXPECT_EQ(manager.status(id)->steering_etag, "\"steer-1\"");
+  EXPECT_EQ(manager.status(id)->steering_etag, "\"steer-2\"");
 
   EXPECT_EQ(manager.pause(id), Control::ok);
   ASSERT_TRUE(reaches(manager, id, RunState::paused));

@@ -115,9 +115,9 @@ TEST(Study, TheStudyItselfIsCheckedMemberByMember) {
   EXPECT_TRUE(has_error(r, "/base/preset", "inelastic")) << errors_of(r);
   EXPECT_TRUE(has_error(r, "/members/0/patch", "object")) << errors_of(r);
   EXPECT_TRUE(has_error(r, "/members/1/name", "taken")) << errors_of(r);
-  EXPECT_TRUE(has_error(r, "/members/2/name", "name")) << errors_of(r);
+  EXPECT_TRUE(has_error(r, "/members/2/name", "required")) << errors_of(r);
   EXPECT_TRUE(has_error(r, "/seeds", "[1, 100]")) << errors_of(r);
-  EXPECT_TRUE(has_error(r, "/colour", "unknown member")) << errors_of(r);
+  EXPECT_TRUE(has_error(r, "/colour", "unknown key")) << errors_of(r);
   const StudyParseResult both = parse_study(R"({"name": "x", "base": {"preset": "inelastic"},
       "members": [{"name": "a", "patch": {}}], "axes": []})");
   EXPECT_TRUE(has_error(both, "", "either")) << errors_of(both);
@@ -152,7 +152,7 @@ TEST(Study, TheLastSeedFitsACaseSeed) {
   const StudyParseResult over = study(R"("first_seed": 9223372036854775807, "seeds": 3)");
   EXPECT_TRUE(has_error(over, "/first_seed", "[0, 9223372036854775805]")) << errors_of(over);
   const StudyParseResult unsigned_over = study(R"("first_seed": 18446744073709551615)");
-  EXPECT_TRUE(has_error(unsigned_over, "/first_seed", "at most 2^63 - 1"))
+  EXPECT_TRUE(has_error(unsigned_over, "/first_seed", "beyond 2^63 - 1"))
       << errors_of(unsigned_over);
   EXPECT_FALSE(study(R"("first_seed": -1)").ok());
   const StudyParseResult edge = study(R"("first_seed": 9223372036854775805, "seeds": 3)");
