@@ -64,8 +64,11 @@ void remove_orphan(const fs::path& orphan) {
 }
 
 // A run's steering state changes with each change in its case's schedule, and only so.
+std::string steering_etag(std::size_t changes) {
+  return "\"steer-" + std::to_string(changes) + "\"";
+}
 std::string steering_etag(const Case& c) {
-  return "\"steer-" + std::to_string(c.schedule.changes.size()) + "\"";
+  return steering_etag(c.schedule.changes.size());
 }
 
 // Whether an If-Match header (RFC 9110 section 13.1.1: "*" or a list of entity tags, compared
@@ -126,6 +129,12 @@ void RunManager::recover() {
     run->status.study_id = record.study_id;
     const nlohmann::json stored = nlohmann::json::parse(record.case_json, nullptr, false);
     if (stored.is_object()) run->status.case_name = stored.value("name", "");
+    // An ended run's case is not read back; its ETag counts the changes in the stored text.
+    const nlohmann::json::json_pointer changes("/schedule/changes");
+    run->status.steering_etag =
+        steering_etag(stored.is_object() && stored.contains(changes) && stored[changes].is_array()
+                          ? stored[changes].size()
+                          : 0);
     run->idempotency_key = record.idempotency_key;
     run->request_digest = record.request_digest;
     run->progress = progress_from_registry(record.progress_json);

@@ -139,6 +139,7 @@ TEST(RunManager, ARestartResumesInterruptedRunsFromTheirCheckpoint) {
   RunManager restarted(one_worker(data));
   EXPECT_EQ(restarted.recovered(), std::make_pair(2, 0));
   EXPECT_EQ(restarted.status(straight)->state, RunState::succeeded);
+  EXPECT_EQ(restarted.status(straight)->steering_etag, "\"steer-0\"") << "an ended run has one too";
   ASSERT_TRUE(reaches(restarted, interrupted, RunState::succeeded));
   ASSERT_TRUE(reaches(restarted, waiting, RunState::succeeded));
   const fs::path last = fs::path("snapshots") / "snap_000004.h5";
