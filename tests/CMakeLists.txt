@@ -124,7 +124,8 @@ add_subdirectory(unit/output)
 find_package(Boost 1.81 REQUIRED)
 add_library(riser_daemon_client STATIC support/daemon_client.cpp)
 target_include_directories(riser_daemon_client PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(riser_daemon_client PUBLIC Boost::headers Threads::Threads
+target_link_libraries(riser_daemon_client PUBLIC Boost::headers Threads::Threads GTest::gtest
+                                                 nlohmann_json::nlohmann_json
                                                  riser_compiler_options)
 target_compile_definitions(riser_daemon_client PRIVATE RISERD_PATH="$<TARGET_FILE:riserd>")
 set_source_files_properties(support/daemon_client.cpp integration/hostile_test.cpp

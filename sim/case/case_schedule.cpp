@@ -135,8 +135,8 @@ std::vector<CaseError> change_errors(const std::string& changed, const Case& c,
     return {{"", error.what()}};
   }
   errors = unsteerable_changes(changed, next);
-  const Json before = Json::parse(changed);
-  const Json after = Json::parse(next);
+  const Json before = c.schedule.ramps.empty() ? Json() : Json::parse(changed);
+  const Json after = c.schedule.ramps.empty() ? Json() : Json::parse(next);
   for (const Ramp& ramp : c.schedule.ramps) {
     const std::optional<Json::json_pointer> member = pointer_of(ramp.member);
     if (member && before.contains(*member) && after.contains(*member) &&

@@ -33,12 +33,6 @@ std::string short_run(double end_s) {
       .dump();
 }
 
-std::string submit(unsigned short port, const std::string& body) {
-  const HttpReply reply = http(port, "POST", "/api/v1/runs", body);
-  EXPECT_EQ(reply.status, 201) << reply.body;
-  return Json::parse(reply.body)["id"].get<std::string>();
-}
-
 TEST(Riserd, ASubmissionRunsAndItsResultsDownloadAndOpen) {
   const fs::path data = fresh_directory("submit");
   DaemonProcess daemon(data, {"--workers", "1"});

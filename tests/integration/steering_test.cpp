@@ -39,12 +39,6 @@ std::string riser_body(double end_s) {
       .dump();
 }
 
-std::string submit(unsigned short port, const std::string& body) {
-  const HttpReply reply = http(port, "POST", "/api/v1/runs", body);
-  EXPECT_EQ(reply.status, 201) << reply.body;
-  return Json::parse(reply.body).value("id", "");
-}
-
 Json run(unsigned short port, const std::string& id) {
   return Json::parse(http(port, "GET", "/api/v1/runs/" + id).body);
 }

@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 
@@ -211,6 +214,13 @@ std::string raw_http(unsigned short port, const std::string& bytes) {
     if (error) break;
   }
   return reply;
+}
+
+std::string submit(unsigned short port, const std::string& body) {
+  const HttpReply reply = http(port, "POST", "/api/v1/runs", body);
+  EXPECT_EQ(reply.status, 201) << reply.body;
+  const nlohmann::json answer = nlohmann::json::parse(reply.body, nullptr, false);
+  return answer.is_object() ? answer.value("id", "") : "";
 }
 
 std::string wait_for_state(unsigned short port, const std::string& id, const std::string& state,

@@ -62,6 +62,10 @@ HttpReply http(unsigned short port, const std::string& method, const std::string
 // Sends raw bytes and returns the raw reply, for requests a client library would not send.
 std::string raw_http(unsigned short port, const std::string& bytes);
 
+// POSTs a submission to /api/v1/runs, expects 201 (a test failure otherwise) and returns the run's
+// id ("" when there is none).
+std::string submit(unsigned short port, const std::string& body);
+
 // Polls GET /api/v1/runs/{id} until its state is `state` or any terminal state; returns the last
 // state seen, or "" when the deadline passes.
 std::string wait_for_state(unsigned short port, const std::string& id, const std::string& state,

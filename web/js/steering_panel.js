@@ -4,6 +4,7 @@
 // steering ETag as If-Match. steerableNumbers is pure, and tested in Node.
 
 import * as api from "./api.js";
+import { childPointer, mergePatch } from "./json_patch.js";
 import { element } from "./ui.js";
 
 // Follows a schema node to the nodes marked x-steerable, as sim/case/case_steering.cpp does:
@@ -15,18 +16,20 @@ function collectSteerable(node, pointer, found) {
     return;
   }
   for (const [key, member] of Object.entries(node.properties ?? {})) {
-    collectSteerable(member, `${pointer}/${key.replaceAll("~", "~0").replaceAll("/", "~1")}`, found);
+    collectSteerable(member, childPointer(pointer, key), found);
   }
   for (const branches of ["oneOf", "anyOf", "allOf"]) {
     for (const branch of node[branches] ?? []) collectSteerable(branch, pointer, found);
   }
 }
 
+const unescapeToken = (token) => token.replaceAll("~1", "/").replaceAll("~0", "~");
+
 function valueAt(value, pointer) {
   let at = value;
   for (const token of pointer.split("/").slice(1)) {
     if (at === null || typeof at !== "object") return undefined;
-    at = at[token.replaceAll("~1", "/").replaceAll("~0", "~")];
+    at = at[unescapeToken(token)];
   }
   return at;
 }
@@ -62,27 +65,16 @@ export function steerableNumbers(schema, caseValue) {
   return fields;
 }
 
-// The merge patch that sets each pointer's value (a vector component sets the whole vector, as
-// a merge patch replaces arrays).
+// The merge patch that sets each pointer's value in the case (a vector component changes the
+// whole vector, as a merge patch replaces arrays).
 export function mergePatchOf(changes, caseValue) {
-  const patch = {};
+  const target = structuredClone(caseValue);
   for (const { pointer, value } of changes) {
-    const tokens = pointer.split("/").slice(1);
-    const last = tokens[tokens.length - 1];
-    const parent = "/" + tokens.slice(0, -1).join("/");
-    const isComponent = /^\d+$/.test(last) && Array.isArray(valueAt(caseValue, parent));
-    const path = isComponent ? tokens.slice(0, -1) : tokens;
-    let at = patch;
-    for (const token of path.slice(0, -1)) at = at[token] ??= {};
-    const key = path[path.length - 1];
-    if (isComponent) {
-      at[key] ??= [...valueAt(caseValue, "/" + path.join("/"))];
-      at[key][Number(last)] = value;
-    } else {
-      at[key] = value;
-    }
+    const tokens = pointer.split("/").slice(1).map(unescapeToken);
+    const holder = tokens.slice(0, -1).reduce((at, token) => at[token], target);
+    holder[tokens[tokens.length - 1]] = value;
   }
-  return patch;
+  return mergePatch(caseValue, target);
 }
 
 export class SteeringPanel {
